@@ -4,5 +4,7 @@ file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src ${_benches})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE memshell_scene benchmark::benchmark)
+  # memshell_solver, not memshell_scene: the benchmarks need no case files, and the scene
+  # stage (edited often) then never rebuilds them.
+  target_link_libraries(${name} PRIVATE memshell_solver benchmark::benchmark)
 endforeach()
