@@ -19,8 +19,8 @@ const std::map<std::string, std::set<std::string>>& generator_keys() {
       {"cube_sphere", {"R", "n"}},
       {"torus", {"R", "r", "n", "m"}},
       {"tube", {"R", "L", "h"}},
-      {"disk", {"R", "h"}},
-      {"annulus", {"r", "R", "h"}},
+      {"disk", {"R", "h", "h_outer"}},
+      {"annulus", {"r", "R", "h", "h_outer"}},
       {"random_sphere", {"R", "n", "separation"}},
   };
   return keys;
@@ -96,6 +96,19 @@ TriangleMesh generate_mesh(const GeneratorSpec& spec) {
     }
     return static_cast<int>(v);
   };
+  // h_outer (disk, annulus): edge length at the outer rim of a graded mesh; absent: uniform.
+  auto graded_outer = [&](double width) {
+    if (!spec.options.count("h_outer")) return 0.0;
+    const double h1 = positive("h_outer", 0.0);
+    const double h = get("h", 0.1);
+    if (h1 > width)
+      throw InputError("h_outer must be at most the width of the surface", spec.text, "h_outer");
+    if (std::abs(h1 - h) > max_edge_length_grading * width)
+      throw InputError("h_outer grades too fast: |h_outer - h| must be <= " +
+                           std::to_string(max_edge_length_grading) + " x width",
+                       spec.text, "h_outer");
+    return h1;
+  };
   const double jitter = get("jitter", 0.0);
   if (!(jitter >= 0 && jitter < 0.5)) {
     throw InputError("generator option 'jitter' must be in [0, 0.5)", spec.text, "jitter");
@@ -123,12 +136,12 @@ TriangleMesh generate_mesh(const GeneratorSpec& spec) {
   } else if (name == "disk") {
     const double R = positive("R", 1.0), h = positive("h", 0.1);
     if (h > R) throw InputError("disk needs h <= R", spec.text, "h");
-    out = disk(R, h);
+    out = disk(R, h, graded_outer(R));
   } else if (name == "annulus") {
     const double r = positive("r", 0.5), R = positive("R", 1.0), h = positive("h", 0.1);
     if (!(r < R)) throw InputError("annulus needs r < R", spec.text, "r");
     if (h > R - r) throw InputError("annulus needs h <= R - r", spec.text, "h");
-    out = annulus(r, R, h);
+    out = annulus(r, R, h, graded_outer(R - r));
   } else if (name == "random_sphere") {
     const double separation = get("separation", 0.0);
     if (!(separation >= 0 && separation <= 0.7)) {

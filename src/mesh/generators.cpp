@@ -1,7 +1,9 @@
 // Mesh generators (see generators.h). Spheres and the torus are structured; the disk
 // and annulus are built from concentric rings whose point counts are rounded from
 // 2 pi r / h (so valences vary, as in an unstructured mesh), then relaxed by Laplacian
-// smoothing and Delaunay flips until every angle is well above 25 degrees.
+// smoothing and Delaunay flips until every angle is well above 25 degrees (graded meshes:
+// above 20 degrees, with 4 rounds of 1/h-weighted smoothing; more rounds measured worse
+// at the fixed rims, e.g. 24 rounds: 17-19 degrees at grading 0.25).
 
 #include <Eigen/Geometry>
 
@@ -24,6 +26,7 @@ namespace memshell::mesh {
 namespace {
 
 constexpr double pi = std::numbers::pi;
+constexpr double kMaxGrading = max_edge_length_grading;
 
 // Builds a TriangleMesh from plain arrays.
 TriangleMesh assemble(const std::vector<Eigen::Vector3d>& points,
@@ -115,6 +118,77 @@ void relax_planar(TriangleMesh& m, int rounds) {
     m.positions = std::move(next);
   }
   delaunay_flips(m);
+}
+
+// Edge length that grows linearly in the radius, from h0 at r0 (centre or inner rim) to
+// h1 at r1 (outer rim): h(r) = h0 + (h1 - h0) (r - r0) / (r1 - r0). Uniform when h1 == h0.
+struct RadialGrading {
+  double r0, r1, h0, h1;
+  bool graded() const { return h1 != h0; }
+  double slope() const { return (h1 - h0) / (r1 - r0); }
+  double at(double r) const { return h0 + slope() * (r - r0); }
+
+  // Ring radii r_0 = r0 < r_1 < ... < r_m = r1. Uniform: spacing sqrt(3)/2 h (strip
+  // triangles near-equilateral with sides h). Graded: the spacing follows
+  // dr/dk = sqrt(3)/2 h(r), whose solution for linear h makes h(r_k) grow geometrically,
+  // h(r_k) = h0 rho^k, so r_k = r0 + (r1 - r0) (rho^k - 1) / (rho^m - 1) with
+  // rho^m = h1/h0 and m = ln(h1/h0) / (sqrt(3)/2 slope) rounded.
+  std::vector<double> ring_radii() const {
+    const double c = std::sqrt(3.0) / 2;
+    const double width = r1 - r0;
+    std::vector<double> r;
+    if (!graded()) {
+      const int m = std::max(1, static_cast<int>(std::lround(width / (c * h0))));
+      for (int k = 0; k <= m; ++k) r.push_back(r0 + width * k / m);
+      return r;
+    }
+    const int m = std::max(1, static_cast<int>(std::lround(std::log(h1 / h0) / (c * slope()))));
+    const double rho_m = h1 / h0;
+    for (int k = 0; k <= m; ++k)
+      r.push_back(k == m ? r1 : r0 + width * (std::pow(rho_m, double(k) / m) - 1) / (rho_m - 1));
+    return r;
+  }
+};
+
+// relax_planar for a graded mesh: each interior vertex moves to the average of its
+// neighbours weighted by 1/h at the edge midpoints. At rest sum_j (x_j - x)/h_ij = 0, so
+// neighbouring edges are in proportion to h (in 1D d_right/d_left = h_right/h_left):
+// uniform Laplacian smoothing would instead erase the grading.
+void relax_planar_graded(TriangleMesh& m, int rounds, const RadialGrading& grading) {
+  for (int round = 0; round < rounds; ++round) {
+    delaunay_flips(m);
+    const Connectivity c(m);
+    VertexData<Eigen::Vector3d> next = m.positions;
+    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+      const VertexId vid = m.vertex(v);
+      if (c.is_boundary_vertex(vid) || c.is_isolated(vid)) continue;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double weights = 0;
+      for (VertexId w : c.one_ring(vid)) {
+        const double r = (0.5 * (m.positions[vid] + m.positions[w])).head<2>().norm();
+        const double weight = 1.0 / grading.at(std::clamp(r, grading.r0, grading.r1));
+        sum += weight * m.positions[w];
+        weights += weight;
+      }
+      next[vid] = sum / weights;
+    }
+    m.positions = std::move(next);
+  }
+  delaunay_flips(m);
+}
+
+// Checks the outer edge length of a graded disk/annulus (0: uniform) and returns it.
+double outer_edge_length_of(double h, double outer_edge_length, double width,
+                            const std::string& name) {
+  require(outer_edge_length >= 0, "outer_edge_length must be >= 0 (0: uniform)", name);
+  const double h1 = outer_edge_length == 0 ? h : outer_edge_length;
+  require(h1 <= width, "outer_edge_length must be at most the width of the surface", name);
+  // Faster growth distorts the triangles at the rims (generators.h).
+  require(std::abs(h1 - h) <= kMaxGrading * width,
+          "edge length grades too fast: |outer_edge_length - edge_length| must be <= " +
+              std::to_string(kMaxGrading) + " x width",
+          name);
+  return h1;
 }
 
 }  // namespace
@@ -212,20 +286,27 @@ TriangleMesh cube_sphere(double radius, int n) {
   return assemble(p, f, name);
 }
 
-TriangleMesh disk(double radius, double target_edge_length) {
+TriangleMesh disk(double radius, double target_edge_length, double outer_edge_length) {
   const double h = target_edge_length;
-  const std::string name = describe("disk", {{"radius", radius}, {"target_edge_length", h}});
+  const std::string name =
+      outer_edge_length == 0
+          ? describe("disk", {{"radius", radius}, {"target_edge_length", h}})
+          : describe("disk", {{"radius", radius},
+                              {"target_edge_length", h},
+                              {"outer_edge_length", outer_edge_length}});
   require(radius > 0, "radius must be positive", name);
   require(h > 0 && h <= radius, "target_edge_length must be in (0, radius]", name);
   require(radius / h <= 2000, "target_edge_length too small for the radius", name);
-  // Ring spacing sqrt(3)/2 h makes the strip triangles near-equilateral with sides h.
-  const int m = std::max(1, static_cast<int>(std::lround(radius / (std::sqrt(3.0) / 2 * h))));
+  const RadialGrading grading{0.0, radius, h, outer_edge_length_of(h, outer_edge_length, radius, name)};
+  const std::vector<double> radii = grading.ring_radii();
+  const int m = static_cast<int>(radii.size()) - 1;
   std::vector<Eigen::Vector3d> p{Eigen::Vector3d::Zero()};
   std::vector<std::array<int, 3>> f;
   Ring previous;
   for (int k = 1; k <= m; ++k) {
-    const double r = radius * k / m;
-    const int count = std::max(k == 1 ? 5 : 6, static_cast<int>(std::lround(2 * pi * r / h)));
+    const double r = radii[k];
+    const int count =
+        std::max(k == 1 ? 5 : 6, static_cast<int>(std::lround(2 * pi * r / grading.at(r))));
     // Stagger consecutive rings by half a spacing (as in a hexagonal lattice).
     const double phase = (k % 2) * pi / count;
     Ring ring = make_ring(p, count, phase, [r](double a) {
@@ -239,26 +320,36 @@ TriangleMesh disk(double radius, double target_edge_length) {
     previous = std::move(ring);
   }
   TriangleMesh mesh = assemble(p, f, name);
-  relax_planar(mesh, 8);
+  if (grading.graded())
+    relax_planar_graded(mesh, 4, grading);
+  else
+    relax_planar(mesh, 8);
   mesh.named_loops.emplace_back("outer", VertexId(previous.ids.front()));
   return mesh;
 }
 
-TriangleMesh annulus(double inner, double outer, double target_edge_length) {
+TriangleMesh annulus(double inner, double outer, double target_edge_length,
+                     double outer_edge_length) {
   const double h = target_edge_length;
   const std::string name =
-      describe("annulus", {{"inner", inner}, {"outer", outer}, {"target_edge_length", h}});
+      outer_edge_length == 0
+          ? describe("annulus", {{"inner", inner}, {"outer", outer}, {"target_edge_length", h}})
+          : describe("annulus", {{"inner", inner},
+                                 {"outer", outer},
+                                 {"target_edge_length", h},
+                                 {"outer_edge_length", outer_edge_length}});
   require(inner > 0 && outer > inner, "radii must satisfy 0 < inner < outer", name);
   require(h > 0 && h <= outer - inner, "target_edge_length must be in (0, outer - inner]", name);
   require(outer / h <= 2000, "target_edge_length too small for the radius", name);
-  const double width = outer - inner;
-  const int m = std::max(1, static_cast<int>(std::lround(width / (std::sqrt(3.0) / 2 * h))));
+  const RadialGrading grading{inner, outer, h,
+                              outer_edge_length_of(h, outer_edge_length, outer - inner, name)};
+  const std::vector<double> radii = grading.ring_radii();
   std::vector<Eigen::Vector3d> p;
   std::vector<std::array<int, 3>> f;
   Ring previous, first;
-  for (int k = 0; k <= m; ++k) {
-    const double r = inner + width * k / m;
-    const int count = std::max(6, static_cast<int>(std::lround(2 * pi * r / h)));
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const double r = radii[k];
+    const int count = std::max(6, static_cast<int>(std::lround(2 * pi * r / grading.at(r))));
     const double phase = (k % 2) * pi / count;
     Ring ring = make_ring(p, count, phase, [r](double a) {
       return Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
@@ -268,7 +359,10 @@ TriangleMesh annulus(double inner, double outer, double target_edge_length) {
     previous = std::move(ring);
   }
   TriangleMesh mesh = assemble(p, f, name);
-  relax_planar(mesh, 8);
+  if (grading.graded())
+    relax_planar_graded(mesh, 4, grading);
+  else
+    relax_planar(mesh, 8);
   mesh.named_loops.emplace_back("inner", VertexId(first.ids.front()));
   mesh.named_loops.emplace_back("outer", VertexId(previous.ids.front()));
   return mesh;

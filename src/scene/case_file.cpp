@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "memshell/core/error.h"
+#include "memshell/mesh/generators.h"
 
 namespace memshell::scene {
 
@@ -55,7 +56,11 @@ SectionSchema case_section_schema() {
 }
 
 const std::vector<std::string> generator_params = {
-    "radius", "level", "edge_length", "inner", "outer", "length", "R", "r", "n_major", "n_minor"};
+    "radius", "level", "edge_length", "edge_length_outer", "inner", "outer", "length", "R", "r",
+    "n_major", "n_minor"};
+
+// Keys a generator takes but does not require.
+bool optional_param(const std::string& p) { return p == "edge_length_outer"; }
 
 std::vector<std::string> params_of(MeshSpec::Generator g) {
   using G = MeshSpec::Generator;
@@ -63,9 +68,9 @@ std::vector<std::string> params_of(MeshSpec::Generator g) {
     case G::icosphere:
       return {"radius", "level"};
     case G::disk:
-      return {"radius", "edge_length"};
+      return {"radius", "edge_length", "edge_length_outer"};
     case G::annulus:
-      return {"inner", "outer", "edge_length"};
+      return {"inner", "outer", "edge_length", "edge_length_outer"};
     case G::tube:
       return {"radius", "length", "edge_length"};
     case G::torus:
@@ -104,7 +109,15 @@ SectionSchema mesh_schema() {
       {.name = "edge_length",
        .kinds = kind_real,
        .unit = "nm",
-       .help = "disk, annulus, tube: target edge length",
+       .help = "disk, annulus, tube: target edge length (graded disk: at the centre; graded "
+               "annulus: at the inner rim)",
+       .min = pos,
+       .min_exclusive = true},
+      {.name = "edge_length_outer",
+       .kinds = kind_real,
+       .unit = "nm",
+       .help = "disk, annulus (optional): edge length at the outer rim; the edge length then "
+               "grows linearly in the radius from `edge_length` (geometrically ring by ring)",
        .min = pos,
        .min_exclusive = true},
       {.name = "inner",
@@ -166,8 +179,9 @@ SectionSchema mesh_schema() {
   };
   s.notes =
       "Give exactly one of `file` and `generator`. Each generator takes exactly its own keys: "
-      "icosphere {radius, level}; disk {radius, edge_length} (rim loop \"outer\"); annulus "
-      "{inner, outer, edge_length} (loops \"inner\", \"outer\"); tube {radius, length, "
+      "icosphere {radius, level}; disk {radius, edge_length [, edge_length_outer]} (rim loop "
+      "\"outer\"); annulus {inner, outer, edge_length [, edge_length_outer]} (loops \"inner\", "
+      "\"outer\"); tube {radius, length, "
       "edge_length} (loops \"bottom\", \"top\"); torus {R, r, n_major, n_minor}.";
   return s;
 }
@@ -593,12 +607,14 @@ MeshSpec parse_mesh(const Section& s, const std::string& file) {
     for (const auto& p : generator_params)
       if (std::find(own.begin(), own.end(), p) == own.end())
         s.forbid(p, "does not apply to generator '" + g + "' (it takes " + own_list + ")");
-    for (const auto& p : own) s.require(p);
+    for (const auto& p : own)
+      if (!optional_param(p)) s.require(p);
     auto real = [&](const char* k) { return s.has(k) ? s.real(k) : 0.0; };
     auto integer = [&](const char* k) { return s.has(k) ? static_cast<int>(s.integer(k)) : 0; };
     m.radius = real("radius");
     m.level = integer("level");
     m.edge_length = real("edge_length");
+    m.edge_length_outer = real("edge_length_outer");
     m.inner = real("inner");
     m.outer = real("outer");
     m.length = real("length");
@@ -614,6 +630,13 @@ MeshSpec parse_mesh(const Section& s, const std::string& file) {
                                                   : m.radius;
     if (m.edge_length > 0.0 && m.edge_length > size)
       s.fail("edge_length", "edge_length is larger than the surface it should mesh");
+    if (m.edge_length_outer > 0.0 && m.edge_length_outer > size)
+      s.fail("edge_length_outer", "edge_length_outer is larger than the surface it should mesh");
+    if (m.edge_length_outer > 0.0 &&
+        std::abs(m.edge_length_outer - m.edge_length) > mesh::max_edge_length_grading * size)
+      s.fail("edge_length_outer",
+             "edge length grades too fast: |edge_length_outer - edge_length| must be at most " +
+                 std::to_string(mesh::max_edge_length_grading) + " x the meshed width");
   }
   const Eigen::Vector3d scale = s.vector3("scale");
   if ((scale.array() <= 0.0).any()) s.fail("scale", "scale factors must be > 0");

@@ -4,6 +4,7 @@
 //   icosphere:R=1,level=3            cube_sphere:R=1,n=8
 //   torus:R=1.414,r=1,n=32,m=16      tube:R=1,L=4,h=0.2
 //   disk:R=1,h=0.1                   annulus:r=0.5,R=1,h=0.1
+//   disk:R=1,h=0.05,h_outer=0.2      annulus:r=0.5,R=1,h=0.05,h_outer=0.2  (graded)
 //   random_sphere:R=1,n=500,separation=0.5
 // plus, on any of them, the perturbations jitter=A (fraction of the local shortest edge;
 // spheres keep their radius), flips=F (fraction of interior edges) and seed=S. Lengths

@@ -1,6 +1,6 @@
 #pragma once
 // Mesh generators for case files and tests: spheres (icosphere, cube sphere), flat disk
-// and annulus (unstructured, near-uniform edge length), open tube, torus; plus two
+// and annulus (unstructured, near-uniform or radially graded edge length), open tube, torus; plus two
 // perturbations (tangential jitter, random edge flips) that make meshes irregular so
 // that tests exercise extraordinary vertices of the Loop basis.
 //
@@ -29,19 +29,35 @@ TriangleMesh icosphere(double radius, int level);
 /// @param[in] n       grid cells per cube edge, >= 1
 TriangleMesh cube_sphere(double radius, int n);
 
+/// Fastest allowed grading of disk() and annulus(): |outer_edge_length - h| may be at most
+/// this fraction of the meshed width (radius, or outer - inner). Measured: up to dh/dr = 0.3
+/// every angle stays above 20 degrees (0.4: 16 degrees at the rims).
+inline constexpr double max_edge_length_grading = 0.3;
+
 /// Unstructured flat disk in the plane z = 0, centred at the origin, normal +z.
 /// Concentric rings (spacing ~h, ~2 pi r / h points each, so valences vary), improved by
 /// Laplacian smoothing and Delaunay flips; every angle exceeds 25 degrees. The rim is
 /// the loop "outer" (counter-clockwise seen from +z).
+/// Graded (outer_edge_length > 0 and != h): the edge length grows (or shrinks) linearly in
+/// the radius, h(r) = h + (outer_edge_length - h) r / radius, so h(ring k) grows
+/// geometrically ring by ring; smoothing weights edges by 1/h(r) so the grading survives;
+/// every angle exceeds 20 degrees.
 /// @param[in] radius              disk radius (nm), > 0
-/// @param[in] target_edge_length  h (nm), 0 < h <= radius
-TriangleMesh disk(double radius, double target_edge_length);
+/// @param[in] target_edge_length  h (nm) at the centre, 0 < h <= radius
+/// @param[in] outer_edge_length   edge length at the rim (nm), 0 < . <= radius; 0: uniform h.
+///                                |outer_edge_length - h| <= max_edge_length_grading * radius
+TriangleMesh disk(double radius, double target_edge_length, double outer_edge_length = 0.0);
 
 /// Unstructured flat annulus inner <= |x| <= outer in z = 0, normal +z, as disk(); loops
-/// "inner" (clockwise seen from +z: the surface lies to its left) and "outer".
+/// "inner" (clockwise seen from +z: the surface lies to its left) and "outer". Graded as
+/// disk(): h(r) = h + (outer_edge_length - h) (r - inner) / (outer - inner).
 /// @param[in] inner,outer         radii (nm), 0 < inner < outer
-/// @param[in] target_edge_length  h (nm), 0 < h <= outer - inner
-TriangleMesh annulus(double inner, double outer, double target_edge_length);
+/// @param[in] target_edge_length  h (nm) at the inner rim, 0 < h <= outer - inner
+/// @param[in] outer_edge_length   edge length at the outer rim (nm), 0 < . <= outer - inner;
+///                                0: uniform h. |outer_edge_length - h| <=
+///                                max_edge_length_grading * (outer - inner)
+TriangleMesh annulus(double inner, double outer, double target_edge_length,
+                     double outer_edge_length = 0.0);
 
 /// Open cylinder x^2 + y^2 = radius^2, 0 <= z <= length, outward normals. Rings of equal
 /// size, staggered by half a spacing, so triangles are near-equilateral and interior

@@ -24,6 +24,7 @@ struct MeshSpec {
   double radius = 0.0;                              ///< nm: icosphere, disk, tube
   int level = 0;                                    ///< icosphere subdivision level
   double edge_length = 0.0;                         ///< nm: disk, annulus, tube target edge length
+  double edge_length_outer = 0.0;  ///< nm: disk, annulus edge length at the outer rim (0: uniform)
   double inner = 0.0;                               ///< nm: annulus inner radius
   double outer = 0.0;                               ///< nm: annulus outer radius
   double length = 0.0;                              ///< nm: tube length
