@@ -12,10 +12,16 @@ LocalAreaTerm::LocalAreaTerm(double Ka, QuadratureField lambda)
 }
 
 template <class S>
-S LocalAreaTerm::density(const discretisation::Jet<S>& x, const PointContext& c) const {
+S LocalAreaTerm::invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const {
+  using std::sqrt;
   const double dA = area_element(c.X);
-  const S Jm1 = area_element(x) * (1.0 / dA) - 1.0;
+  const S Jm1 = sqrt(s.det_metric()) * (1.0 / dA) - 1.0;
   return (lambda_(c.element(), c.q) + 0.5 * Ka_ * Jm1) * Jm1 * dA;
+}
+
+template <class S>
+S LocalAreaTerm::density(const discretisation::Jet<S>& x, const PointContext& c) const {
+  return invariant_density(surface_invariants(x), c);
 }
 
 void LocalAreaTerm::area_ratios(const ElementState& e, Eigen::VectorXd& J) {
@@ -40,5 +46,6 @@ double LocalAreaTerm::update_multipliers(const ElementState& e) {
 }
 
 MEMSHELL_INSTANTIATE_POINTWISE_TERM(LocalAreaTerm);
+MEMSHELL_INSTANTIATE_INVARIANT_DENSITY(LocalAreaTerm);
 
 }  // namespace memshell::physics

@@ -15,6 +15,12 @@ void ShearStabilisationTerm::set_previous_configuration(
 
 template <class S>
 S ShearStabilisationTerm::density(const discretisation::Jet<S>& x, const PointContext& c) const {
+  return invariant_density(surface_invariants(x), c);
+}
+
+template <class S>
+S ShearStabilisationTerm::invariant_density(const SurfaceInvariants<S>& s,
+                                            const PointContext& c) const {
   // Reference tangents: from X, or gathered from the previous configuration through the
   // element's control ids (no copy of the element's points: house rule 8).
   Eigen::Vector3d A1, A2;
@@ -34,10 +40,9 @@ S ShearStabilisationTerm::density(const discretisation::Jet<S>& x, const PointCo
   }
   const double A11 = A1.dot(A1), A12 = A1.dot(A2), A22 = A2.dot(A2);
   const double detA = A11 * A22 - A12 * A12;
-  const Eigen::Matrix<S, 2, 2> a = metric(x);
   // I1 = A^ab a_ab with A^-1 = [A22 -A12; -A12 A11] / det A.
-  const S I1 = (A22 * a(0, 0) - 2.0 * A12 * a(0, 1) + A11 * a(1, 1)) * (1.0 / detA);
-  const S deta = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+  const S I1 = (A22 * s.g11 - 2.0 * A12 * s.g12 + A11 * s.g22) * (1.0 / detA);
+  const S deta = s.det_metric();
   using std::sqrt;
   const double dA = std::sqrt(detA);
   const S J = sqrt(deta) * (1.0 / dA);
@@ -45,5 +50,6 @@ S ShearStabilisationTerm::density(const discretisation::Jet<S>& x, const PointCo
 }
 
 MEMSHELL_INSTANTIATE_POINTWISE_TERM(ShearStabilisationTerm);
+MEMSHELL_INSTANTIATE_INVARIANT_DENSITY(ShearStabilisationTerm);
 
 }  // namespace memshell::physics

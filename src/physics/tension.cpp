@@ -5,10 +5,17 @@
 namespace memshell::physics {
 
 template <class S>
-S TensionTerm::density(const discretisation::Jet<S>& x, const PointContext&) const {
-  return gamma_ * area_element(x);
+S TensionTerm::invariant_density(const SurfaceInvariants<S>& s, const PointContext&) const {
+  using std::sqrt;
+  return gamma_ * sqrt(s.det_metric());
+}
+
+template <class S>
+S TensionTerm::density(const discretisation::Jet<S>& x, const PointContext& c) const {
+  return invariant_density(surface_invariants(x), c);
 }
 
 MEMSHELL_INSTANTIATE_POINTWISE_TERM(TensionTerm);
+MEMSHELL_INSTANTIATE_INVARIANT_DENSITY(TensionTerm);
 
 }  // namespace memshell::physics

@@ -19,6 +19,10 @@ class AreaTerm final : public PointwiseTerm<AreaTerm> {
   /// |a_1 x a_2| (nm^2 per unit parametric area).
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Fast path (surface_invariants.h): the density is a function of the metric invariants only.
+  static constexpr InvariantUse invariants = InvariantUse::metric;
+  template <class S>
+  S invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const;
 };
 
 MEMSHELL_DECLARE_POINTWISE_TERM(AreaTerm);

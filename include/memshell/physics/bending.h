@@ -29,6 +29,11 @@ class BendingTerm final : public PointwiseTerm<BendingTerm> {
   /// Density per unit parametric area: kB (H - H0)^2 |a_1 x a_2|.
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Fast path (surface_invariants.h): the density is a function of the metric and the
+  /// curvature invariants.
+  static constexpr InvariantUse invariants = InvariantUse::metric_and_curvature;
+  template <class S>
+  S invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const;
 
   /// For parameter ramps (e.g. a growing coat curvature).
   QuadratureField& spontaneous_curvature() { return H0_; }

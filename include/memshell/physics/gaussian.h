@@ -24,6 +24,11 @@ class GaussianTerm final : public PointwiseTerm<GaussianTerm> {
   /// Density per unit parametric area: kG K |a_1 x a_2|.
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Fast path (surface_invariants.h): the density is a function of the metric and the
+  /// curvature invariants.
+  static constexpr InvariantUse invariants = InvariantUse::metric_and_curvature;
+  template <class S>
+  S invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const;
 
  private:
   double kG_;

@@ -34,6 +34,10 @@ class LocalAreaTerm final : public PointwiseTerm<LocalAreaTerm> {
   /// (lambda (J - 1) + Ka/2 (J - 1)^2) |A_1 x A_2|, J = |a_1 x a_2| / |A_1 x A_2|.
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Fast path (surface_invariants.h): the density is a function of the metric invariants only.
+  static constexpr InvariantUse invariants = InvariantUse::metric;
+  template <class S>
+  S invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const;
 
   /// Area ratio J at each quadrature point of the element.
   /// @param[out] J  quadrature_count() values, resized by the callee

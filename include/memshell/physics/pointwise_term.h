@@ -19,6 +19,14 @@
 // for S = double, DensityDual<1, Derived>, DensityDual<2, Derived> (Dual<1>, Dual<2> unless
 // the term declares which jet components it reads: `static constexpr JetUse uses`), together
 // with name() and category().
+//
+// Fast path (surface_invariants.h): a term whose density is a function of the metric and
+// curvature invariants s = (g_ab, beta_ab) declares `static constexpr InvariantUse invariants`
+// and `invariant_density<S>(const SurfaceInvariants<S>&, const PointContext&)`; its gradient
+// and Hessian are then formed from Dual numbers over the 3 or 6 invariants and the analytic
+// chain rule through them (5-8x less work than Dual<2, 15> through surface_point). Its
+// density<S>() should call invariant_density(surface_invariants(x), c), so that both paths
+// evaluate one formula (the Dual path stays the reference the tests compare against).
 
 #include <utility>
 
@@ -29,6 +37,7 @@
 #include "memshell/discretisation/element_basis.h"
 #include "memshell/discretisation/surface_point.h"
 #include "memshell/physics/dual.h"
+#include "memshell/physics/surface_invariants.h"
 #include "memshell/physics/term.h"
 
 namespace memshell::physics {
@@ -83,6 +92,12 @@ constexpr JetUse jet_use_of() {
     return JetUse::all;
 }
 
+/// True if Density has the invariant fast path (surface_invariants.h).
+template <class Density>
+constexpr bool has_invariant_density() {
+  return requires { Density::invariants; };
+}
+
 /// The Dual number type in which Density is evaluated for derivatives of order Order.
 template <int Order, class Density>
 using DensityDual =
@@ -127,10 +142,9 @@ void add_gradient(const BasisBlock& B, double w, const Eigen::Matrix<double, N, 
 /// (packed, mirrored once here) jet Hessian; the upper block triangle is computed and
 /// mirrored, so the result is exactly symmetric.
 template <int N, int Offset, class HessOut>
-void add_hessian(const BasisBlock& B, double w, const PackedSymmetric<N>& packed, HessOut& h) {
+void add_hessian(const BasisBlock& B, double w, const Eigen::Matrix<double, N, N>& F, HessOut& h) {
   static_assert(N % 3 == 0 && Offset % 3 == 0, "whole jet components");
   constexpr int K0 = Offset / 3, K = N / 3;
-  const Eigen::Matrix<double, N, N> F = packed.full();
   const Eigen::Index n = B.rows();
   for (Eigen::Index i = 0; i < n; ++i) {
     Eigen::Matrix<double, 3, N> P = B(i, K0) * F.template topRows<3>();
@@ -148,6 +162,12 @@ void add_hessian(const BasisBlock& B, double w, const PackedSymmetric<N>& packed
       }
     }
   }
+}
+
+/// The same from the packed jet Hessian of a Dual number.
+template <int N, int Offset, class HessOut>
+void add_hessian(const BasisBlock& B, double w, const PackedSymmetric<N>& packed, HessOut& h) {
+  add_hessian<N, Offset>(B, w, packed.full(), h);
 }
 
 }  // namespace detail
@@ -177,6 +197,30 @@ double integrate_pointwise(const Density& f, const ElementState& e,
     const discretisation::Jet<double> x = discretisation::make_jet<double>(e.x, B);
     const PointContext c{e, q, B, X};
     const double w = e.basis.weights[q];
+    if constexpr (has_invariant_density<Density>()) {
+      // Fast path: Dual numbers over the invariants, analytic chain rule to the jet.
+      constexpr InvariantUse U = Density::invariants;
+      constexpr int Nj = invariant_jet_count(U);
+      constexpr int offset = 3;  // a_1 is jet variable 3
+      if (h || g) {
+        const auto Jc = detail::invariant_jacobian<U>(x);
+        if (h) {
+          using D2 = InvariantDual<2, U>;
+          const D2 d = f.invariant_density(seed_invariants<D2, U>(x), c);
+          energy += w * d.v;
+          if (g)
+            detail::add_gradient<Nj, offset>(
+                B, w, detail::invariant_gradient<U, 2>(Jc, d), *g);
+          detail::add_hessian<Nj, offset>(B, w, detail::invariant_hessian<U>(x, Jc, d), *h);
+        } else {
+          using D1 = InvariantDual<1, U>;
+          const D1 d = f.invariant_density(seed_invariants<D1, U>(x), c);
+          energy += w * d.v;
+          detail::add_gradient<Nj, offset>(B, w, detail::invariant_gradient<U, 1>(Jc, d), *g);
+        }
+        continue;
+      }
+    }
     if (h) {
       using D2 = DensityDual<2, Density>;
       const D2 d = f.density(seed_jet<D2>(x), c);
@@ -239,3 +283,20 @@ class PointwiseTerm : public Term {
 
 #define MEMSHELL_DECLARE_POINTWISE_TERM(T) \
   extern template class ::memshell::physics::PointwiseTerm<T>
+
+/// Explicit instantiation of a fast-path term's invariant density (in the term's .cpp,
+/// beside MEMSHELL_INSTANTIATE_POINTWISE_TERM), for callers of integrate_pointwise outside it.
+#define MEMSHELL_INSTANTIATE_INVARIANT_DENSITY(T)                                              \
+  template double T::invariant_density<double>(                                                \
+      const ::memshell::physics::SurfaceInvariants<double>&,                                   \
+      const ::memshell::physics::PointContext&) const;                                         \
+  template ::memshell::physics::InvariantDual<1, T::invariants>                                \
+  T::invariant_density<::memshell::physics::InvariantDual<1, T::invariants>>(                  \
+      const ::memshell::physics::SurfaceInvariants<                                            \
+          ::memshell::physics::InvariantDual<1, T::invariants>>&,                              \
+      const ::memshell::physics::PointContext&) const;                                         \
+  template ::memshell::physics::InvariantDual<2, T::invariants>                                \
+  T::invariant_density<::memshell::physics::InvariantDual<2, T::invariants>>(                  \
+      const ::memshell::physics::SurfaceInvariants<                                            \
+          ::memshell::physics::InvariantDual<2, T::invariants>>&,                              \
+      const ::memshell::physics::PointContext&) const

@@ -36,6 +36,10 @@ class ShearStabilisationTerm final : public PointwiseTerm<ShearStabilisationTerm
   static constexpr JetUse uses = JetUse::tangents_only;
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Fast path (surface_invariants.h): the density is a function of the metric invariants only.
+  static constexpr InvariantUse invariants = InvariantUse::metric;
+  template <class S>
+  S invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const;
 
   /// previous_step metric: the configuration of all control points (rows indexed by
   /// ControlId::index()), e.g. the last converged state (nm). Copied.

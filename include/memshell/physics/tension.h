@@ -20,6 +20,10 @@ class TensionTerm final : public PointwiseTerm<TensionTerm> {
   static constexpr JetUse uses = JetUse::tangents_only;
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Fast path (surface_invariants.h): the density is a function of the metric invariants only.
+  static constexpr InvariantUse invariants = InvariantUse::metric;
+  template <class S>
+  S invariant_density(const SurfaceInvariants<S>& s, const PointContext& c) const;
   void set_tension(double gamma) { gamma_ = gamma; }
   double tension() const { return gamma_; }
 
