@@ -523,9 +523,10 @@ SectionSchema measure_schema() {
        .required = true,
        .help = "`reaction_force` (on a loop or point, pN); `displacement` (of a point, nm); "
                "`max_H`, `min_H` (1/nm); `footprint_radius` (nm); `symmetry` (deviation from "
-               "axisymmetry, nm); `area` (nm²); `volume` (nm³)",
+               "axisymmetry, nm); `area` (nm²); `volume` (nm³); `tube_radius` (mean distance "
+               "from `axis` of the limit surface between `above_base` and `below_tip`, nm)",
        .allowed = {"reaction_force", "displacement", "max_H", "min_H", "footprint_radius",
-                   "symmetry", "area", "volume"}},
+                   "symmetry", "area", "volume", "tube_radius"}},
       {.name = "name",
        .kinds = kind_string,
        .help = "Column name (letters, digits, `_`; default: the type)"},
@@ -534,6 +535,19 @@ SectionSchema measure_schema() {
        .default_value = "\"z\"",
        .help = "Component of vector measures",
        .allowed = {"x", "y", "z", "normal", "magnitude"}},
+      {.name = "above_base",
+       .kinds = kind_real,
+       .default_value = "0.0",
+       .unit = "nm",
+       .help = "tube_radius: the height band starts this far above the base plane (through "
+               "`axis_point`, normal `axis`)",
+       .min = 0.0},
+      {.name = "below_tip",
+       .kinds = kind_real,
+       .default_value = "0.0",
+       .unit = "nm",
+       .help = "tube_radius: the height band ends this far below the tip",
+       .min = 0.0},
   };
   declare_selector_keys(s.keys);
   return s;
@@ -910,12 +924,18 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                                {"footprint_radius", T::footprint_radius},
                                {"symmetry", T::symmetry},
                                {"area", T::area},
-                               {"volume", T::volume}});
+                               {"volume", T::volume},
+                               {"tube_radius", T::tube_radius}});
     const bool needs_region = m.type == T::reaction_force || m.type == T::displacement;
     m.where = parse_selector(s, !needs_region);
     if (m.type == T::displacement && m.where.kind != K::nearest_vertex)
       throw InputError("a displacement measure is taken at one vertex: give point = [x, y, z]",
                        m.where.file, m.where.key, m.where.line);
+    if (m.type == T::tube_radius && m.where.kind != K::all && m.where.kind != K::cylinder)
+      throw InputError("a tube_radius measure takes its axis from axis = [x, y, z] (+ axis_point)",
+                       m.where.file, m.where.key, m.where.line);
+    m.above_base = s.real("above_base");
+    m.below_tip = s.real("below_tip");
     m.name = s.has("name") ? s.string("name") : type;
     if (!valid_name(m.name, false))
       s.fail("name", "measure name '" + m.name + "' may contain only letters, digits and '_'");
@@ -1135,6 +1155,8 @@ std::string to_string(Measure::Type t) {
       return "area";
     case Measure::Type::volume:
       return "volume";
+    case Measure::Type::tube_radius:
+      return "tube_radius";
   }
   return "?";
 }

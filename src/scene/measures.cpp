@@ -9,6 +9,8 @@
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/scene/region_selector.h"
+#include "memshell/scene/select_controls.h"
+#include "memshell/scene/tube_radius.h"
 
 namespace memshell::scene {
 
@@ -86,7 +88,9 @@ Eigen::Vector3d reaction_force(const Scene& scene, const assembly::State& s,
   Eigen::Vector3d r = Eigen::Vector3d::Zero();
   // Rims held by penalties: the support force on the membrane is -dE_pen/dx summed.
   std::set<int> vertices;
-  for (auto v : select_vertices(scene.mesh(), scene.loops(), where)) vertices.insert(v.value);
+  for (auto v : select_controls(scene.mesh(), scene.loops(), scene.surface().control_mesh(),
+                                scene.initial_state().X, where))
+    vertices.insert(v.value);
   if (where.selects_loop()) {
     const int loop = select_loop(scene.mesh(), scene.loops(), where);
     for (const auto& rim : scene.rims()) {
@@ -173,6 +177,18 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         const Eigen::Matrix3d G = d.transpose() * d / static_cast<double>(d.rows());
         const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(G).eigenvalues();
         value = ev[2] > 0.0 ? 1.0 - ev[0] / ev[2] : 0.0;
+        break;
+      }
+      case T::tube_radius: {
+        // Axis: the selector's cylinder (points within its radius), or z through the origin
+        // (tube_radius.h).
+        const bool cyl = m.where.kind == RegionSelector::Kind::cylinder;
+        value = cyl ? tube_radius(surf, m.where.point, m.where.axis, m.above_base, m.below_tip,
+                                  m.where.radius)
+                          .radius
+                    : tube_radius(surf, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(),
+                                  m.above_base, m.below_tip)
+                          .radius;
         break;
       }
       case T::footprint_radius:

@@ -24,6 +24,7 @@
 #include "memshell/physics/tension.h"
 #include "memshell/physics/volume.h"
 #include "memshell/scene/region_selector.h"
+#include "memshell/scene/select_controls.h"
 
 namespace memshell::scene {
 
@@ -313,10 +314,12 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
         bind(std::move(f), elems);
       }
     } else if (l.type == T::displacement) {
-      for (auto v : select_vertices(mesh_, loops_, l.where)) {
+      // Geometric regions take every control point inside, so the patch moves rigidly also
+      // after a global refinement of the control mesh (select_controls.h).
+      for (auto v : select_controls(mesh_, loops_, surface_->control_mesh(), X0_, l.where)) {
         for (int k = 0; k < 3; ++k) {
           lh.fixed.push_back(static_cast<int>(fixed_.size()));
-          fixed_.push_back({discretisation::ControlId(v.value), k, X0_(v.value, k)});
+          fixed_.push_back({v, k, X0_(v.value, k)});
         }
       }
       anchored = true;

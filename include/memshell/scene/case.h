@@ -144,13 +144,18 @@ struct Measure {
     footprint_radius,
     symmetry,
     area,
-    volume
+    volume,
+    tube_radius
   };
   Type type = Type::displacement;
   std::string name;  ///< column name (default: the type)
   RegionSelector where;
   enum class Component { x, y, z, normal, magnitude };
   Component component = Component::z;
+  /// tube_radius (tube_radius.h): the height band starts above_base above the base plane
+  /// and ends below_tip below the tip (nm); the axis is the selector's `axis`/`axis_point`.
+  double above_base = 0.0;
+  double below_tip = 0.0;
 };
 
 struct Case {
