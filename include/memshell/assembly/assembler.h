@@ -136,6 +136,11 @@ class Assembler {
     return b < term_count() ? terms_[b].term : constraints_[b - term_count()].quantity;
   }
   void build_tasks();
+  /// The fused path for items whose terms all have a jet density (one chain rule for all).
+  void assemble_fused(int item, const State& s, const Eigen::VectorXd& lambda, bool want_g,
+                      bool want_h, Scratch& w, std::vector<double>& slot_energy,
+                      std::vector<double>& item_force, SystemValues& out,
+                      double* h_values) const;
   void assemble_item(int item, const State& s, const Eigen::VectorXd& lambda, bool want_g,
                      bool want_h, Scratch& w, std::vector<double>& slot_energy,
                      std::vector<double>& item_force, SystemValues& out,
@@ -161,6 +166,9 @@ class Assembler {
   std::vector<Task> tasks_;
   int slot_count_ = 0;
   int max_controls_ = 0;
+  int max_points_ = 0;               // quadrature points of the largest element
+  int max_tasks_ = 0;                // tasks of the busiest item
+  std::vector<char> fused_;          // per item: all its terms have a jet density
   SparsePattern pattern_;
 };
 

@@ -239,6 +239,49 @@ double integrate_pointwise(const Density& f, const ElementState& e,
   return energy;
 }
 
+/// One quadrature point of a density for the fused assembly: returns f and adds wg df/dj,
+/// wh d2f/dj2 into the 18-slot jet arrays (only the active block of the term).
+template <class Density>
+double add_point_derivatives(const Density& f, const PointContext& c,
+                             const discretisation::Jet<double>& x, double wg, JetGradient* g,
+                             double wh, JetHessian* h) {
+  if constexpr (has_invariant_density<Density>()) {
+    constexpr InvariantUse U = Density::invariants;
+    constexpr int Nj = invariant_jet_count(U);
+    if (!g && !h) return f.density(x, c);
+    const auto Jc = detail::invariant_jacobian<U>(x);
+    if (h) {
+      using D2 = InvariantDual<2, U>;
+      const D2 d = f.invariant_density(seed_invariants<D2, U>(x), c);
+      if (g) g->template segment<Nj>(3) += wg * detail::invariant_gradient<U, 2>(Jc, d);
+      h->template block<Nj, Nj>(3, 3) += wh * detail::invariant_hessian<U>(x, Jc, d);
+      return d.v;
+    }
+    using D1 = InvariantDual<1, U>;
+    const D1 d = f.invariant_density(seed_invariants<D1, U>(x), c);
+    g->template segment<Nj>(3) += wg * detail::invariant_gradient<U, 1>(Jc, d);
+    return d.v;
+  } else {
+    if (h) {
+      using D2 = DensityDual<2, Density>;
+      constexpr int N = D2::active_count, Off = D2::active_offset;
+      const D2 d = f.density(seed_jet<D2>(x), c);
+      if (g) g->template segment<N>(Off) += wg * d.g;
+      const Eigen::Matrix<double, N, N> F = d.h.full();
+      h->template block<N, N>(Off, Off) += wh * F;
+      return d.v;
+    }
+    if (g) {
+      using D1 = DensityDual<1, Density>;
+      constexpr int N = D1::active_count, Off = D1::active_offset;
+      const D1 d = f.density(seed_jet<D1>(x), c);
+      g->template segment<N>(Off) += wg * d.g;
+      return d.v;
+    }
+    return f.density(x, c);
+  }
+}
+
 /// Base of the terms that are a pointwise density (CRTP): implements the Term interface
 /// through integrate_pointwise. Derived supplies density<S>(jet, context).
 template <class Derived>
@@ -257,6 +300,14 @@ class PointwiseTerm : public Term {
                 Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::MatrixXd> h) const override {
     energy_out = integrate_pointwise(derived(), e, want_gradient ? &g : nullptr,
                                      want_hessian ? &h : nullptr);
+  }
+  bool has_jet_density() const override { return true; }
+  double add_jet_derivatives(const ElementState& e, int q, const discretisation::Jet<double>& x,
+                             const discretisation::Jet<double>& X, double wg, JetGradient* g,
+                             double wh, JetHessian* h) const override {
+    const BasisBlock B = e.basis.at(q);
+    const PointContext c{e, q, B, X};
+    return add_point_derivatives(derived(), c, x, wg, g, wh, h);
   }
 
  private:

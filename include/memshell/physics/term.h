@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "memshell/discretisation/element_basis.h"
+#include "memshell/discretisation/surface_point.h"
 
 namespace memshell::physics {
 
@@ -31,6 +32,11 @@ struct ElementState {
   int element = 0;
 };
 
+/// Derivatives with respect to the 18-number jet (x, a1, a2, a11, a12, a22; variable 3 k + c),
+/// for the fused assembly of pointwise terms (add_jet_derivatives).
+using JetGradient = Eigen::Matrix<double, 18, 1>;
+using JetHessian = Eigen::Matrix<double, 18, 18>;
+
 class Term {
  public:
   virtual ~Term() = default;
@@ -51,6 +57,20 @@ class Term {
     energy_out = energy(e);
     if (want_gradient) gradient(e, g);
     if (want_hessian) hessian(e, h);
+  }
+
+  /// True if the term is a pointwise density of the jet (PointwiseTerm): then assembly may
+  /// sum the jet derivatives of all terms of an element at each quadrature point and apply
+  /// the chain rule through the basis once per element (assembler.h, fused path).
+  virtual bool has_jet_density() const { return false; }
+  /// Pointwise terms only: the density f (per unit parametric measure) at quadrature point
+  /// q with current / reference jets x, X; adds wg df/dj to *g and wh d2f/dj2 (full,
+  /// symmetric) to *h where non-null. Only the jet variables the term reads are touched.
+  virtual double add_jet_derivatives(const ElementState& e, int q,
+                                     const discretisation::Jet<double>& x,
+                                     const discretisation::Jet<double>& X, double wg,
+                                     JetGradient* g, double wh, JetHessian* h) const {
+    return 0.0;
   }
 };
 
