@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <map>
 #include <string>
@@ -130,6 +131,7 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
     }
   }
   pattern_ = build_upper_pattern(free_dof_count(), item_dofs);
+  build_scatter_offsets();
   colours_ = colour_elements(control_count_, item_controls);
   // Items without tasks were coloured too (they have no controls, so colour 0); drop them.
   for (auto& cls : colours_)
@@ -139,6 +141,76 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
   colours_.erase(std::remove_if(colours_.begin(), colours_.end(),
                                 [](const std::vector<int>& c) { return c.empty(); }),
                  colours_.end());
+}
+
+void Assembler::build_scatter_offsets() {
+  // For a control pair (a, b) of an element whose first free dofs satisfy r_a <= r_b, the
+  // free rows of a are consecutive in every free column of b, at the same offset from the
+  // column start (every column of b holds the rows of all controls that share an element
+  // with b, up to the column's own dof). One offset per pair replaces n^2 binary searches
+  // per element and assembly by one per pair, once.
+  const int items = surface_count() + static_cast<int>(boundary_.size());
+  scatter_start_.assign(items + 1, 0);
+  for (int i = 0; i < items; ++i) {
+    const std::size_t n = task_starts_[i] == task_starts_[i + 1] ? 0 : element(i).controls.size();
+    scatter_start_[i + 1] = scatter_start_[i] + n * n;
+  }
+  scatter_offsets_.assign(scatter_start_[items], 0);
+  for (int col = 0; col < pattern_.size; ++col)
+    if (pattern_.column_starts[col + 1] - pattern_.column_starts[col] > 65535) {
+      scatter_offsets_.clear();  // offsets do not fit 16 bits: binary search instead
+      return;
+    }
+  auto first_free = [&](ControlId c) {
+    for (int k = 0; k < 3; ++k)
+      if (free_index_[dof_index(c, k)] >= 0) return free_index_[dof_index(c, k)];
+    return -1;
+  };
+  for (int i = 0; i < items; ++i) {
+    if (task_starts_[i] == task_starts_[i + 1]) continue;
+    const auto& controls = element(i).controls;
+    const std::size_t n = controls.size();
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b) {
+        const int ra = first_free(controls[a]), rb = first_free(controls[b]);
+        if (ra < 0 || rb < 0 || ra > rb) continue;
+        const int pos = pattern_.find(ra, rb);
+        MEMSHELL_ASSERT(pos >= 0, "pair (" << ra << ", " << rb << ") not in the pattern");
+        scatter_offsets_[scatter_start_[i] + a * n + b] =
+            static_cast<std::uint16_t>(pos - pattern_.column_starts[rb]);
+      }
+  }
+}
+
+void Assembler::scatter_hessian_cached(int item, int n, const int* local_free,
+                                       const Eigen::MatrixXd& h_local, double* h_values) const {
+  // Free components of each control (in order) and its first free dof.
+  int first[64], comps[64][3], count[64];
+  MEMSHELL_ASSERT(n <= 64, "element with " << n << " controls");
+  for (int a = 0; a < n; ++a) {
+    count[a] = 0;
+    first[a] = -1;
+    for (int c = 0; c < 3; ++c)
+      if (local_free[3 * a + c] >= 0) {
+        if (count[a] == 0) first[a] = local_free[3 * a + c];
+        comps[a][count[a]++] = c;
+      }
+  }
+  const std::uint16_t* rel = scatter_offsets_.data() + scatter_start_[item];
+  const int* starts = pattern_.column_starts.data();
+  for (int b = 0; b < n; ++b) {
+    if (count[b] == 0) continue;
+    for (int a = 0; a < n; ++a) {
+      if (count[a] == 0 || first[a] > first[b]) continue;
+      const int offset = rel[a * n + b];
+      for (int dd = 0; dd < count[b]; ++dd) {
+        double* column = h_values + starts[first[b] + dd] + offset;
+        const int lc = 3 * b + comps[b][dd];
+        const int rows = a == b ? dd + 1 : count[a];  // diagonal block: upper triangle
+        for (int cc = 0; cc < rows; ++cc) column[cc] += h_local(3 * a + comps[a][cc], lc);
+      }
+    }
+  }
 }
 
 void Assembler::build_tasks() {
@@ -237,6 +309,17 @@ void Assembler::scatter_local(const int* local_free, int local_size,
         h_values[pos] += (*h_local)(i, j);
       }
     }
+}
+
+void Assembler::scatter(int item, int n, const int* local_free, const Eigen::VectorXd* g_local,
+                        const Eigen::MatrixXd* h_local, Eigen::Ref<Eigen::VectorXd> g,
+                        double* h_values) const {
+  if (!h_local || scatter_offsets_.empty()) {
+    scatter_local(local_free, 3 * n, g_local, h_local, g, h_values);
+    return;
+  }
+  scatter_local(local_free, 3 * n, g_local, nullptr, g, h_values);
+  scatter_hessian_cached(item, n, local_free, *h_local, h_values);
 }
 
 void Assembler::assemble_fused(int item, const State& s, const Eigen::VectorXd& lambda,
@@ -362,8 +445,8 @@ void Assembler::assemble_fused(int item, const State& s, const Eigen::VectorXd& 
           }
       }
   }
-  scatter_local(w.local_free.data(), nd, want_g ? &w.g_sum : nullptr, want_h ? &w.h_sum : nullptr,
-                out.gradient, h_values);
+  scatter(item, n, w.local_free.data(), want_g ? &w.g_sum : nullptr,
+          want_h ? &w.h_sum : nullptr, out.gradient, h_values);
 }
 
 void Assembler::assemble_item(int item, const State& s, const Eigen::VectorXd& lambda,
@@ -413,8 +496,8 @@ void Assembler::assemble_item(int item, const State& s, const Eigen::VectorXd& l
     item_force[item] = f2;
   }
   // Only the first nd entries of g_sum / h_sum are read (local_size = nd).
-  scatter_local(w.local_free.data(), nd, want_g ? &w.g_sum : nullptr, want_h ? &w.h_sum : nullptr,
-                out.gradient, h_values);
+  scatter(item, n, w.local_free.data(), want_g ? &w.g_sum : nullptr,
+          want_h ? &w.h_sum : nullptr, out.gradient, h_values);
 }
 
 void Assembler::assemble(const State& s, const AssemblyRequest& request,

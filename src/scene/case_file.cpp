@@ -522,11 +522,15 @@ SectionSchema measure_schema() {
        .kinds = kind_string,
        .required = true,
        .help = "`reaction_force` (on a loop or point, pN); `displacement` (of a point, nm); "
-               "`max_H`, `min_H` (1/nm); `footprint_radius` (nm); `symmetry` (deviation from "
+               "`max_H`, `min_H` (1/nm); `footprint_radius` (radius where u falls to `fraction` "
+               "of its rim value, mean over 64 rays, nm); `symmetry` (deviation from "
                "axisymmetry, nm); `area` (nm²); `volume` (nm³); `tube_radius` (mean distance "
-               "from `axis` of the limit surface between `above_base` and `below_tip`, nm)",
+               "from `axis` of the limit surface between `above_base` and `below_tip`, nm); "
+               "`rim_asymmetry` (non-axisymmetry of u around a rim, see `mode`). "
+               "footprint_radius and rim_asymmetry take the rim as `loop` on a flat patch in "
+               "z = 0 and measure u = z - (mean z of the outermost other loop)",
        .allowed = {"reaction_force", "displacement", "max_H", "min_H", "footprint_radius",
-                   "symmetry", "area", "volume", "tube_radius"}},
+                   "symmetry", "area", "volume", "tube_radius", "rim_asymmetry"}},
       {.name = "name",
        .kinds = kind_string,
        .help = "Column name (letters, digits, `_`; default: the type)"},
@@ -548,6 +552,26 @@ SectionSchema measure_schema() {
        .unit = "nm",
        .help = "tube_radius: the height band ends this far below the tip",
        .min = 0.0},
+      {.name = "fraction",
+       .kinds = kind_real,
+       .default_value = "0.1",
+       .help = "footprint_radius: u has fallen to this fraction of its rim value",
+       .min = 0.0,
+       .min_exclusive = true,
+       .max = 1.0},
+      {.name = "offset",
+       .kinds = kind_real,
+       .default_value = "1.0",
+       .unit = "nm",
+       .help = "rim_asymmetry: radius of the sampling circle outside the rim",
+       .min = 0.0},
+      {.name = "mode",
+       .kinds = kind_integer,
+       .default_value = "0",
+       .help = "rim_asymmetry: 0 = (max u - min u) / mean u on the circle; m > 0 = amplitude "
+               "of cos(m θ) in u over its mean (3: the Piezo1 trimer)",
+       .min = 0.0,
+       .max = 12.0},
   };
   declare_selector_keys(s.keys);
   return s;
@@ -925,7 +949,8 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                                {"symmetry", T::symmetry},
                                {"area", T::area},
                                {"volume", T::volume},
-                               {"tube_radius", T::tube_radius}});
+                               {"tube_radius", T::tube_radius},
+                               {"rim_asymmetry", T::rim_asymmetry}});
     const bool needs_region = m.type == T::reaction_force || m.type == T::displacement;
     m.where = parse_selector(s, !needs_region);
     if (m.type == T::displacement && m.where.kind != K::nearest_vertex)
@@ -936,6 +961,12 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                        m.where.file, m.where.key, m.where.line);
     m.above_base = s.real("above_base");
     m.below_tip = s.real("below_tip");
+    if ((m.type == T::footprint_radius || m.type == T::rim_asymmetry) && !m.where.selects_loop())
+      throw InputError("a " + type + " measure needs the rim as loop = \"inner\" (or an index)",
+                       c.file, s.key_path("type"), s.line("type"));
+    m.fraction = s.real("fraction");
+    m.offset = s.real("offset");
+    m.mode = static_cast<int>(s.integer("mode"));
     m.name = s.has("name") ? s.string("name") : type;
     if (!valid_name(m.name, false))
       s.fail("name", "measure name '" + m.name + "' may contain only letters, digits and '_'");
@@ -1157,6 +1188,8 @@ std::string to_string(Measure::Type t) {
       return "volume";
     case Measure::Type::tube_radius:
       return "tube_radius";
+    case Measure::Type::rim_asymmetry:
+      return "rim_asymmetry";
   }
   return "?";
 }

@@ -9,6 +9,7 @@
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/scene/region_selector.h"
+#include "memshell/scene/rim_measures.h"
 #include "memshell/scene/select_controls.h"
 #include "memshell/scene/tube_radius.h"
 
@@ -16,14 +17,8 @@ namespace memshell::scene {
 
 std::vector<Measure> supported_measures(const Case& c, const Log& log) {
   std::vector<Measure> out;
-  for (const auto& m : c.measures) {
-    if (m.type == Measure::Type::footprint_radius) {
-      log.warning(c.file + ": measure '" + m.name +
-                  "' (footprint_radius) is not implemented yet; it is left out of the outputs");
-      continue;
-    }
-    out.push_back(m);
-  }
+  (void)log;  // every measure type is implemented
+  for (const auto& m : c.measures) out.push_back(m);
   return out;
 }
 
@@ -192,7 +187,11 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         break;
       }
       case T::footprint_radius:
-        continue;  // left out by supported_measures
+        value = footprint_radius_measure(scene, m);
+        break;
+      case T::rim_asymmetry:
+        value = rim_asymmetry_measure(scene, m);
+        break;
     }
     if (!std::isfinite(value))
       throw Error("measure '" + m.name + "' is not finite (" + std::to_string(value) + ")");

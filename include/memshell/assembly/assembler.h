@@ -22,6 +22,7 @@
 // threads: Term::evaluate must be thread-safe (no mutable members). An exception thrown
 // by a term is caught inside the parallel region and rethrown after it.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -148,6 +149,14 @@ class Assembler {
   /// Below this many elements the loop runs on one thread (same result, less overhead).
   static constexpr int kParallelThreshold = 512;
   /// The one routine that moves local arrays into global ones, dropping fixed dofs.
+  /// scatter_local through the per-element offsets of build_scatter_offsets (same sums, in
+  /// the same order per entry; no searches).
+  void scatter(int item, int n, const int* local_free, const Eigen::VectorXd* g_local,
+               const Eigen::MatrixXd* h_local, Eigen::Ref<Eigen::VectorXd> g,
+               double* h_values) const;
+  void build_scatter_offsets();
+  void scatter_hessian_cached(int item, int n, const int* local_free,
+                              const Eigen::MatrixXd& h_local, double* h_values) const;
   void scatter_local(const int* local_free, int local_size, const Eigen::VectorXd* g_local,
                      const Eigen::MatrixXd* h_local, Eigen::Ref<Eigen::VectorXd> g,
                      double* h_values) const;
@@ -169,6 +178,10 @@ class Assembler {
   int max_points_ = 0;               // quadrature points of the largest element
   int max_tasks_ = 0;                // tasks of the busiest item
   std::vector<char> fused_;          // per item: all its terms have a jet density
+  // Per item, n x n offsets (row a, column b) of control a's first free row in control b's
+  // free columns, from the column start (pairs with first free dofs r_a <= r_b only).
+  std::vector<std::size_t> scatter_start_;
+  std::vector<std::uint16_t> scatter_offsets_;
   SparsePattern pattern_;
 };
 

@@ -145,7 +145,8 @@ struct Measure {
     symmetry,
     area,
     volume,
-    tube_radius
+    tube_radius,
+    rim_asymmetry
   };
   Type type = Type::displacement;
   std::string name;  ///< column name (default: the type)
@@ -156,6 +157,12 @@ struct Measure {
   /// and ends below_tip below the tip (nm); the axis is the selector's `axis`/`axis_point`.
   double above_base = 0.0;
   double below_tip = 0.0;
+  /// footprint_radius (rim_measures.h): u has fallen to this fraction of its rim value.
+  double fraction = 0.1;
+  /// rim_asymmetry (rim_measures.h): sampling circle this far outside the rim (nm), and the
+  /// Fourier mode reported (0: (max - min) / mean).
+  double offset = 1.0;
+  int mode = 0;
 };
 
 struct Case {

@@ -11,8 +11,8 @@
 //    dofs, the Lagrangian gradient dL/dx at the fixed dofs of the region's control points;
 //  - symmetry: 1 - (smallest / largest eigenvalue of the gyration tensor of the limit
 //    positions): 0 for a sphere, > 0 for prolate/oblate shapes;
-//  - footprint_radius: not implemented; the measure is left out with a warning (the
-//    columns of history.csv must be the same on every step).
+//  - footprint_radius (nm), rim_asymmetry: the Piezo1 footprint measures of a flat patch
+//    with a rim (rim_measures.h).
 
 #include <string>
 #include <utility>

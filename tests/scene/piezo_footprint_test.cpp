@@ -1,0 +1,212 @@
+// Piezo1 dome footprint (cases/piezo_footprint.toml, docs/cases/piezo_footprint.md):
+//  - the measures on analytic height fields: footprint radius of an exponential profile,
+//    non-axisymmetry (range and m = 3 amplitude) of u0 f(r) (1 + eps cos 3 theta);
+//  - the linear Monge reference satisfies its equation and boundary conditions and tends to
+//    the infinite-membrane K0 solution;
+//  - the fast variant of the case (phi = 5 degrees, R = 80 nm, coarse graded mesh, two
+//    tensions): rim displacement and footprint radius within 1 % of the Monge solution with
+//    the same boundary conditions, and the footprint shrinks as the tension grows.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "memshell/core/log.h"
+#include "memshell/mesh/generators.h"
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/footprint_radius.h"
+#include "memshell/scene/height_field.h"
+#include "memshell/scene/monge_annulus.h"
+#include "memshell/scene/rim_asymmetry.h"
+#include "memshell/scene/run_case.h"
+
+namespace memshell::scene {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// A fine annulus a..R with z = f(x, y).
+template <class F>
+mesh::TriangleMesh shaped_annulus(double a, double R, double h, F f) {
+  mesh::TriangleMesh m = mesh::annulus(a, R, h, 4 * h);
+  for (auto& x : m.positions) x.z() = f(x.x(), x.y());
+  return m;
+}
+
+TEST(PiezoMeasures, HeightFieldInterpolatesInsideAndIsEmptyOutside) {
+  const auto m = shaped_annulus(2.0, 10.0, 0.25, [](double x, double y) { return 3 * x - y + 1; });
+  const HeightField f(m);
+  // A linear field is reproduced exactly by the linear interpolation.
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{3, 0}, {-5, 4}, {0, -9.5}})
+    EXPECT_NEAR(*f.height(x, y), 3 * x - y + 1, 1e-9);
+  EXPECT_FALSE(f.height(0.0, 0.0));   // the hole
+  EXPECT_FALSE(f.height(11.0, 0.0));  // outside
+}
+
+TEST(PiezoMeasures, FootprintOfAnExponentialProfile) {
+  // u = u0 exp(-(r - a)/l) (+ a constant reference height): u/u0 = 0.1 at r = a + l ln 10.
+  const double a = 10, R = 60, l = 6, u0 = 2.5, z_ref = -1.0;
+  const auto m = shaped_annulus(a, R, 0.3, [&](double x, double y) {
+    return z_ref + u0 * std::exp(-(std::hypot(x, y) - a) / l);
+  });
+  const HeightField f(m);
+  const Footprint fp = footprint_radius(f, Eigen::Vector2d::Zero(), a, R, z_ref, u0, 0.1);
+  const double exact = a + l * std::log(10.0);
+  EXPECT_EQ(fp.rays, 64);
+  // Linear interpolation of a convex profile on ~0.3..1 nm triangles: well below 0.5 %.
+  EXPECT_NEAR(fp.mean, exact, 5e-3 * exact);
+  EXPECT_LT(fp.max - fp.min, 5e-3 * exact);
+  // Fraction 0.5: r = a + l ln 2; and a negative u0 (a dome pulling down) is the same.
+  const auto neg = shaped_annulus(a, R, 0.3, [&](double x, double y) {
+    return -u0 * std::exp(-(std::hypot(x, y) - a) / l);
+  });
+  const Footprint half =
+      footprint_radius(HeightField(neg), Eigen::Vector2d::Zero(), a, R, 0.0, -u0, 0.5);
+  EXPECT_NEAR(half.mean, a + l * std::log(2.0), 5e-3 * a);
+}
+
+TEST(PiezoMeasures, FootprintOfAnOffCentreTrefoil) {
+  // Rays see the footprint vary as the profile's length scale does with angle.
+  const double a = 10, R = 50, eps = 0.2;
+  const Eigen::Vector2d c(3.0, -2.0);
+  auto l_of = [&](double t) { return 5.0 * (1 + eps * std::cos(3 * t)); };
+  mesh::TriangleMesh m = mesh::annulus(a, R, 0.3, 1.2);
+  for (auto& x : m.positions) {
+    x.head<2>() += c;
+    const Eigen::Vector2d d = x.head<2>() - c;
+    x.z() = std::exp(-(d.norm() - a) / l_of(std::atan2(d.y(), d.x())));
+  }
+  const Footprint fp = footprint_radius(HeightField(m), c, a, R, 0.0, 1.0, 0.1);
+  EXPECT_NEAR(fp.min, a + 5.0 * (1 - eps) * std::log(10.0), 0.05);
+  EXPECT_NEAR(fp.max, a + 5.0 * (1 + eps) * std::log(10.0), 0.05);
+  EXPECT_NEAR(fp.mean, a + 5.0 * std::log(10.0), 0.05);  // the mean of cos 3t over 64 rays is 0
+}
+
+TEST(PiezoMeasures, RimAsymmetryOfAThreeFoldShape) {
+  const double a = 10, R = 40, eps = 0.05, u0 = 1.5;
+  const auto m = shaped_annulus(a, R, 0.3, [&](double x, double y) {
+    const double r = std::hypot(x, y), t = std::atan2(y, x);
+    return u0 * std::exp(-(r - a) / 5.0) * (1 + eps * std::cos(3 * t));
+  });
+  const HeightField f(m);
+  const RimAsymmetry s = rim_asymmetry(f, Eigen::Vector2d::Zero(), a + 1.0, 0.0);
+  const double u_mean = u0 * std::exp(-1.0 / 5.0);
+  EXPECT_EQ(s.samples, 360);
+  EXPECT_NEAR(s.mean, u_mean, 2e-3 * u_mean);
+  EXPECT_NEAR(s.range, 2 * eps, 2e-3);
+  EXPECT_NEAR(s.modes[3], eps, 1e-3);
+  EXPECT_NEAR(s.modes[0], 1.0, 1e-12);
+  for (int mode : {1, 2, 4, 5}) EXPECT_LT(s.modes[mode], 1e-3) << mode;
+  // Axisymmetric: zero up to the interpolation.
+  const auto round = shaped_annulus(a, R, 0.3, [&](double x, double y) {
+    return u0 * std::exp(-(std::hypot(x, y) - a) / 5.0);
+  });
+  const RimAsymmetry z = rim_asymmetry(HeightField(round), Eigen::Vector2d::Zero(), a + 1.0, 0.0);
+  EXPECT_LT(z.range, 2e-3);
+  EXPECT_LT(z.modes[3], 1e-4);
+}
+
+// Axisymmetric Laplacian of h by central differences.
+double laplacian(const MongeAnnulus& m, double r, double d) {
+  return (m.height(r + d) - 2 * m.height(r) + m.height(r - d)) / (d * d) +
+         (m.height(r + d) - m.height(r - d)) / (2 * d) / r;
+}
+
+TEST(PiezoMonge, SolutionMeetsItsBoundaryConditions) {
+  const double a = 11, R = 80, kB = 30, gamma = 0.1, s = -std::tan(5 * pi / 180);
+  for (auto outer : {MongeAnnulus::Outer::roller, MongeAnnulus::Outer::clamped}) {
+    const MongeAnnulus m = solve_monge_annulus(a, R, kB, gamma, s, outer);
+    EXPECT_NEAR(m.lambda, std::sqrt(kB / (2 * gamma)), 1e-12);
+    EXPECT_NEAR(m.height(a), 0.0, 1e-12);
+    EXPECT_NEAR(m.slope(a), s, 1e-12);
+    const double d = 1e-2;
+    EXPECT_NEAR(m.slope(a + 1.0), (m.height(a + 1 + d) - m.height(a + 1 - d)) / (2 * d), 1e-6);
+    if (outer == MongeAnnulus::Outer::clamped) {
+      EXPECT_NEAR(m.height(R), 0.0, 1e-10);
+      EXPECT_NEAR(m.slope(R), 0.0, 1e-12);
+    } else {
+      EXPECT_EQ(m.c[1], 0.0);  // zero vertical shear
+      EXPECT_NEAR(laplacian(m, R - 2 * d, d), 0.0, 1e-6);  // zero moment (to O(d))
+    }
+    // The equation lap (lap - 1/lambda^2) h = 0 at an interior point.
+    // Nested central differences: truncation O((q/lambda)^2), round-off eps h/q^4.
+    const double r = 30.0, q = 0.2;
+    const double l4 = laplacian(m, r + q, q), l0 = laplacian(m, r, q), l_ = laplacian(m, r - q, q);
+    const double lap_lap = (l4 - 2 * l0 + l_) / (q * q) + (l4 - l_) / (2 * q) / r;
+    EXPECT_NEAR(lap_lap, l0 / (m.lambda * m.lambda), 2e-3 * std::abs(l0) / (m.lambda * m.lambda));
+  }
+}
+
+TEST(PiezoMonge, FarRimGivesTheInfiniteMembraneK0Profile) {
+  // R >> lambda: u(r) = -tan(phi) lambda K0(r/lambda) / K1(a/lambda); the footprint solves
+  // K0(r/lambda) = 0.1 K0(a/lambda).
+  const double a = 11, kB = 30, gamma = 1.0, s = -std::tan(5 * pi / 180);
+  const MongeAnnulus m = solve_monge_annulus(a, 200.0, kB, gamma, s, MongeAnnulus::Outer::roller);
+  const double l = m.lambda;
+  const double ua = -s * l * std::cyl_bessel_k(0.0, a / l) / std::cyl_bessel_k(1.0, a / l);
+  EXPECT_NEAR(m.height(a) - m.height(200.0), ua, 1e-9 * ua);
+  double lo = a, hi = 200;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::cyl_bessel_k(0.0, mid / l) > 0.1 * std::cyl_bessel_k(0.0, a / l) ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(monge_footprint_radius(m, 0.1), lo, 1e-8);
+  // Footprints against tension (the paper's trend): smaller at higher gamma.
+  double previous = 1e9;
+  for (double g : {0.01, 0.05, 0.1, 1.0}) {
+    const double fp = monge_footprint_radius(
+        solve_monge_annulus(a, 200.0, kB, g, s, MongeAnnulus::Outer::roller), 0.1);
+    EXPECT_LT(fp, previous) << g;
+    previous = fp;
+  }
+}
+
+double measure(const output::StepRecord& r, const std::string& name) {
+  for (const auto& [n, v] : r.measures)
+    if (n == name) return v;
+  ADD_FAILURE() << "no measure " << name;
+  return 0.0;
+}
+
+TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
+  // The case file at phi = 5 degrees on a coarse graded mesh (981 vertices, R = 80 nm) and
+  // two tensions by continuation; the Monge solution has the same four conditions.
+  namespace fs = std::filesystem;
+  const double a = 11, R = 80, kB = 30, phi = 5;
+  const LoadedCase lc = load_case(
+      (fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "piezo_footprint.toml").string(),
+      {"mesh.outer=80.0", "mesh.edge_length=2.0", "mesh.edge_length_outer=8.0",
+       "boundary.0.angle_deg=5.0", "continuation.parameter=\"constraints.tension\"",
+       "continuation.values=[0.1, 0.05]"});
+  RunSettings rs;
+  rs.out_dir = fs::temp_directory_path() / "memshell_piezo_footprint_test";
+  fs::remove_all(rs.out_dir);
+  fs::create_directories(rs.out_dir);
+  rs.quiet = true;
+  const RunResult r = run_case(lc, rs, Log());
+  ASSERT_TRUE(r.converged);
+  ASSERT_EQ(r.summary.steps.size(), 2u);
+  double previous_footprint = 0.0;
+  for (const auto& step : r.summary.steps) {
+    const double gamma = step.parameter;
+    SCOPED_TRACE("gamma = " + std::to_string(gamma));
+    const MongeAnnulus m = solve_monge_annulus(a, R, kB, gamma, -std::tan(phi * pi / 180),
+                                               MongeAnnulus::Outer::roller);
+    // The dome edge is held at z = 0: u(a) = -z_outer.
+    const double u_rim = -measure(step, "z_outer"), u_monge = m.height(a) - m.height(R);
+    EXPECT_NEAR(u_rim, u_monge, 0.01 * u_monge);
+    const double fp = measure(step, "footprint"), fp_monge = monge_footprint_radius(m, 0.1);
+    EXPECT_NEAR(fp, fp_monge, 0.01 * fp_monge);
+    EXPECT_LT(measure(step, "rim_range"), 0.02);  // axisymmetric to the mesh's irregularity
+    EXPECT_GT(fp, previous_footprint);            // lower tension, wider footprint
+    previous_footprint = fp;
+    std::cout << "gamma " << gamma << ": u(a) " << u_rim << " (Monge " << u_monge
+              << "), footprint " << fp << " (Monge " << fp_monge << "), rim range "
+              << measure(step, "rim_range") << ", m3 " << measure(step, "rim_m3") << "\n";
+  }
+}
+
+}  // namespace
+}  // namespace memshell::scene
