@@ -9,6 +9,11 @@ S VolumeTerm::density(const discretisation::Jet<S>& x, const PointContext&) cons
   return x.x.dot(area_normal(x)) * (1.0 / 3.0);
 }
 
+double VolumeTerm::jet_derivatives(const discretisation::Jet<double>& x, const PointContext&,
+                                double wg, JetGradient* g, double wh, JetHessian* h) const {
+  return add_triple_product_derivatives(x, 1.0 / 3.0, wg, g, wh, h);
+}
+
 MEMSHELL_INSTANTIATE_POINTWISE_TERM(VolumeTerm);
 
 }  // namespace memshell::physics

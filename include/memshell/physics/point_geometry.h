@@ -60,4 +60,38 @@ Eigen::Matrix<S, 2, 2> metric(const discretisation::Jet<S>& j) {
   return a;
 }
 
+/// Analytic jet derivatives of s x . (a_1 x a_2) (the enclosed-volume density times s;
+/// volume: s = 1/3, pressure: s = -p/3): adds wg times the gradient to g[0..9) and wh
+/// times the Hessian to h[0..9, 0..9) where non-null (jet variables x, a_1, a_2); returns
+/// the value. With T = x . (a_1 x a_2) = eps_mij x_m a1_i a2_j and E(v)_ij = eps_ijm v_m:
+///   dT/dx = a_1 x a_2,  dT/da_1 = a_2 x x,  dT/da_2 = x x a_1,
+///   d2T/(dx da_1) = E(a_2),  d2T/(dx da_2) = -E(a_1),  d2T/(da_1 da_2) = E(x).
+inline double add_triple_product_derivatives(const discretisation::Jet<double>& j, double s,
+                                             double wg, Eigen::Matrix<double, 18, 1>* g,
+                                             double wh, Eigen::Matrix<double, 18, 18>* h) {
+  const Eigen::Vector3d c = j.a1.cross(j.a2);
+  if (g) {
+    const double k = wg * s;
+    g->segment<3>(0) += k * c;
+    g->segment<3>(3) += k * j.a2.cross(j.x);
+    g->segment<3>(6) += k * j.x.cross(j.a1);
+  }
+  if (h) {
+    auto E = [](const Eigen::Vector3d& v) {
+      Eigen::Matrix3d e;
+      e << 0.0, v.z(), -v.y(), -v.z(), 0.0, v.x(), v.y(), -v.x(), 0.0;
+      return e;
+    };
+    const double k = wh * s;
+    const Eigen::Matrix3d xa1 = k * E(j.a2), xa2 = -k * E(j.a1), a1a2 = k * E(j.x);
+    h->block<3, 3>(0, 3) += xa1;
+    h->block<3, 3>(3, 0) += xa1.transpose();
+    h->block<3, 3>(0, 6) += xa2;
+    h->block<3, 3>(6, 0) += xa2.transpose();
+    h->block<3, 3>(3, 6) += a1a2;
+    h->block<3, 3>(6, 3) += a1a2.transpose();
+  }
+  return s * j.x.dot(c);
+}
+
 }  // namespace memshell::physics

@@ -98,6 +98,15 @@ constexpr bool has_invariant_density() {
   return requires { Density::invariants; };
 }
 
+/// True if Density supplies its jet derivatives in closed form:
+///   double jet_derivatives(const Jet<double>& x, const PointContext& c, double wg,
+///                          JetGradient* g, double wh, JetHessian* h) const;
+/// (adds wg df/dj and wh d2f/dj2 where non-null, within its JetUse range; returns f).
+template <class Density>
+constexpr bool has_analytic_jet_derivatives() {
+  return requires { Density::analytic_jet_derivatives; };
+}
+
 /// The Dual number type in which Density is evaluated for derivatives of order Order.
 template <int Order, class Density>
 using DensityDual =
@@ -197,6 +206,23 @@ double integrate_pointwise(const Density& f, const ElementState& e,
     const discretisation::Jet<double> x = discretisation::make_jet<double>(e.x, B);
     const PointContext c{e, q, B, X};
     const double w = e.basis.weights[q];
+    if constexpr (has_analytic_jet_derivatives<Density>()) {
+      if (h || g) {
+        constexpr int N = DensityDual<1, Density>::active_count;
+        constexpr int Off = DensityDual<1, Density>::active_offset;
+        JetGradient G = JetGradient::Zero();
+        JetHessian F;
+        if (h) F.setZero();
+        energy += w * f.jet_derivatives(x, c, 1.0, &G, 1.0, h ? &F : nullptr);
+        if (g)
+          detail::add_gradient<N, Off>(B, w, Eigen::Matrix<double, N, 1>(G.template segment<N>(Off)),
+                                       *g);
+        if (h)
+          detail::add_hessian<N, Off>(
+              B, w, Eigen::Matrix<double, N, N>(F.template block<N, N>(Off, Off)), *h);
+        continue;
+      }
+    }
     if constexpr (has_invariant_density<Density>()) {
       // Fast path: Dual numbers over the invariants, analytic chain rule to the jet.
       constexpr InvariantUse U = Density::invariants;
@@ -245,7 +271,10 @@ template <class Density>
 double add_point_derivatives(const Density& f, const PointContext& c,
                              const discretisation::Jet<double>& x, double wg, JetGradient* g,
                              double wh, JetHessian* h) {
-  if constexpr (has_invariant_density<Density>()) {
+  if constexpr (has_analytic_jet_derivatives<Density>()) {
+    if (!g && !h) return f.density(x, c);
+    return f.jet_derivatives(x, c, wg, g, wh, h);
+  } else if constexpr (has_invariant_density<Density>()) {
     constexpr InvariantUse U = Density::invariants;
     constexpr int Nj = invariant_jet_count(U);
     if (!g && !h) return f.density(x, c);

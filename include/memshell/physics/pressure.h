@@ -20,6 +20,12 @@ class PressureTerm final : public PointwiseTerm<PressureTerm> {
   /// -p x . (a_1 x a_2) / 3.
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// The density reads x, a1, a2 (pointwise_term.h, JetUse).
+  static constexpr JetUse uses = JetUse::position_and_tangents;
+  /// Closed-form jet derivatives (point_geometry.h, add_triple_product_derivatives).
+  static constexpr bool analytic_jet_derivatives = true;
+  double jet_derivatives(const discretisation::Jet<double>& x, const PointContext& c, double wg,
+                         JetGradient* g, double wh, JetHessian* h) const;
   void set_pressure(double p) { p_ = p; }
   double pressure() const { return p_; }
 

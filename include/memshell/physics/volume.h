@@ -20,6 +20,10 @@ class VolumeTerm final : public PointwiseTerm<VolumeTerm> {
   /// x . (a_1 x a_2) / 3 (nm^3 per unit parametric area).
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
+  /// Closed-form jet derivatives (point_geometry.h, add_triple_product_derivatives).
+  static constexpr bool analytic_jet_derivatives = true;
+  double jet_derivatives(const discretisation::Jet<double>& x, const PointContext& c, double wg,
+                         JetGradient* g, double wh, JetHessian* h) const;
 };
 
 MEMSHELL_DECLARE_POINTWISE_TERM(VolumeTerm);
