@@ -17,6 +17,7 @@
 // Usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor]
 //   SPEC: a generator spec (generator_spec.h), e.g. icosphere:R=1,level=5 or disk:R=1,h=0.02
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -51,17 +52,30 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Median of r runs of f (seconds).
+/// CPU time of the process (all threads), s: on a shared machine the robust measure of
+/// single-thread work (wall time includes waiting for a core).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// CPU time of the run with the median wall time, per part (filled by median_time).
+std::vector<std::pair<std::string, double>> cpu_times;
+
+/// Median wall time of r runs of f (seconds); its CPU time is recorded under name.
 template <class F>
-double median_time(int r, F&& f) {
-  std::vector<double> t;
+double median_time(const char* name, int r, F&& f) {
+  std::vector<std::pair<double, double>> t;
   for (int i = 0; i < r; ++i) {
     const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
     f();
-    t.push_back(seconds_since(t0));
+    t.emplace_back(seconds_since(t0), cpu_seconds() - c0);
   }
   std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  cpu_times.emplace_back(name, t[t.size() / 2].second);
+  return t[t.size() / 2].first;
 }
 
 double peak_rss_mib() {
@@ -182,18 +196,20 @@ int main(int argc, char** argv) {
   for (const auto& e : surface.boundary_edges()) qp += e.quadrature_count();
 
   assembler.assemble(s, {true, true}, values);  // warm-up (page faults of the outputs)
-  const double t_assembly = median_time(repeat, [&] { assembler.assemble(s, {true, true}, values); });
+  const double t_assembly = median_time("c_assembly", repeat, [&] { assembler.assemble(s, {true, true}, values); });
   const double t_gradient =
-      median_time(repeat, [&] { assembler.assemble(s, {true, false}, values); });
-  const double t_energy = median_time(repeat, [&] { assembler.assemble_energy(s, values); });
+      median_time("c_gradient", repeat, [&] { assembler.assemble(s, {true, false}, values); });
+  const double t_energy = median_time("c_energy", repeat, [&] { assembler.assemble_energy(s, values); });
   assembler.assemble(s, {true, true}, values);
 
   double t_symbolic = 0.0, t_numeric = 0.0, t_solve = 0.0, shift = 0.0;
   std::string status = "skipped";
   if (factor) {
     t0 = Clock::now();
+    const double c0 = cpu_seconds();
     solver::SparseCholesky llt(assembler.pattern(), solver::FactorMethod::supernodal_llt);
     t_symbolic = seconds_since(t0);
+    cpu_times.emplace_back("c_symbolic", cpu_seconds() - c0);
     // The bump and the multipliers may make K slightly indefinite: shift as Newton would.
     double diag = 0.0;
     for (int col = 0; col < assembler.pattern().size; ++col)
@@ -204,12 +220,12 @@ int main(int argc, char** argv) {
       st = llt.factorize(values.hessian, shift);
     }
     status = solver::to_string(st);
-    t_numeric = median_time(repeat, [&] { llt.factorize(values.hessian, shift); });
+    t_numeric = median_time("c_numeric", repeat, [&] { llt.factorize(values.hessian, shift); });
     Eigen::MatrixXd rhs(assembler.free_dof_count(), assembler.constraint_count() + 1);
     rhs.col(0) = values.gradient;
     rhs.rightCols(assembler.constraint_count()) = values.constraint_gradients;
     if (llt.status() == solver::FactorStatus::ok)
-      t_solve = median_time(repeat, [&] {
+      t_solve = median_time("c_solve", repeat, [&] {
         const Eigen::MatrixXd sol = llt.solve(rhs);
         if (!std::isfinite(sol(0, 0))) std::abort();
       });
@@ -221,10 +237,12 @@ int main(int argc, char** argv) {
       "\"t_mesh\": %.6g, \"t_basis\": %.6g, \"t_setup\": %.6g, \"t_assembly\": %.6g, "
       "\"t_gradient\": %.6g, \"t_energy\": %.6g, \"t_symbolic\": %.6g, \"t_numeric\": %.6g, "
       "\"t_solve\": %.6g, \"factor_status\": \"%s\", \"shift\": %.3g, \"qp_per_s\": %.6g, "
-      "\"peak_rss_mib\": %.1f}\n",
+      "\"peak_rss_mib\": %.1f",
       spec.c_str(), closed ? "true" : "false", threads, input.positions.size(),
       surface.control_count(), surface.elements().size(), qp, assembler.free_dof_count(),
       assembler.pattern().nonzeros(), t_mesh, t_basis, t_setup, t_assembly, t_gradient, t_energy,
       t_symbolic, t_numeric, t_solve, status.c_str(), shift, qp / t_assembly, peak_rss_mib());
+  for (const auto& [name, c] : cpu_times) std::printf(", \"%s\": %.6g", name.c_str(), c);
+  std::printf("}\n");
   return 0;
 }
