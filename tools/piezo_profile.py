@@ -38,7 +38,7 @@ def radial_profile(points, a, R, bins=120):
     centres, mean, lo, hi = [], [], [], []
     for k in range(bins):
         sel = (rho >= edges[k]) & (rho < edges[k + 1])
-        if sel.sum() < 3:
+        if sel.sum() < 20:  # a few points only: the bin mean is noisy at steep slopes
             continue
         centres.append(rho[sel].mean())
         mean.append(u[sel].mean())

@@ -3,7 +3,7 @@
 //    non-axisymmetry (range and m = 3 amplitude) of u0 f(r) (1 + eps cos 3 theta);
 //  - the linear Monge reference satisfies its equation and boundary conditions and tends to
 //    the infinite-membrane K0 solution;
-//  - the fast variant of the case (phi = 5 degrees, R = 80 nm, coarse graded mesh, two
+//  - the fast variant of the case (phi = 5 degrees, R = 100 nm, coarse graded mesh, two
 //    tensions): rim displacement and footprint radius within 1 % of the Monge solution with
 //    the same boundary conditions, and the footprint shrinks as the tension grows.
 
@@ -171,13 +171,16 @@ double measure(const output::StepRecord& r, const std::string& name) {
 }
 
 TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
-  // The case file at phi = 5 degrees on a coarse graded mesh (981 vertices, R = 80 nm) and
-  // two tensions by continuation; the Monge solution has the same four conditions.
+  // The case file at phi = 5 degrees on a coarse graded mesh (465 vertices, R = 100 nm,
+  // edge 3 -> 16 nm) and two tensions by continuation; the Monge solution has the same four
+  // conditions. Measured: u(a) 0.5 % below Monge (mostly the previous-step shear
+  // stabilisation, mu = 2 gamma: 1.0 % at mu = 1, 0.45 % at mu = 0.12), footprint within
+  // 0.1 %.
   namespace fs = std::filesystem;
-  const double a = 11, R = 80, kB = 30, phi = 5;
+  const double a = 11, R = 100, kB = 30, phi = 5;
   const LoadedCase lc = load_case(
       (fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "piezo_footprint.toml").string(),
-      {"mesh.outer=80.0", "mesh.edge_length=2.0", "mesh.edge_length_outer=8.0",
+      {"mesh.outer=100.0", "mesh.edge_length=3.0", "mesh.edge_length_outer=16.0",
        "boundary.0.angle_deg=5.0", "continuation.parameter=\"constraints.tension\"",
        "continuation.values=[0.1, 0.05]"});
   RunSettings rs;

@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""Figures and results tables of docs/cases/piezo_footprint.md from the out/piezo/* runs.
+
+  piezo_plots.py OUT_DIR IMG_DIR      (tools/piezo-sweep calls it)
+Reads each run's history.csv, summary.json, steps/*.vtp and time.txt; writes
+piezo_profiles.png, piezo_footprint_vs_tension.png, piezo_monge.png (and piezo_phi70.png
+when the 70 degree run has steps) into IMG_DIR and prints markdown tables.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from piezo_profile import Monge, radial_profile, read_vtp  # noqa: E402
+
+A, KB = 11.0, 30.0
+LIN = [("lin_g1.0", 1.0), ("lin_g0.1", 0.1), ("lin_g0.05", 0.05), ("lin_g0.01", 0.01)]
+
+
+def load(run):
+    if not os.path.exists(os.path.join(run, "history.csv")):
+        return None
+    with open(os.path.join(run, "history.csv")) as f:
+        h = list(csv.DictReader(f))
+    if not h:
+        return None
+    s = json.load(open(os.path.join(run, "summary.json")))
+    vtps = sorted(glob.glob(os.path.join(run, "steps", "step_*.vtp")))
+    try:
+        t = float(open(os.path.join(run, "time.txt")).read())
+    except (OSError, ValueError):
+        t = float("nan")
+    return {"h": h, "s": s, "vtps": vtps, "time": t}
+
+
+def profile(vtp):
+    pts = read_vtp(vtp)
+    R = np.hypot(pts[:, 0], pts[:, 1]).max()
+    r, u, lo, hi = radial_profile(pts, A, R)
+    return R, r, u
+
+
+def main(out, img):
+    os.makedirs(img, exist_ok=True)
+    rows = []
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fps = []
+    for name, g in LIN:
+        d = load(os.path.join(out, name))
+        if d is None:
+            continue
+        last = d["h"][-1]
+        phi = float(last["parameter"])
+        R, r, u = profile(d["vtps"][-1])
+        m = Monge(A, R, KB, g, phi)
+        lam = m.l
+        line, = ax1.plot(r, u, ".", ms=2.5, label="γ = %g pN/nm (λ = %.1f nm, R = %.0f nm)" % (g, lam, R))
+        rr = np.geomspace(A, R, 500)
+        ax1.plot(rr, m.u(rr), "-", color=line.get_color(), lw=0.8)
+        ax2.plot(r, 100 * (u - m.u(r)) / m.u(A), color=line.get_color(), label="γ = %g" % g)
+        ua = -float(last["z_outer"])
+        err = np.abs(u - m.u(r)).max() / m.u(A)
+        fps.append((g, float(last["footprint"]), m.footprint()))
+        rows.append((g, lam, R, d["s"]["mesh"]["vertices"], d["s"]["dofs"], ua, m.u(A),
+                     float(last["footprint"]), m.footprint(), 100 * err,
+                     float(last["rim_range"]), float(last["rim_m3"]),
+                     int(last["newton_iterations"]), d["time"]))
+    ax1.set_xscale("log")
+    ax1.set_xlabel("projected radius r (nm)")
+    ax1.set_ylabel("u = z − z_outer (nm)")
+    ax1.set_title("φ = 5°: memshell (dots) and linear Monge (lines)")
+    ax1.legend(fontsize=7)
+    ax2.set_xscale("log")
+    ax2.set_xlabel("r (nm)")
+    ax2.set_ylabel("(u − u_Monge) / u_Monge(a)  (%)")
+    ax2.set_title("Difference from the Monge solution")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(img, "piezo_profiles.png"), dpi=120)
+    plt.close(fig)
+
+    if fps:
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        ax.plot([x[0] for x in fps], [x[1] for x in fps], "o", label="memshell, φ = 5°")
+        gg = np.geomspace(0.005, 2, 60)
+        ax.plot(gg, [Monge(A, 200.0, KB, x, 5.0).footprint() for x in gg], "k--", lw=1,
+                label="linear Monge (R = 200 nm)")
+        d = load(os.path.join(out, "phi70_g0.1"))
+        if d is not None:
+            for row in d["h"]:
+                if float(row["parameter"]) >= 30:
+                    ax.plot([0.1], [float(row["footprint"])], "s", ms=4, mfc="none",
+                            label="φ = %g°" % float(row["parameter"]))
+        ax.set_xscale("log")
+        ax.set_xlabel("tension γ (pN/nm)")
+        ax.set_ylabel("footprint radius (nm)")
+        ax.set_title("Footprint (u = 10 % of u(a)) against tension")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(img, "piezo_footprint_vs_tension.png"), dpi=120)
+        plt.close(fig)
+
+    # One mesh refinement at gamma = 0.1.
+    mrows = []
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for name, label in (("lin_g0.1_coarse", "h = 3 → 16 nm"), ("lin_g0.1", "h = 1.5 → 8 nm")):
+        d = load(os.path.join(out, name))
+        if d is None:
+            continue
+        last = d["h"][-1]
+        R, r, u = profile(d["vtps"][-1])
+        m = Monge(A, R, KB, 0.1, 5.0)
+        err = (u - m.u(r)) / m.u(A)
+        ax.plot(r, 100 * err, label=label)
+        mrows.append((label, d["s"]["mesh"]["vertices"], d["s"]["dofs"], -float(last["z_outer"]),
+                      m.u(A), float(last["footprint"]), m.footprint(), 100 * np.abs(err).max(),
+                      int(last["newton_iterations"]), d["time"]))
+    ax.set_xscale("log")
+    ax.set_xlabel("r (nm)")
+    ax.set_ylabel("(u − u_Monge) / u_Monge(a)  (%)")
+    ax.set_title("γ = 0.1 pN/nm, φ = 5°: one mesh refinement")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(img, "piezo_monge.png"), dpi=120)
+    plt.close(fig)
+
+    # The 70 degree ramp at gamma = 0.1.
+    d = load(os.path.join(out, "phi70_g0.1"))
+    prow = []
+    if d is not None:
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+        for row, vtp in zip(d["h"], d["vtps"]):
+            phi = float(row["parameter"])
+            R, r, u = profile(vtp)
+            m = Monge(A, R, KB, 0.1, phi)
+            line, = ax1.plot(r, u, label="φ = %g°" % phi)
+            ax2.plot(r - A, u / u[0], color=line.get_color(), label="φ = %g°" % phi)
+            prow.append((phi, -float(row["z_outer"]), m.u(A), float(row["footprint"]),
+                         float(row["rim_range"]), float(row["rim_m3"]),
+                         int(row["newton_iterations"])))
+        rr = np.geomspace(A, R, 400)
+        ax2.plot(rr - A, m.u(rr) / m.u(A), "k--", lw=1, label="linear Monge")
+        ax1.set_xscale("log")
+        ax1.set_xlabel("r (nm)")
+        ax1.set_ylabel("u (nm)")
+        ax1.set_title("γ = 0.1 pN/nm: slope ramp")
+        ax1.legend(fontsize=8)
+        ax2.set_xlim(0, 60)
+        ax2.set_xlabel("r − a (nm)")
+        ax2.set_ylabel("u / u(a)")
+        ax2.set_title("Shape against the linear profile")
+        ax2.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(img, "piezo_phi70.png"), dpi=120)
+        plt.close(fig)
+
+    print("| γ (pN/nm) | λ (nm) | R (nm) | vertices | dofs | u(a) (nm) | Monge u(a) | footprint (nm) | Monge footprint | max profile error / u(a) | rim range | m = 3 | Newton its | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for x in rows:
+        print("| %g | %.1f | %.0f | %d | %d | %.4f | %.4f | %.2f | %.2f | %.2f %% | %.1e | %.1e | %d | %.0f |" % x)
+    print()
+    print("| mesh | vertices | dofs | u(a) | Monge u(a) | footprint | Monge footprint | max profile error / u(a) | Newton its | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for x in mrows:
+        print("| %s | %d | %d | %.4f | %.4f | %.3f | %.3f | %.2f %% | %d | %.0f |" % x)
+    print()
+    print("| φ | u(a) (nm) | Monge u(a) | footprint (nm) | rim range | m = 3 | Newton its |")
+    print("|---|---|---|---|---|---|---|")
+    for x in prow:
+        print("| %g° | %.3f | %.3f | %.2f | %.1e | %.1e | %d |" % x)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
