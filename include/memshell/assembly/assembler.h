@@ -18,7 +18,15 @@
 // and columns of fixed dofs when a local vector/matrix enters the global arrays
 // (elimination; the fixed values are written into the state by apply_fixed()).
 // Per-thread scratch is sized once per call; the element loop allocates nothing itself
-// (terms may, which is their business). Terms are called concurrently from several
+// (terms may, which is their business).
+//
+// Fused path (issue 8): an element whose terms all have a jet density
+// (Term::has_jet_density, every PointwiseTerm) is assembled by summing the jet gradients and
+// Hessians of all its terms at each quadrature point and applying the chain rule through
+// the basis once, as dense products with the element's basis matrix (assemble_fused); other
+// elements go through Term::evaluate per term. Hessian entries are scattered through
+// per-element control-pair offsets computed once (build_scatter_offsets), not searched.
+// docs/performance.md has the measurements. Terms are called concurrently from several
 // threads: Term::evaluate must be thread-safe (no mutable members). An exception thrown
 // by a term is caught inside the parallel region and rethrown after it.
 
