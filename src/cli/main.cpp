@@ -29,6 +29,8 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "Print only errors");
+  run_cmd->add_flag("--verbose", run.verbose,
+                    "Also print every Newton iteration (residual, energy, step, linear-solve time)");
   run_cmd->add_option("--resume", run.resume, "Continue the run in this directory");
 
   auto* mesh_cmd = app.add_subcommand("mesh", "Inspect, repair and convert meshes");

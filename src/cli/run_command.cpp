@@ -4,8 +4,12 @@
 // over to scene::run_case. Validation errors are InputErrors (exit 2, mapped in main).
 #include <filesystem>
 #include <iostream>
+#include <memory>
+
+#include <unistd.h>
 
 #include "memshell/cli/commands.h"
+#include "memshell/cli/progress_bar.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/scene/case_file.h"
@@ -36,7 +40,17 @@ int run(const RunOptions& o) {
     throw InputError("cannot create output directory: " + ec.message(), settings.out_dir.string(),
                      "--out");
 
-  const Log log = o.quiet ? Log(stderr_log(LogLevel::warning)) : stderr_log(LogLevel::info);
+  const LogLevel level = o.quiet     ? LogLevel::warning
+                        : o.verbose ? LogLevel::debug
+                                    : LogLevel::info;
+  // A progress bar only on a terminal, and not with --verbose (every iteration is a line
+  // then); elsewhere (pipes, CI, files) plain lines.
+  std::unique_ptr<ProgressBar> bar;
+  if (!o.quiet && !o.verbose && ::isatty(STDERR_FILENO) == 1) {
+    bar = std::make_unique<ProgressBar>();
+    settings.progress = [b = bar.get()](const scene::RunProgress& p) { b->update(p); };
+  }
+  const Log log = bar ? bar->log_sink(level) : stderr_log(level);
   log.info("memshell run: case '" + c.name + "' (" + o.case_file + "), output in " +
            settings.out_dir.string());
   try {

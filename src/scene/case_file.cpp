@@ -288,6 +288,14 @@ SectionSchema stabilisation_schema() {
        .help = "`initial`: the start configuration (elastic); `previous_step`: the last converged "
                "step (viscous-like, vanishes at equilibrium)",
        .allowed = {"initial", "previous_step"}},
+      {.name = "passes",
+       .kinds = kind_integer,
+       .help = "previous_step: at most this many Newton solves per continuation step, each "
+               "re-referenced to the last (1 = Sauer et al.'s a-st); default 8 on closed "
+               "surfaces (the passes converge and remove the bias of large steps), 1 on open "
+               "ones (they drift in-plane; refinement pays more): docs/solver.md",
+       .min = 1.0,
+       .max = 50.0},
   };
   return s;
 }
@@ -715,6 +723,7 @@ Material parse_material(const Section& s, Case& c) {
     stab.mu = st.real("mu");
     stab.reference = st.string("reference") == "initial" ? Stabilisation::Reference::initial
                                                          : Stabilisation::Reference::previous_step;
+    stab.passes = st.has("passes") ? static_cast<int>(st.integer("passes")) : 0;
     m.stabilisation = stab;
   }
   return m;

@@ -95,7 +95,7 @@ bool wants_field(const OutputSettings& o, const std::string& name) {
 // 10.13 nm after 1 / 8 / 30 passes: on open, tensed patches the passes keep letting the
 // control net slide in-plane (a discretisation effect of the coarse mesh, h = 20 nm against
 // lambda = 44.7 nm) and converge slowly; 8 is the compromise between bias and run time.
-constexpr int kMaxStabilisationPasses = 8;
+constexpr int kPassesClosed = 8, kPassesOpen = 1;
 
 std::string table_text(const toml::table& t) {
   std::ostringstream os;
@@ -310,8 +310,31 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       }
     }
 
+    // Progress (RunSettings::progress): the ETA extrapolates the mean time of the steps
+    // solved so far in this run.
+    const auto t_run = Clock::now();
+    RunProgress progress;
+    progress.steps = n_steps;
+    auto report = [&](bool step_done) {
+      if (!settings.progress) return;
+      progress.step_done = step_done;
+      progress.elapsed_s = seconds_since(t_run);
+      const std::size_t done = progress.step - first_step - (step_done ? 0 : 1);
+      progress.eta_s = done > 0 ? progress.elapsed_s / static_cast<double>(done) *
+                                      static_cast<double>(n_steps - progress.step + (step_done ? 0 : 1))
+                                : -1.0;
+      settings.progress(progress);
+    };
+    newton.set_observer([&](const solver::NewtonIteration& row) {
+      progress.newton_iteration = row.iteration;
+      progress.relative_residual = row.relative_residual;
+      report(false);
+    });
+
     for (std::size_t i = first_step; i < n_steps; ++i) {
       const auto ts = Clock::now();
+      progress.step = i + 1;
+      progress.parameter = c.continuation.values[i];
       const SceneParameters target = scene.parameters(step_cases[i]);
       int iterations = 0;
       solver::NewtonResult last;
@@ -337,8 +360,11 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       }
       scene.apply_case(step_cases[i]);
       int passes = 0;
+      const int asked = c.material.stabilisation ? c.material.stabilisation->passes : 0;
+      const int max_passes =
+          (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1;
       if (scene.stabilisation_follows_steps() && scene.stabilisation_modulus() > 0.0) {
-        for (; passes < kMaxStabilisationPasses; ++passes) {
+        for (; passes < max_passes; ++passes) {
           scene.set_reference_configuration(state.x);
           if (scene.rereferences_state()) assembly::Assembler::rereference(state);
           assembly::State trial = state;
@@ -440,6 +466,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                    iterations) +
                (passes > 0 ? fmt("  (%.0f stabilisation passes)", passes) : std::string()) +
                fmt("  %.2f s", seconds_since(ts)));
+      report(true);
       if (g_stop_signal != 0 && !last_step) {
         summary.status = "failed";
         summary.reason = "interrupted by signal " + std::to_string(g_stop_signal) + " after step " +

@@ -98,6 +98,7 @@ NewtonResult NewtonSolver::solve(assembly::State& state) {
   result.reference_residual = ref;
 
   NewtonIteration row;
+  double penalty = 0.0;  // rho of the augmented-Lagrangian merit (constraints only)
   for (int it = 0;; ++it) {
     row.iteration = it;
     row.residual = r.norm;
@@ -105,6 +106,7 @@ NewtonResult NewtonSolver::solve(assembly::State& state) {
     row.energy = values_.energy.total;
     result.history.push_back(row);
     log_.info(format_iteration(row));
+    if (observer_) observer_(row);
     result.iterations = it;
     result.residual = r.norm;
     result.relative_residual = r.norm / ref;
@@ -142,14 +144,44 @@ NewtonResult NewtonSolver::solve(assembly::State& state) {
     const double dx_inf = step.dx.lpNorm<Eigen::Infinity>();
     if (o.max_step_norm > 0.0 && dx_inf > o.max_step_norm) scale = o.max_step_norm / dx_inf;
 
-    // Line search on the merit function.
+    // Line search on the merit function (header comment).
     const double e0 = values_.energy.total;
     const double slope = values_.gradient.dot(step.dx) * scale;  // dE/dalpha at alpha = 0
     const bool energy_merit = m == 0 && slope < 0.0;
+    // With constraints: the augmented Lagrangian phi = E + lambda^T c + rho/2 |c|^2,
+    // c = G - G0, along (dx, dlambda). Its slope at alpha = 0 is
+    //     D = r_x^T dx + c^T dlambda + rho (C c)^T dx = a - rho |c|^2   (C^T dx = -c),
+    // so rho >= 2a / |c|^2 makes the step a descent direction (Nocedal & Wright 2006,
+    // sec. 18.3 and 17.3); rho never decreases within a solve.
+    const bool lagrangian_merit = m > 0 && o.linear.inertia_control;
+    double phi0 = 0.0, phi_slope = 0.0;
+    if (lagrangian_merit) {
+      const double a = (r.r_x.dot(step.dx) + r.r_c.dot(step.dlambda)) * scale;
+      const double cc = r.r_c.squaredNorm();
+      if (a > 0.0 && cc > 0.0) penalty = std::max(penalty, 2.0 * a / (cc * scale));
+      phi0 = e0 + current.multipliers.dot(r.r_c) + 0.5 * penalty * cc;
+      phi_slope = a - penalty * cc * scale;
+    }
+    auto merit = [&](const assembly::State& s, const assembly::SystemValues& v) {
+      double phi = v.energy.total;
+      for (int k = 0; k < m; ++k) {
+        const double ck = v.constraint_values[k] - assembler_.constraint_target(k);
+        phi += s.multipliers[k] * ck + 0.5 * penalty * ck * ck;
+      }
+      return phi;
+    };
     double alpha = scale;
     int trials = 0;
     bool accepted = false, any_finite = false;
     assembly::State trial = current;
+    // Near convergence the predicted decrease is below the merit's own rounding (which for
+    // a term like sqrt(1 + d^2) - 1 is absolute, not relative to E): then a trial is judged
+    // by the residual norm instead.
+    auto residual_decreases = [&](const assembly::State& t) {
+      assembler_.assemble(t, assembly::AssemblyRequest{true, false}, trial_);
+      return finite_values(trial_, false) &&
+             residual(t, trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm;
+    };
     while (true) {
       ++trials;
       trial.x = current.x;
@@ -159,26 +191,22 @@ NewtonResult NewtonSolver::solve(assembly::State& state) {
         accepted = trial.x.allFinite();
         break;
       }
-      if (energy_merit) {
+      if (energy_merit || (lagrangian_merit && phi_slope < 0.0)) {
         assembler_.assemble_energy(trial, trial_);
-        const double e = trial_.energy.total;
-        if (std::isfinite(e)) {
+        const double f0 = energy_merit ? e0 : phi0;
+        const double d0 = energy_merit ? slope : phi_slope;
+        const double f = energy_merit ? trial_.energy.total : merit(trial, trial_);
+        if (std::isfinite(f) && trial_.constraint_values.allFinite()) {
           any_finite = true;
-          const double noise = 10.0 * std::numeric_limits<double>::epsilon() * std::abs(e0);
-          if (e <= e0 + o.armijo * (alpha / scale) * slope + noise) {
+          const double noise = 10.0 * std::numeric_limits<double>::epsilon() * std::abs(f0);
+          if (f <= f0 + o.armijo * (alpha / scale) * d0 + noise) {
             accepted = true;
             break;
           }
-          // Near convergence the predicted decrease is below the energy's own rounding
-          // (which for a term like sqrt(1 + d^2) - 1 is absolute, not relative to E):
-          // then judge the step by the residual norm instead.
-          if (std::abs((alpha / scale) * slope) <= o.energy_resolution * (1.0 + std::abs(e0))) {
-            assembler_.assemble(trial, assembly::AssemblyRequest{true, false}, trial_);
-            if (finite_values(trial_, false) &&
-                residual(trial, trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm) {
-              accepted = true;
-              break;
-            }
+          if (std::abs((alpha / scale) * d0) <= o.energy_resolution * (1.0 + std::abs(f0)) &&
+              residual_decreases(trial)) {
+            accepted = true;
+            break;
           }
         }
       } else {

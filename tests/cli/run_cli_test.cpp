@@ -149,3 +149,49 @@ TEST(RunCli, UnsupportedOptionsAreInputErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Runs a shell command, stdout+stderr into `log`; returns the exit code.
+int shell(const std::string& cmd, const fs::path& log) {
+  const int status = std::system((cmd + " > \"" + log.string() + "\" 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const char* kSmallDisk =
+    "[case]\nname = \"bar\"\n"
+    "[mesh]\ngenerator = \"disk\"\nradius = 60.0\nedge_length = 15.0\n"
+    "[material]\nkB = 40.0\n[constraints]\ntension = 0.01\n"
+    "[[boundary]]\nloop = \"outer\"\ncondition = \"clamped\"\n"
+    "[[load]]\ntype = \"point_force\"\npoint = [0.0, 0.0, 0.0]\nvalue = 0.0\n"
+    "[continuation]\nparameter = \"load.0.value\"\nvalues = [0.5, 1.0, 1.5]\n";
+
+}  // namespace
+
+// On a terminal (script(1) provides a pseudo-terminal) the run shows the one-line bar with
+// steps, residual and ETA; through a pipe only plain step lines, no carriage returns.
+TEST(RunCli, ProgressBarOnATerminalPlainLinesOtherwise) {
+  const fs::path dir = fresh_dir("progress");
+  const fs::path c = write_case(dir, kSmallDisk);
+  const std::string run_cmd = std::string("\"") + MEMSHELL_EXE + "\" run \"" + c.string() +
+                              "\" --out \"" + (dir / "out").string() + "\"";
+  if (std::system("command -v script > /dev/null 2>&1") == 0) {
+    ASSERT_EQ(shell("script -qec '" + run_cmd + "' /dev/null", dir / "tty.log"), 0)
+        << read(dir / "tty.log");
+    const std::string tty = read(dir / "tty.log");
+    EXPECT_NE(tty.find("] step 3/3"), std::string::npos) << tty;
+    EXPECT_NE(tty.find("ETA"), std::string::npos) << tty;
+    EXPECT_NE(tty.find('\r'), std::string::npos);
+    EXPECT_NE(tty.find("results in"), std::string::npos);
+  }
+  ASSERT_EQ(shell(run_cmd + " < /dev/null", dir / "pipe.log"), 0) << read(dir / "pipe.log");
+  const std::string pipe = read(dir / "pipe.log");
+  EXPECT_EQ(pipe.find('\r'), std::string::npos) << pipe;
+  EXPECT_EQ(pipe.find("ETA"), std::string::npos);
+  EXPECT_NE(pipe.find("step 3/3"), std::string::npos) << pipe;
+  // --verbose: one line per Newton iteration with residual, energy, step and solve time.
+  ASSERT_EQ(shell(run_cmd + " --verbose", dir / "verbose.log"), 0);
+  const std::string verbose = read(dir / "verbose.log");
+  EXPECT_NE(verbose.find("newton   1  |F|"), std::string::npos) << verbose;
+  EXPECT_NE(verbose.find("linear"), std::string::npos);
+}

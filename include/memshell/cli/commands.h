@@ -47,6 +47,7 @@ struct RunOptions {
   std::vector<std::string> set;
   int threads = 0;  ///< 0 = all cores
   bool quiet = false;
+  bool verbose = false;  ///< Newton iterations too (debug level)
   std::string resume;  ///< directory of an earlier run to continue
 };
 int run(const RunOptions& o);

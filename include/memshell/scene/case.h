@@ -56,6 +56,9 @@ struct Stabilisation {
   enum class Reference { initial, previous_step };
   double mu = 0.0;  ///< pN/nm
   Reference reference = Reference::previous_step;
+  /// previous_step: at most this many Newton solves per continuation step, each
+  /// re-referenced to the last; 0 = the default (8 closed, 1 open; docs/solver.md).
+  int passes = 0;
 };
 
 /// [material]

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "memshell/core/log.h"
@@ -25,10 +26,24 @@
 
 namespace memshell::scene {
 
+/// What a progress display needs, sent after every Newton iteration and every step.
+struct RunProgress {
+  std::size_t step = 0;         ///< 1-based step being solved
+  std::size_t steps = 0;        ///< steps in the run
+  double parameter = 0.0;       ///< continuation parameter of that step
+  int newton_iteration = 0;     ///< within the current solve
+  double relative_residual = 0.0;
+  double elapsed_s = 0.0;       ///< since the first solved step
+  double eta_s = -1.0;          ///< estimated time to the end (< 0: unknown yet)
+  bool step_done = false;       ///< the step has just converged
+};
+
 struct RunSettings {
   std::filesystem::path out_dir;  ///< created by the caller
   int threads = 0;                ///< 0 = all cores (already merged with solver.threads)
   bool quiet = false;             ///< no progress output
+  /// Progress display (e.g. the terminal bar of the CLI); empty = none.
+  std::function<void(const RunProgress&)> progress;
   /// Earlier run directory to continue, "" = fresh start: its checkpoint.bin (checkpoint.h)
   /// must come from the same case (same overridden table, else InputError "case changed");
   /// the run continues at the step after the last converged one and appends to the same

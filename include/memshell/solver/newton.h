@@ -21,7 +21,14 @@
 //  - no constraints: the energy E (allowance 10 eps |E|); where the predicted decrease
 //    is below energy_resolution (E no longer resolves the step, near convergence) a
 //    step is also accepted on a sufficient decrease of ||F||;
-//  - with constraints: the residual norm ||F|| (decrease by a factor 1 - c alpha).
+//  - with constraints (minimisation, inertia control on): the augmented Lagrangian
+//    phi = E + lambda^T c + rho/2 |c|^2 (c = G - G0) along (du, dlambda), with rho raised
+//    just enough that the Newton step descends (Nocedal & Wright 2006, sec. 18.3); the same
+//    energy_resolution fallback to ||F||. Measured: cases/vesicle_reduced_volume.toml step 1
+//    from 44 iterations (with the residual norm as merit, alpha ~ 0.03 throughout) to
+//    see docs/solver.md;
+//  - root finding without inertia control: the residual norm ||F|| (decrease by a factor
+//    1 - c alpha).
 // Non-finite trial states are backtracked like any rejected trial.
 //
 // Failure: a NewtonStatus reason and message; the state passed in is then restored (it is
@@ -31,6 +38,7 @@
 // Logging (memshell::Log, info level) one line per iteration: iteration, residual,
 // relative residual, energy, step length alpha, step norm, shift, linear-solve time.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -78,6 +86,10 @@ struct NewtonOptions {
   bool compute_inertia = true;
 };
 
+struct NewtonIteration;
+/// Called after every iterate (progress display); may be empty.
+using NewtonObserver = std::function<void(const NewtonIteration&)>;
+
 /// One row of the Newton history: iterate k and the step that produced it.
 struct NewtonIteration {
   int iteration = 0;
@@ -121,6 +133,8 @@ class NewtonSolver {
 
   const NewtonOptions& options() const { return options_; }
   void set_options(const NewtonOptions& o) { options_ = o; }
+  /// Progress hook: called with every history row as it is made.
+  void set_observer(NewtonObserver observer) { observer_ = std::move(observer); }
   const assembly::Assembler& assembler() const { return assembler_; }
 
  private:
@@ -133,6 +147,7 @@ class NewtonSolver {
   const assembly::Assembler& assembler_;
   NewtonOptions options_;
   Log log_;
+  NewtonObserver observer_;
   KktSolver kkt_;
   assembly::SystemValues values_, trial_;
 };
