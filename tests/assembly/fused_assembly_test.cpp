@@ -7,10 +7,12 @@
 // gradient and Hessian of the whole Lagrangian.
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "memshell/assembly/assembler.h"
 #include "memshell/discretisation/loop_surface.h"
@@ -121,6 +123,17 @@ void compare_paths(const mesh::TriangleMesh& m) {
     EXPECT_LT(rel(cf, cp), 1e-12);
   }
   EXPECT_NEAR(vf.force_scale, vp.force_scale, 1e-12 * vp.force_scale);
+  // Bitwise the same on 1 and 2 threads (elements of one colour touch disjoint dofs).
+  const int threads = omp_get_max_threads();
+  SystemValues v1 = fused->make_values(), v2 = fused->make_values();
+  omp_set_num_threads(1);
+  fused->assemble(s, {true, true}, v1);
+  omp_set_num_threads(2);
+  fused->assemble(s, {true, true}, v2);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(std::memcmp(v1.hessian.data(), v2.hessian.data(), sizeof(double) * v1.hessian.size()), 0);
+  EXPECT_EQ(std::memcmp(v1.gradient.data(), v2.gradient.data(), sizeof(double) * v1.gradient.size()), 0);
+  EXPECT_EQ(v1.energy.total, v2.energy.total);
   // Gradient-only requests take the fused path too.
   SystemValues vg = fused->make_values();
   fused->assemble(s, {true, false}, vg);
