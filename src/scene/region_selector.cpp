@@ -248,6 +248,26 @@ int select_loop(const mesh::TriangleMesh& mesh,
   return best_loop;
 }
 
+bool region_contains(const RegionSelector& s, const Eigen::Vector3d& x) {
+  using K = RegionSelector::Kind;
+  switch (s.kind) {
+    case K::all:
+      return true;
+    case K::sphere:
+      return (x - s.point).norm() <= s.radius;
+    case K::cylinder: {
+      const Eigen::Vector3d d = x - s.point;
+      return (d - d.dot(s.axis) * s.axis).norm() <= s.radius;
+    }
+    case K::box:
+      return (x.array() >= s.box_min.array()).all() && (x.array() <= s.box_max.array()).all();
+    case K::half_space:
+      return (x - s.point).dot(s.axis) >= 0.0;
+    default:
+      return false;
+  }
+}
+
 std::vector<mesh::VertexId> select_vertices(const mesh::TriangleMesh& mesh,
                                             const std::vector<std::vector<mesh::VertexId>>& loops,
                                             const RegionSelector& s) {
@@ -282,30 +302,7 @@ std::vector<mesh::VertexId> select_vertices(const mesh::TriangleMesh& mesh,
     if (best_v.valid()) out.push_back(best_v);
   } else {
     for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
-      const Eigen::Vector3d& x = mesh.positions[mesh.vertex(i)];
-      bool in = false;
-      switch (s.kind) {
-        case K::all:
-          in = true;
-          break;
-        case K::sphere:
-          in = (x - s.point).norm() <= s.radius;
-          break;
-        case K::cylinder: {
-          const Eigen::Vector3d d = x - s.point;
-          in = (d - d.dot(s.axis) * s.axis).norm() <= s.radius;
-          break;
-        }
-        case K::box:
-          in = (x.array() >= s.box_min.array()).all() && (x.array() <= s.box_max.array()).all();
-          break;
-        case K::half_space:
-          in = (x - s.point).dot(s.axis) >= 0.0;
-          break;
-        default:
-          break;
-      }
-      if (in) out.push_back(mesh.vertex(i));
+      if (region_contains(s, mesh.positions[mesh.vertex(i)])) out.push_back(mesh.vertex(i));
     }
   }
   std::sort(out.begin(), out.end());

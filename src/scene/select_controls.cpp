@@ -20,27 +20,7 @@ std::vector<discretisation::ControlId> select_controls(
   }
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     if (control.ghost[mesh::VertexId(static_cast<int>(i))]) continue;
-    const Eigen::Vector3d x = X.row(i).transpose();
-    bool in = false;
-    switch (s.kind) {
-      case K::sphere:
-        in = (x - s.point).norm() <= s.radius;
-        break;
-      case K::cylinder: {
-        const Eigen::Vector3d d = x - s.point;
-        in = (d - d.dot(s.axis) * s.axis).norm() <= s.radius;
-        break;
-      }
-      case K::box:
-        in = (x.array() >= s.box_min.array()).all() && (x.array() <= s.box_max.array()).all();
-        break;
-      case K::half_space:
-        in = (x - s.point).dot(s.axis) >= 0.0;
-        break;
-      default:
-        break;
-    }
-    if (in) out.emplace_back(static_cast<int>(i));
+    if (region_contains(s, X.row(i).transpose())) out.emplace_back(static_cast<int>(i));
   }
   if (out.empty())
     throw InputError(s.describe() + " selects no control point of the mesh", s.file, s.key,

@@ -60,6 +60,10 @@ void declare_selector_keys(std::vector<KeySpec>& keys);
 /// @param[in] allow_empty  if true, an entry without selector keys selects everything
 RegionSelector parse_selector(const Section& section, bool allow_empty);
 
+/// For the geometric kinds (all, sphere, cylinder, box, half_space): is point x (nm) inside?
+/// False for the other kinds (loops, single points, groups), which are not point sets.
+bool region_contains(const RegionSelector& selector, const Eigen::Vector3d& x);
+
 /// Vertices selected, sorted and unique. Throws InputError (selector's file/key/line) if
 /// none is selected or a loop index/name does not exist.
 /// @param[in] loops  boundary loops of mesh (Connectivity::boundary_loops())
