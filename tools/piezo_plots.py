@@ -94,12 +94,15 @@ def main(out, img):
         gg = np.geomspace(0.005, 2, 60)
         ax.plot(gg, [Monge(A, 200.0, KB, x, 5.0).footprint() for x in gg], "k--", lw=1,
                 label="linear Monge (R = 200 nm)")
-        d = load(os.path.join(out, "phi70_g0.1"))
-        if d is not None:
+        for run in sorted(glob.glob(os.path.join(out, "phi70_g*"))):
+            d = load(run)
+            if d is None:
+                continue
+            g = float(os.path.basename(run)[len("phi70_g"):])
             for row in d["h"]:
-                if float(row["parameter"]) >= 30:
-                    ax.plot([0.1], [float(row["footprint"])], "s", ms=4, mfc="none",
-                            label="φ = %g°" % float(row["parameter"]))
+                if float(row["parameter"]) in (30.0, 50.0, 70.0):
+                    ax.plot([g], [float(row["footprint"])], "s", ms=5, mfc="none",
+                            label="memshell, φ = %g°" % float(row["parameter"]))
         ax.set_xscale("log")
         ax.set_xlabel("tension γ (pN/nm)")
         ax.set_ylabel("footprint radius (nm)")
@@ -133,15 +136,19 @@ def main(out, img):
     fig.savefig(os.path.join(img, "piezo_monge.png"), dpi=120)
     plt.close(fig)
 
-    # The 70 degree ramp at gamma = 0.1.
-    d = load(os.path.join(out, "phi70_g0.1"))
+    # The 70 degree ramp (the first phi70_g* run with converged steps).
     prow = []
+    d, g70 = None, None
+    for run in sorted(glob.glob(os.path.join(out, "phi70_g*"))):
+        if load(run) is not None:
+            d, g70 = load(run), float(os.path.basename(run)[len("phi70_g"):])
+            break
     if d is not None:
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
         for row, vtp in zip(d["h"], d["vtps"]):
             phi = float(row["parameter"])
             R, r, u = profile(vtp)
-            m = Monge(A, R, KB, 0.1, phi)
+            m = Monge(A, R, KB, g70, phi)
             line, = ax1.plot(r, u, label="φ = %g°" % phi)
             ax2.plot(r - A, u / u[0], color=line.get_color(), label="φ = %g°" % phi)
             prow.append((phi, -float(row["z_outer"]), m.u(A), float(row["footprint"]),
@@ -152,9 +159,9 @@ def main(out, img):
         ax1.set_xscale("log")
         ax1.set_xlabel("r (nm)")
         ax1.set_ylabel("u (nm)")
-        ax1.set_title("γ = 0.1 pN/nm: slope ramp")
+        ax1.set_title("γ = %g pN/nm: slope ramp" % g70)
         ax1.legend(fontsize=8)
-        ax2.set_xlim(0, 60)
+        ax2.set_xlim(0, 8 * m.l)
         ax2.set_xlabel("r − a (nm)")
         ax2.set_ylabel("u / u(a)")
         ax2.set_title("Shape against the linear profile")
@@ -173,6 +180,7 @@ def main(out, img):
     for x in mrows:
         print("| %s | %d | %d | %.4f | %.4f | %.3f | %.3f | %.2f %% | %d | %.0f |" % x)
     print()
+    print("φ ramp at γ = %s:" % g70)
     print("| φ | u(a) (nm) | Monge u(a) | footprint (nm) | rim range | m = 3 | Newton its |")
     print("|---|---|---|---|---|---|---|")
     for x in prow:
