@@ -536,9 +536,13 @@ SectionSchema measure_schema() {
                "from `axis` of the limit surface between `above_base` and `below_tip`, nm); "
                "`rim_asymmetry` (non-axisymmetry of u around a rim, see `mode`). "
                "footprint_radius and rim_asymmetry take the rim as `loop` on a flat patch in "
-               "z = 0 and measure u = z - (mean z of the outermost other loop)",
+               "z = 0 and measure u = z - (mean z of the outermost other loop); "
+               "`delta_h_median` (the paper's symmetry-breaking indicator Δh_med: range of H "
+               "on 20 cuts at heights of the displacement `component`, median; 0 when "
+               "axisymmetric)",
        .allowed = {"reaction_force", "displacement", "max_H", "min_H", "footprint_radius",
-                   "symmetry", "area", "volume", "tube_radius", "rim_asymmetry"}},
+                   "symmetry", "area", "volume", "tube_radius", "rim_asymmetry",
+                   "delta_h_median"}},
       {.name = "name",
        .kinds = kind_string,
        .help = "Column name (letters, digits, `_`; default: the type)"},
@@ -959,7 +963,8 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                                {"area", T::area},
                                {"volume", T::volume},
                                {"tube_radius", T::tube_radius},
-                               {"rim_asymmetry", T::rim_asymmetry}});
+                               {"rim_asymmetry", T::rim_asymmetry},
+                               {"delta_h_median", T::delta_h_median}});
     const bool needs_region = m.type == T::reaction_force || m.type == T::displacement;
     m.where = parse_selector(s, !needs_region);
     if (m.type == T::displacement && m.where.kind != K::nearest_vertex)
@@ -1199,6 +1204,8 @@ std::string to_string(Measure::Type t) {
       return "tube_radius";
     case Measure::Type::rim_asymmetry:
       return "rim_asymmetry";
+    case Measure::Type::delta_h_median:
+      return "delta_h_median";
   }
   return "?";
 }

@@ -8,6 +8,7 @@
 
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
+#include "memshell/scene/delta_h_median.h"
 #include "memshell/scene/region_selector.h"
 #include "memshell/scene/rim_measures.h"
 #include "memshell/scene/select_controls.h"
@@ -192,6 +193,15 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
       case T::rim_asymmetry:
         value = rim_asymmetry_measure(scene, m);
         break;
+      case T::delta_h_median: {
+        if (!have_curvature) surf.vertex_curvatures(H, K), have_curvature = true;
+        Eigen::VectorXd u(limit.rows());
+        for (Eigen::Index i = 0; i < limit.rows(); ++i)
+          u[i] = component((limit.row(i) - scene.reference_limit_positions().row(i)).transpose(),
+                           m.component, scene.reference_limit_normals().row(i).transpose());
+        value = delta_h_median(scene.mesh(), u, H).value;
+        break;
+      }
     }
     if (!std::isfinite(value))
       throw Error("measure '" + m.name + "' is not finite (" + std::to_string(value) + ")");

@@ -140,7 +140,8 @@ std::string disk_case(int steps) {
          "[[measure]]\ntype = \"displacement\"\nname = \"rim\"\npoint = [60.0, 0.0, 0.0]\n"
          "component = \"magnitude\"\n"
          "[[measure]]\ntype = \"reaction_force\"\nname = \"rim_force\"\nloop = \"outer\"\n"
-         "component = \"z\"\n";
+         "component = \"z\"\n"
+         "[[measure]]\ntype = \"delta_h_median\"\n";
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
@@ -223,6 +224,10 @@ TEST(RunCase, ClampedDiskUnderPointForce) {
     // The support balances the applied force.
     EXPECT_NEAR(measure(st, "rim_force"), -force, 1e-6 * force);
     EXPECT_LE(st.newton_iterations, 40);
+    // An axisymmetric load: H is (nearly) constant on every horizontal cut; what is left is
+    // the unstructured mesh's own asymmetry.
+    EXPECT_GE(measure(st, "delta_h_median"), 0.0);
+    EXPECT_LT(measure(st, "delta_h_median"), 0.2) << "step " << st.step;
   }
   // Nearly linear response at these small deflections (tip / h < 0.2).
   const double t1 = measure(r.summary.steps[0], "tip"), t3 = measure(r.summary.steps[2], "tip");

@@ -149,7 +149,8 @@ struct Measure {
     area,
     volume,
     tube_radius,
-    rim_asymmetry
+    rim_asymmetry,
+    delta_h_median
   };
   Type type = Type::displacement;
   std::string name;  ///< column name (default: the type)

@@ -13,6 +13,8 @@
 //    positions): 0 for a sphere, > 0 for prolate/oblate shapes;
 //  - footprint_radius (nm), rim_asymmetry: the Piezo1 footprint measures of a flat patch
 //    with a rim (rim_measures.h).
+//  - delta_h_median: the budding study's symmetry-breaking indicator (delta_h_median.h) on
+//    the input vertices' limit points, heights = the displacement `component` (default z).
 
 #include <string>
 #include <utility>
