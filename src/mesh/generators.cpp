@@ -99,27 +99,6 @@ void zip(const Ring& a, const Ring& b, bool flip, std::vector<std::array<int, 3>
   }
 }
 
-// Moves interior vertices of a flat mesh towards the mean of their neighbours and
-// restores the Delaunay property, a few rounds: this evens out the rounding of ring
-// sizes. Boundary vertices stay on their circles.
-void relax_planar(TriangleMesh& m, int rounds) {
-  for (int round = 0; round < rounds; ++round) {
-    delaunay_flips(m);
-    const Connectivity c(m);
-    VertexData<Eigen::Vector3d> next = m.positions;
-    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
-      const VertexId vid = m.vertex(v);
-      if (c.is_boundary_vertex(vid) || c.is_isolated(vid)) continue;
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      const auto ring = c.one_ring(vid);
-      for (VertexId w : ring) mean += m.positions[w];
-      next[vid] = mean / static_cast<double>(ring.size());
-    }
-    m.positions = std::move(next);
-  }
-  delaunay_flips(m);
-}
-
 // Edge length that grows linearly in the radius, from h0 at r0 (centre or inner rim) to
 // h1 at r1 (outer rim): h(r) = h0 + (h1 - h0) (r - r0) / (r1 - r0). Uniform when h1 == h0.
 struct RadialGrading {
@@ -150,11 +129,13 @@ struct RadialGrading {
   }
 };
 
-// relax_planar for a graded mesh: each interior vertex moves to the average of its
-// neighbours weighted by 1/h at the edge midpoints. At rest sum_j (x_j - x)/h_ij = 0, so
-// neighbouring edges are in proportion to h (in 1D d_right/d_left = h_right/h_left):
-// uniform Laplacian smoothing would instead erase the grading.
-void relax_planar_graded(TriangleMesh& m, int rounds, const RadialGrading& grading) {
+// Moves interior vertices of a flat mesh towards the average of their neighbours and
+// restores the Delaunay property, a few rounds: this evens out the rounding of ring sizes;
+// boundary vertices stay on their circles. On a graded mesh the average is weighted by 1/h
+// at the edge midpoints: at rest sum_j (x_j - x)/h_ij = 0, so neighbouring edges are in
+// proportion to h (in 1D d_right/d_left = h_right/h_left), where uniform Laplacian
+// smoothing would erase the grading. grading == nullptr: uniform weights.
+void relax_planar(TriangleMesh& m, int rounds, const RadialGrading* grading) {
   for (int round = 0; round < rounds; ++round) {
     delaunay_flips(m);
     const Connectivity c(m);
@@ -166,7 +147,8 @@ void relax_planar_graded(TriangleMesh& m, int rounds, const RadialGrading& gradi
       double weights = 0;
       for (VertexId w : c.one_ring(vid)) {
         const double r = (0.5 * (m.positions[vid] + m.positions[w])).head<2>().norm();
-        const double weight = 1.0 / grading.at(std::clamp(r, grading.r0, grading.r1));
+        const double weight =
+            grading ? 1.0 / grading->at(std::clamp(r, grading->r0, grading->r1)) : 1.0;
         sum += weight * m.positions[w];
         weights += weight;
       }
@@ -321,9 +303,9 @@ TriangleMesh disk(double radius, double target_edge_length, double outer_edge_le
   }
   TriangleMesh mesh = assemble(p, f, name);
   if (grading.graded())
-    relax_planar_graded(mesh, 4, grading);
+    relax_planar(mesh, 4, &grading);
   else
-    relax_planar(mesh, 8);
+    relax_planar(mesh, 8, nullptr);
   mesh.named_loops.emplace_back("outer", VertexId(previous.ids.front()));
   return mesh;
 }
@@ -360,9 +342,9 @@ TriangleMesh annulus(double inner, double outer, double target_edge_length,
   }
   TriangleMesh mesh = assemble(p, f, name);
   if (grading.graded())
-    relax_planar_graded(mesh, 4, grading);
+    relax_planar(mesh, 4, &grading);
   else
-    relax_planar(mesh, 8);
+    relax_planar(mesh, 8, nullptr);
   mesh.named_loops.emplace_back("inner", VertexId(first.ids.front()));
   mesh.named_loops.emplace_back("outer", VertexId(previous.ids.front()));
   return mesh;
