@@ -19,47 +19,11 @@
 #include "memshell/physics/tension.h"
 #include "memshell/physics/volume.h"
 
+#include "physics/loop_patch.h"
+
 namespace {
 
 using namespace memshell;
-
-/// Planar-ish patch points (loop_basis.h layout): ring of v0 on the unit circle, then
-/// A..E at their regular lattice positions, on a gently curved saddle.
-Eigen::MatrixX3d patch_points(int n) {
-  const Eigen::Vector2d e1(1, 0), e2(0.5, std::sqrt(3.0) / 2);
-  Eigen::MatrixX3d P(n + 6, 3);
-  auto put = [&](int row, const Eigen::Vector2d& p) {
-    const double z = 0.25 * (p.x() * p.x() - 0.5 * p.y() * p.y()) + 0.1 * p.x() * p.y();
-    P.row(row) << p.x(), p.y(), z;
-  };
-  put(0, Eigen::Vector2d::Zero());
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * std::numbers::pi * k / n;
-    put(1 + k, Eigen::Vector2d(std::cos(a), std::sin(a)));
-  }
-  put(n + 1, 2 * e1 - e2);
-  put(n + 2, 2 * e1);
-  put(n + 3, e1 + e2);
-  put(n + 4, 2 * e2);
-  put(n + 5, 2 * e2 - e1);
-  return P;
-}
-
-discretisation::ElementBasis patch_basis(int n) {
-  const auto rule = discretisation::triangle_rule(0);
-  discretisation::ElementBasis b;
-  b.weights = rule.weights;
-  b.values.resize(n + 6, 6 * rule.size());
-  b.parameters.resize(rule.size(), 2);
-  Eigen::MatrixXd out;
-  for (int q = 0; q < rule.size(); ++q) {
-    discretisation::loop_basis(n, rule.points[q][0], rule.points[q][1], out);
-    b.values.middleCols(6 * q, 6) = out;
-    b.parameters.row(q) = rule.points[q].transpose();
-  }
-  for (int i = 0; i < n + 6; ++i) b.controls.emplace_back(i);
-  return b;
-}
 
 std::unique_ptr<physics::Term> make_term(int which) {
   switch (which) {
@@ -83,8 +47,8 @@ void BM_ElementKernel(benchmark::State& state) {
   const auto term = make_term(static_cast<int>(state.range(0)));
   const int valence = static_cast<int>(state.range(1));
   const auto kind = static_cast<Kind>(state.range(2));
-  const auto basis = patch_basis(valence);
-  const Eigen::MatrixX3d X = patch_points(valence);
+  const auto basis = physics::testing::loop_patch_basis(valence);
+  const Eigen::MatrixX3d X = physics::testing::loop_patch_points(valence);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.1, 0.1);
   Eigen::MatrixX3d x = X;
