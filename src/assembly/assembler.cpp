@@ -322,6 +322,16 @@ void Assembler::scatter(int item, int n, const int* local_free, const Eigen::Vec
   scatter_hessian_cached(item, n, local_free, *h_local, h_values);
 }
 
+void Assembler::gather_element(const ElementBasis& basis, const State& s, Scratch& w) const {
+  for (std::size_t a = 0; a < basis.controls.size(); ++a) {
+    const int c = basis.controls[a].value;
+    const auto i = static_cast<Eigen::Index>(a);
+    w.x.row(i) = s.x.row(c);
+    w.X.row(i) = s.X.row(c);
+    for (int comp = 0; comp < 3; ++comp) w.local_free[3 * i + comp] = free_index_[3 * c + comp];
+  }
+}
+
 void Assembler::assemble_fused(int item, const State& s, const Eigen::VectorXd& lambda,
                                bool want_g, bool want_h, Scratch& w,
                                std::vector<double>& slot_energy,
@@ -340,12 +350,7 @@ void Assembler::assemble_fused(int item, const State& s, const Eigen::VectorXd& 
   const int nq = basis.quadrature_count();
   const int nv = 6 * nq;
   const int m = constraint_count();
-  for (int a = 0; a < n; ++a) {
-    const int c = basis.controls[a].value;
-    w.x.row(a) = s.x.row(c);
-    w.X.row(a) = s.X.row(c);
-    for (int comp = 0; comp < 3; ++comp) w.local_free[3 * a + comp] = free_index_[3 * c + comp];
-  }
+  gather_element(basis, s, w);
   const physics::ElementState es{basis, w.x.topRows(n), w.X.topRows(n), domain_element(item)};
   const auto V = basis.values.leftCols(nv);  // n x 6nq
   w.jx.leftCols(nv).noalias() = w.x.topRows(n).transpose() * V;
@@ -461,12 +466,7 @@ void Assembler::assemble_item(int item, const State& s, const Eigen::VectorXd& l
   const ElementBasis& basis = element(item);
   const int n = static_cast<int>(basis.controls.size());
   const int nd = 3 * n;
-  for (int a = 0; a < n; ++a) {
-    const int c = basis.controls[a].value;
-    w.x.row(a) = s.x.row(c);
-    w.X.row(a) = s.X.row(c);
-    for (int comp = 0; comp < 3; ++comp) w.local_free[3 * a + comp] = free_index_[3 * c + comp];
-  }
+  gather_element(basis, s, w);
   const physics::ElementState es{basis, w.x.topRows(n), w.X.topRows(n), domain_element(item)};
   auto g_term = w.g_term.head(nd);
   auto h_term = w.h_term.topLeftCorner(nd, nd);

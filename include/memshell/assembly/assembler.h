@@ -150,6 +150,9 @@ class Assembler {
                       bool want_h, Scratch& w, std::vector<double>& slot_energy,
                       std::vector<double>& item_force, SystemValues& out,
                       double* h_values) const;
+  /// Copies the element's control points (x, X) and their free-dof indices into w.
+  void gather_element(const discretisation::ElementBasis& basis, const State& s,
+                      Scratch& w) const;
   void assemble_item(int item, const State& s, const Eigen::VectorXd& lambda, bool want_g,
                      bool want_h, Scratch& w, std::vector<double>& slot_energy,
                      std::vector<double>& item_force, SystemValues& out,
