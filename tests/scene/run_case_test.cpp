@@ -23,12 +23,14 @@
 namespace memshell::scene {
 namespace {
 
+// An ellipsoid with area and volume constraints: every kind of term and constraint.
+const char* kConstrainedEllipsoid =
+    "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 2\nscale = [1.0, 1.0, 1.15]\n"
+    "[material]\nkB = 20.0\n[material.stabilisation]\nmu = 0.01\n"
+    "[constraints]\narea = \"global\"\nvolume = \"fixed\"\n";
+
 TEST(SceneTerms, ElementHessiansMatchGradients) {
-  const std::string text =
-      "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 2\nscale = [1.0, 1.0, 1.15]\n"
-      "[material]\nkB = 20.0\n[material.stabilisation]\nmu = 0.01\n"
-      "[constraints]\narea = \"global\"\nvolume = \"fixed\"\n";
-  const LoadedCase lc = load_case_from_string(text, "debug.toml");
+  const LoadedCase lc = load_case_from_string(kConstrainedEllipsoid, "debug.toml");
   const auto m = build_case_mesh(lc.model, Log());
   Scene scene(lc.model, m, {lc.model}, Log());
   auto s = scene.initial_state();
@@ -75,11 +77,7 @@ TEST(SceneTerms, ElementHessiansMatchGradients) {
 }
 
 TEST(SceneTerms, AssembledHessianMatchesGradient) {
-  const std::string text =
-      "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 2\nscale = [1.0, 1.0, 1.15]\n"
-      "[material]\nkB = 20.0\n[material.stabilisation]\nmu = 0.01\n"
-      "[constraints]\narea = \"global\"\nvolume = \"fixed\"\n";
-  const LoadedCase lc = load_case_from_string(text, "debug.toml");
+  const LoadedCase lc = load_case_from_string(kConstrainedEllipsoid, "debug.toml");
   const auto m = build_case_mesh(lc.model, Log());
   Scene scene(lc.model, m, {lc.model}, Log());
   auto s = scene.initial_state();
