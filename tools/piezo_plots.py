@@ -26,6 +26,13 @@ A, KB = 11.0, 30.0
 LIN = [("lin_g1.0", 1.0), ("lin_g0.1", 0.1), ("lin_g0.05", 0.05), ("lin_g0.01", 0.01)]
 
 
+
+def save(fig, path):
+    """Lays out, writes (PNG, 120 dpi) and closes a figure."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
 def load(run):
     if not os.path.exists(os.path.join(run, "history.csv")):
         return None
@@ -84,9 +91,7 @@ def main(out, img):
     ax2.set_ylabel("(u − u_Monge) / u_Monge(a)  (%)")
     ax2.set_title("Difference from the Monge solution")
     ax2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(img, "piezo_profiles.png"), dpi=120)
-    plt.close(fig)
+    save(fig, os.path.join(img, "piezo_profiles.png"))
 
     if fps:
         fig, ax = plt.subplots(figsize=(5.5, 4))
@@ -108,9 +113,7 @@ def main(out, img):
         ax.set_ylabel("footprint radius (nm)")
         ax.set_title("Footprint (u = 10 % of u(a)) against tension")
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(img, "piezo_footprint_vs_tension.png"), dpi=120)
-        plt.close(fig)
+        save(fig, os.path.join(img, "piezo_footprint_vs_tension.png"))
 
     # One mesh refinement at gamma = 0.1.
     mrows = []
@@ -132,9 +135,7 @@ def main(out, img):
     ax.set_ylabel("(u − u_Monge) / u_Monge(a)  (%)")
     ax.set_title("γ = 0.1 pN/nm, φ = 5°: one mesh refinement")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(img, "piezo_monge.png"), dpi=120)
-    plt.close(fig)
+    save(fig, os.path.join(img, "piezo_monge.png"))
 
     # The 70 degree ramp (the first phi70_g* run with converged steps).
     prow = []
@@ -166,9 +167,7 @@ def main(out, img):
         ax2.set_ylabel("u / u(a)")
         ax2.set_title("Shape against the linear profile")
         ax2.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(img, "piezo_phi70.png"), dpi=120)
-        plt.close(fig)
+        save(fig, os.path.join(img, "piezo_phi70.png"))
 
     print("| γ (pN/nm) | λ (nm) | R (nm) | vertices | dofs | u(a) (nm) | Monge u(a) | footprint (nm) | Monge footprint | max profile error / u(a) | rim range | m = 3 | Newton its | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
