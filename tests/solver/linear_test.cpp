@@ -8,28 +8,12 @@
 
 #include "memshell/solver/kkt_solver.h"
 #include "memshell/solver/sparse_cholesky.h"
+#include "solver/sparse_from_dense.h"
 
 namespace memshell::solver {
 namespace {
 
-/// Upper-triangular pattern and values of a dense symmetric matrix (entries != 0 and the
-/// diagonal).
-void to_sparse(const Eigen::MatrixXd& a, assembly::SparsePattern& p, Eigen::VectorXd& v) {
-  const int n = static_cast<int>(a.rows());
-  p = assembly::SparsePattern{};
-  p.size = n;
-  p.column_starts.push_back(0);
-  std::vector<double> vals;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i <= j; ++i)
-      if (a(i, j) != 0.0 || i == j) {
-        p.row_indices.push_back(i);
-        vals.push_back(a(i, j));
-      }
-    p.column_starts.push_back(static_cast<int>(p.row_indices.size()));
-  }
-  v = Eigen::Map<Eigen::VectorXd>(vals.data(), static_cast<int>(vals.size()));
-}
+using testing::to_sparse;
 
 /// tridiag(-1, 2, -1) - sigma I, eigenvalues 2 - 2 cos(k pi / (n + 1)) - sigma.
 Eigen::MatrixXd shifted_laplacian(int n, double sigma) {

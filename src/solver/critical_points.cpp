@@ -1,0 +1,120 @@
+// Detection, location and classification of critical points (critical_points.h).
+#include "memshell/solver/critical_points.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace memshell::solver {
+
+const char* to_string(CriticalType t) {
+  return t == CriticalType::limit_point ? "limit_point" : "bifurcation";
+}
+
+bool crosses_critical(const StabilitySample& a, const StabilitySample& b) {
+  if (a.negative >= 0 && b.negative >= 0) return a.negative != b.negative;
+  if (a.eigenvalues.size() > 0 && b.eigenvalues.size() > 0)
+    return (a.eigenvalues[0] < 0.0) != (b.eigenvalues[0] < 0.0);
+  return false;
+}
+
+Classification classify_critical(const Eigen::VectorXd& null_vector,
+                                 const Eigen::VectorXd& dF_dp, double tolerance) {
+  Classification c;
+  const double scale = null_vector.norm() * dF_dp.norm();
+  c.cosine = scale > 0.0 ? std::min(1.0, std::abs(null_vector.dot(dF_dp)) / scale) : 0.0;
+  c.type = c.cosine < tolerance ? CriticalType::bifurcation : CriticalType::limit_point;
+  return c;
+}
+
+namespace {
+
+/// mu_j of a sample, if computed.
+std::optional<double> crossing_value(const StabilitySample& s, int j) {
+  if (j < s.eigenvalues.size()) return s.eigenvalues[j];
+  return std::nullopt;
+}
+
+}  // namespace
+
+CriticalLocation locate_critical(const StabilitySample& a, const StabilitySample& b,
+                                 const SampleAt& sample, const LocateOptions& options) {
+  CriticalLocation out;
+  out.index = a.negative >= 0 && b.negative >= 0 ? std::min(a.negative, b.negative) : 0;
+  const int j = out.index;
+  StabilitySample lo = a, hi = b;
+  std::optional<double> f_lo = crossing_value(lo, j), f_hi = crossing_value(hi, j);
+  auto bracketed = [&] { return f_lo && f_hi && ((*f_lo < 0.0) != (*f_hi < 0.0)); };
+  if (!bracketed() && !(lo.negative >= 0 && hi.negative >= 0 && lo.negative != hi.negative)) {
+    out.lower = lo;
+    out.upper = hi;
+    return out;  // nothing to follow
+  }
+  // Illinois weights: the retained end's value is halved when the same end moves twice.
+  double w_lo = 1.0, w_hi = 1.0;
+  int last_side = 0;  // -1 lower moved, +1 upper moved
+  bool bisect_next = false;
+  const double width0 = std::abs(b.parameter - a.parameter);
+  while (out.samples < options.max_samples &&
+         std::abs(hi.parameter - lo.parameter) > options.tolerance * width0) {
+    double p = 0.5 * (lo.parameter + hi.parameter);
+    const bool falsi = bracketed() && !bisect_next;
+    if (falsi) {
+      const double fl = w_lo * *f_lo, fh = w_hi * *f_hi;
+      p = (fl * hi.parameter - fh * lo.parameter) / (fl - fh);
+      // Stay strictly inside the bracket (round-off at a flat end).
+      const double w = 1e-3 * std::abs(hi.parameter - lo.parameter);
+      p = std::clamp(p, std::min(lo.parameter, hi.parameter) + w,
+                     std::max(lo.parameter, hi.parameter) - w);
+    }
+    ++out.samples;
+    const std::optional<StabilitySample> s = sample(p);
+    if (!s) {
+      if (!falsi) break;  // the midpoint failed too: give up with the bracket so far
+      bisect_next = true;
+      continue;
+    }
+    bisect_next = false;
+    const std::optional<double> f = crossing_value(*s, j);
+    bool lower_side;
+    if (f && bracketed()) {
+      if (*f == 0.0) {
+        lo = hi = *s;
+        f_lo = f_hi = f;
+        break;
+      }
+      lower_side = (*f < 0.0) == (*f_lo < 0.0);
+    } else if (s->negative >= 0 && lo.negative >= 0) {
+      lower_side = s->negative == lo.negative;
+    } else {
+      lower_side = false;  // unknown: shrink towards a (the first crossing)
+    }
+    const int side = lower_side ? -1 : 1;
+    if (lower_side) {
+      lo = *s;
+      f_lo = f;
+      w_lo = 1.0;
+      if (last_side == -1) w_hi *= 0.5;
+    } else {
+      hi = *s;
+      f_hi = f;
+      w_hi = 1.0;
+      if (last_side == 1) w_lo *= 0.5;
+    }
+    last_side = side;
+  }
+  out.ok = true;
+  out.lower = lo;
+  out.upper = hi;
+  if (bracketed()) {
+    out.parameter = (*f_lo * hi.parameter - *f_hi * lo.parameter) / (*f_lo - *f_hi);
+    out.eigenvalue = std::abs(out.parameter - lo.parameter) <= std::abs(out.parameter - hi.parameter)
+                         ? *f_lo
+                         : *f_hi;
+  } else {
+    out.parameter = lo.parameter == hi.parameter ? lo.parameter : 0.5 * (lo.parameter + hi.parameter);
+    out.eigenvalue = f_hi ? *f_hi : (f_lo ? *f_lo : 0.0);
+  }
+  return out;
+}
+
+}  // namespace memshell::solver

@@ -1,0 +1,197 @@
+// Smallest eigenpairs of the constrained Hessian by shift-invert Lanczos (eigen_analysis.h).
+#include "memshell/solver/eigen_analysis.h"
+
+#include <Spectra/SymEigsShiftSolver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "memshell/assembly/assembler.h"
+#include "memshell/solver/sparse_cholesky.h"
+
+namespace memshell::solver {
+
+namespace {
+
+/// y = K x for K given by its upper triangle.
+Eigen::VectorXd symmetric_product(const assembly::SparsePattern& p, const Eigen::VectorXd& v,
+                                  const Eigen::VectorXd& x) {
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(p.size);
+  for (int j = 0; j < p.size; ++j)
+    for (int k = p.column_starts[j]; k < p.column_starts[j + 1]; ++k) {
+      const int i = p.row_indices[k];
+      y[i] += v[k] * x[j];
+      if (i != j) y[j] += v[k] * x[i];
+    }
+  return y;
+}
+
+/// The bordered solve x -> y of the header comment for A = K - sigma I, factorised in f.
+/// Spectra's operator interface (Scalar, rows, cols, set_shift, perform_op).
+class BorderedShiftSolve {
+ public:
+  using Scalar = double;
+  BorderedShiftSolve(const SparseCholesky& f, const Eigen::MatrixXd& c) : f_(f) {
+    if (c.cols() == 0) return;
+    y_ = f.solve(c);                       // A^{-1} C
+    const Eigen::MatrixXd s = c.transpose() * y_;  // S = C^T A^{-1} C
+    s_eig_.compute(0.5 * (s + s.transpose()));
+    c_ = c;
+  }
+  /// neg(S) and whether S is (numerically) singular.
+  int schur_negative(bool& singular, double tol = 1e-12) const {
+    singular = false;
+    if (c_.cols() == 0) return 0;
+    const Eigen::VectorXd& e = s_eig_.eigenvalues();
+    const double smax = e.cwiseAbs().maxCoeff();
+    int neg = 0;
+    for (Eigen::Index i = 0; i < e.size(); ++i) {
+      if (!(std::abs(e[i]) > tol * smax) || !std::isfinite(e[i])) singular = true;
+      else if (e[i] < 0) ++neg;
+    }
+    return neg;
+  }
+  Eigen::Index rows() const { return f_.size(); }
+  Eigen::Index cols() const { return f_.size(); }
+  void set_shift(double) {}  // sigma is in the factorisation already
+  void perform_op(const double* x_in, double* y_out) const {
+    ++operations_;
+    const Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    const Eigen::VectorXd ax = f_.solve(x);  // A^{-1} x
+    if (c_.cols() == 0) {
+      y = ax;
+      return;
+    }
+    // z = S^{-1} C^T A^{-1} x, y = A^{-1} x - A^{-1} C z (C^T y = 0 by construction).
+    const Eigen::VectorXd q = s_eig_.eigenvectors().transpose() * (c_.transpose() * ax);
+    const Eigen::VectorXd z =
+        s_eig_.eigenvectors() * q.cwiseQuotient(s_eig_.eigenvalues());
+    y = ax - y_ * z;
+  }
+  int operations() const { return operations_; }
+
+ private:
+  const SparseCholesky& f_;
+  Eigen::MatrixXd c_, y_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> s_eig_;
+  mutable int operations_ = 0;
+};
+
+}  // namespace
+
+EigenResult smallest_eigenpairs(const assembly::SparsePattern& pattern,
+                                const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
+                                const EigenOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EigenResult out;
+  const int n = pattern.size;
+  const int m = static_cast<int>(c.cols());
+  auto finish = [&](std::string failure) {
+    out.failure = std::move(failure);
+    out.ok = out.failure.empty();
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  const int nev = std::min(options.count, n - m - 1);
+  if (nev < 1) return finish("too few free dofs for an eigenvalue count of " +
+                             std::to_string(options.count));
+
+  // Orthonormal basis Q of span(C): the projector P = I - Q Q^T onto T.
+  Eigen::MatrixXd q;
+  if (m > 0) q = Eigen::HouseholderQR<Eigen::MatrixXd>(c).householderQ() * Eigen::MatrixXd::Identity(n, m);
+  auto project = [&](Eigen::Ref<Eigen::VectorXd> v) {
+    if (m > 0) v -= q * (q.transpose() * v);
+  };
+
+  // Shift search: sigma below every eigenvalue of Z^T K Z (count below sigma = 0).
+  const double scale =
+      std::max(1e-300, k_values.size() > 0 ? k_values.cwiseAbs().maxCoeff() : 0.0);
+  double tau = options.initial_shift * scale;  // tau = -sigma
+  SparseCholesky llt(pattern, FactorMethod::supernodal_llt);
+  std::unique_ptr<SparseCholesky> ldlt;
+  const SparseCholesky* f = nullptr;
+  std::unique_ptr<BorderedShiftSolve> op;
+  for (int attempt = 0; attempt < options.max_shift_attempts; ++attempt, tau *= options.shift_growth) {
+    ++out.factorizations;
+    int below = 0;
+    const FactorStatus st = llt.factorize(k_values, tau);
+    if (st == FactorStatus::failed) return finish("factorisation failed (non-finite Hessian)");
+    if (st == FactorStatus::ok) {
+      f = &llt;  // K - sigma I PD: S PD, nothing below sigma
+    } else {
+      if (!ldlt) ldlt = std::make_unique<SparseCholesky>(pattern, FactorMethod::simplicial_ldlt);
+      ++out.factorizations;
+      if (ldlt->factorize(k_values, tau) != FactorStatus::ok) continue;  // zero pivot: move on
+      f = ldlt.get();
+      below = ldlt->inertia().negative;
+    }
+    op = std::make_unique<BorderedShiftSolve>(*f, c);
+    bool singular = false;
+    below -= op->schur_negative(singular);
+    if (singular) {
+      if (f == &llt) return finish("singular (dependent constraint gradients)");
+      continue;
+    }
+    if (below == 0) break;
+    op.reset();
+  }
+  if (!op) return finish("no shift below the smallest eigenvalue found");
+  out.shift = -tau;
+
+  const int ncv = std::min(n - m, std::max(options.krylov_dimension > 0 ? options.krylov_dimension
+                                                                        : 2 * nev + 1,
+                                           std::max(nev + 1, 20)));
+  Spectra::SymEigsShiftSolver<BorderedShiftSolve> eigs(*op, nev, std::max(ncv, nev + 1), -tau);
+  // Start in T (so the Krylov space stays there) from a reproducible random vector.
+  std::mt19937 gen(options.seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  Eigen::VectorXd v0(n);
+  for (int i = 0; i < n; ++i) v0[i] = uni(gen);
+  project(v0);
+  eigs.init(v0.data());
+  eigs.compute(Spectra::SortRule::LargestMagn, options.max_restarts, options.tolerance,
+               Spectra::SortRule::SmallestAlge);
+  out.operations = op->operations();
+  if (eigs.info() != Spectra::CompInfo::Successful) return finish("not converged");
+
+  Eigen::VectorXd values = eigs.eigenvalues();
+  Eigen::MatrixXd vectors = eigs.eigenvectors();
+  std::vector<int> order(static_cast<std::size_t>(values.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
+  out.values.resize(nev);
+  out.vectors.resize(n, nev);
+  out.multipliers.resize(m, nev);
+  for (int j = 0; j < nev; ++j) {
+    Eigen::VectorXd phi = vectors.col(order[j]);
+    project(phi);  // round-off only: the Krylov space is in T
+    phi.normalize();
+    // Sign convention: the largest component positive (modes are defined up to sign).
+    Eigen::Index imax = 0;
+    phi.cwiseAbs().maxCoeff(&imax);
+    if (phi[imax] < 0) phi = -phi;
+    out.values[j] = values[order[j]];
+    out.vectors.col(j) = phi;
+    // nu = -(C^T C)^{-1} C^T K phi from (1) (C^T phi = 0).
+    if (m > 0)
+      out.multipliers.col(j) =
+          -(c.transpose() * c).ldlt().solve(c.transpose() * symmetric_product(pattern, k_values, phi));
+  }
+  return finish("");
+}
+
+Eigen::MatrixX3d mode_displacement(const assembly::Assembler& assembler,
+                                   const Eigen::Ref<const Eigen::VectorXd>& free_mode) {
+  Eigen::MatrixX3d u = Eigen::MatrixX3d::Zero(assembler.control_count(), 3);
+  assembler.add_to_free(free_mode, 1.0, u);
+  return u;
+}
+
+}  // namespace memshell::solver
