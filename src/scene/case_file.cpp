@@ -483,6 +483,20 @@ SectionSchema solver_schema() {
        .kinds = kind_boolean,
        .default_value = "true",
        .help = "Inertia and smallest eigenvalue of the constrained Hessian at each step"},
+      {.name = "eigenvalues",
+       .kinds = kind_integer,
+       .default_value = "3",
+       .help = "With `stability`: number of smallest eigenpairs of the constrained Hessian per "
+               "step (shift-invert Lanczos; summary.json `smallest_eigenvalues`, history.csv "
+               "`min_eigenvalue`); 0 = the negative-eigenvalue count only. docs/stability.md",
+       .min = 0.0,
+       .max = 50.0},
+      {.name = "locate_critical",
+       .kinds = kind_boolean,
+       .default_value = "true",
+       .help = "Where the negative count changes between two steps, re-solve inside the step to "
+               "locate the critical point (regula falsi on the crossing eigenvalue) and classify "
+               "it (summary.json `critical_points`)"},
   };
   return s;
 }
@@ -515,6 +529,12 @@ SectionSchema output_schema() {
        .default_value = "[\"displacement\", \"H\", \"K\", \"H0\", \"normal\"]",
        .help = "Point data in the .vtp files",
        .allowed = {"displacement", "H", "K", "H0", "normal", "tension", "regions"}},
+      {.name = "modes",
+       .kinds = kind_boolean,
+       .default_value = "false",
+       .help = "Write the smallest eigenmodes of the constrained Hessian (`solver.eigenvalues` "
+               "of them) as point data `mode_0`, `mode_1`, ... (displacement of the limit "
+               "surface, largest component 1) in steps/*.vtp"},
   };
   return s;
 }
@@ -539,10 +559,12 @@ SectionSchema measure_schema() {
                "z = 0 and measure u = z - (mean z of the outermost other loop); "
                "`delta_h_median` (the paper's symmetry-breaking indicator Δh_med: range of H "
                "on 20 cuts at heights of the displacement `component`, median; 0 when "
-               "axisymmetric)",
+               "axisymmetric); `coat_area` (area of the spontaneous-curvature coat in the current "
+               "configuration, ∫ (H0 − H0_min)/(H0_max − H0_min) dA over the quadrature points, "
+               "nm²; 0 for a constant H0)",
        .allowed = {"reaction_force", "displacement", "max_H", "min_H", "footprint_radius",
                    "symmetry", "area", "volume", "tube_radius", "rim_asymmetry",
-                   "delta_h_median"}},
+                   "delta_h_median", "coat_area"}},
       {.name = "name",
        .kinds = kind_string,
        .help = "Column name (letters, digits, `_`; default: the type)"},
@@ -933,6 +955,8 @@ SolverSettings parse_solver(const Section& s) {
   if (k.trust_region) k.line_search = false;
   k.threads = static_cast<int>(s.integer("threads"));
   k.stability = s.boolean("stability");
+  k.eigenvalues = static_cast<int>(s.integer("eigenvalues"));
+  k.locate_critical = s.boolean("locate_critical");
   return k;
 }
 
@@ -943,6 +967,7 @@ OutputSettings parse_output(const Section& s) {
   o.every = static_cast<int>(s.integer("every"));
   o.refine = static_cast<int>(s.integer("refine"));
   o.fields = s.strings("fields");
+  o.modes = s.boolean("modes");
   return o;
 }
 
@@ -964,7 +989,8 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                                {"volume", T::volume},
                                {"tube_radius", T::tube_radius},
                                {"rim_asymmetry", T::rim_asymmetry},
-                               {"delta_h_median", T::delta_h_median}});
+                               {"delta_h_median", T::delta_h_median},
+                               {"coat_area", T::coat_area}});
     const bool needs_region = m.type == T::reaction_force || m.type == T::displacement;
     m.where = parse_selector(s, !needs_region);
     if (m.type == T::displacement && m.where.kind != K::nearest_vertex)
@@ -1206,6 +1232,8 @@ std::string to_string(Measure::Type t) {
       return "rim_asymmetry";
     case Measure::Type::delta_h_median:
       return "delta_h_median";
+    case Measure::Type::coat_area:
+      return "coat_area";
   }
   return "?";
 }

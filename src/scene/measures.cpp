@@ -8,6 +8,7 @@
 
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
+#include "memshell/discretisation/surface_point.h"
 #include "memshell/scene/delta_h_median.h"
 #include "memshell/scene/region_selector.h"
 #include "memshell/scene/rim_measures.h"
@@ -110,6 +111,31 @@ Eigen::Vector3d reaction_force(const Scene& scene, const assembly::State& s,
 
 namespace {
 
+// The coat's area on the CURRENT surface: the H0 field lives on the reference (material)
+// quadrature points, and nothing in an open patch with a reservoir tension holds the local
+// area (no J = 1 constraint), so the coat can stretch or shrink as the membrane flows; this
+// measures how much (docs/cases/budding.md). Indicator (H0 - min)/(max - min) over the
+// quadrature points: 1 inside a disk_tanh coat far from its edge, 0 far outside.
+double coat_area(const Scene& scene) {
+  const std::vector<double>& h0 = scene.current_parameters().H0;
+  if (h0.empty()) return 0.0;
+  const auto [lo, hi] = std::minmax_element(h0.begin(), h0.end());
+  if (!(*hi > *lo)) return 0.0;
+  const double a = *lo, span = *hi - *lo;
+  const auto& surf = scene.surface();
+  double area = 0.0;
+  std::size_t k = 0;
+  for (const auto& e : surf.elements()) {
+    const Eigen::MatrixX3d pts = surf.element_points(e);
+    for (int q = 0; q < e.quadrature_count(); ++q, ++k) {
+      const auto sp = discretisation::surface_point(discretisation::make_jet<double>(pts, e.at(q)));
+      area += (h0[k] - a) / span * sp.area_element * e.weights[q];
+    }
+  }
+  MEMSHELL_ASSERT(k == h0.size(), "coat_area: one H0 per surface quadrature point");
+  return area;
+}
+
 double component(const Eigen::Vector3d& v, Measure::Component c, const Eigen::Vector3d& normal) {
   switch (c) {
     case Measure::Component::x:
@@ -202,6 +228,9 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         value = delta_h_median(scene.mesh(), u, H).value;
         break;
       }
+      case T::coat_area:
+        value = coat_area(scene);
+        break;
     }
     if (!std::isfinite(value))
       throw Error("measure '" + m.name + "' is not finite (" + std::to_string(value) + ")");

@@ -126,6 +126,10 @@ struct SolverSettings {
   bool trust_region = false;
   int threads = 0;        ///< 0 = all cores
   bool stability = true;  ///< inertia / smallest eigenvalues at converged steps
+  /// Smallest eigenpairs of the constrained Hessian per step (with stability; 0 = inertia only).
+  int eigenvalues = 3;
+  /// Re-solve inside a step where the inertia changes to locate the critical point.
+  bool locate_critical = true;
 };
 
 /// [output]
@@ -135,6 +139,7 @@ struct OutputSettings {
   int every = 1;   ///< write steps/*.vtp every N converged steps (the last one always)
   int refine = 1;  ///< subdivision levels of the written limit-surface mesh
   std::vector<std::string> fields;
+  bool modes = false;  ///< the smallest eigenmodes as point data mode_0, mode_1, ... in steps/*.vtp
 };
 
 /// [[measure]]: a quantity reported per step (summary.json measures, history.csv column).
@@ -150,7 +155,8 @@ struct Measure {
     volume,
     tube_radius,
     rim_asymmetry,
-    delta_h_median
+    delta_h_median,
+    coat_area
   };
   Type type = Type::displacement;
   std::string name;  ///< column name (default: the type)

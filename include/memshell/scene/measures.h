@@ -14,7 +14,10 @@
 //  - footprint_radius (nm), rim_asymmetry: the Piezo1 footprint measures of a flat patch
 //    with a rim (rim_measures.h).
 //  - delta_h_median: the budding study's symmetry-breaking indicator (delta_h_median.h) on
-//    the input vertices' limit points, heights = the displacement `component` (default z).
+//    the input vertices' limit points, heights = the displacement `component` (default z);
+//  - coat_area: area (nm^2) of the H0 coat on the current surface, the H0 field read as an
+//    indicator (H0 - min)/(max - min) at the quadrature points (the coat can stretch or
+//    shrink: no local area constraint on open patches).
 
 #include <string>
 #include <utility>
