@@ -141,7 +141,7 @@ TEST(BuddingMonge, LinearResponseIsLinearAndRegularAtTheCentre) {
 
 TEST(BuddingH0Case, SmallSpontaneousCurvatureMatchesMonge) {
   // Case (ii) at H0 = 0, 5e-4, 1e-3 nm^-1 (max slope 0.067 at 1e-3: geometric nonlinearity
-  // O(slope^2) ~ 0.5 %). Measured (coarse mesh, 1177 input vertices): h(0) 0.63 % below Monge,
+  // O(slope^2) ~ 0.5 %). Measured (coarse mesh, 332 input vertices, 4326 dofs): h(0) 0.63 % below Monge,
   // energy 0.25 % below, h(1e-3)/h(5e-4) = 1.991; the bounds (2 %, 2 %, 1 %) leave room for
   // the mesh and the previous-step stabilisation but not for a wrong sign, a factor 2 in
   // kB = 2 kappa or in H = (c1 + c2)/2, or a tension that does not act.
