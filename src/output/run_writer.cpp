@@ -44,6 +44,9 @@ ordered_json step_json(const StepRecord& s) {
   j["min_eigenvalue"] = s.min_eigenvalue
                             ? ordered_json(finite(*s.min_eigenvalue, at + "min_eigenvalue"))
                             : ordered_json(nullptr);
+  ordered_json ev = ordered_json::array();
+  for (double v : s.smallest_eigenvalues) ev.push_back(finite(v, at + "smallest_eigenvalues"));
+  j["smallest_eigenvalues"] = ev;
   ordered_json m = ordered_json::object();
   for (const auto& [name, v] : s.measures) m[name] = finite(v, at + "measures." + name);
   j["measures"] = m;
@@ -88,6 +91,18 @@ std::string summary_json(const RunSummary& s) {
   for (const auto& st : s.steps) steps.push_back(step_json(st));
   j["steps"] = steps;
   j["final"] = s.steps.empty() ? ordered_json(nullptr) : steps.back();
+  ordered_json critical = ordered_json::array();
+  for (const auto& c : s.critical_points) {
+    const std::string at = "critical point at step " + std::to_string(c.step) + " ";
+    critical.push_back({{"step", c.step},
+                        {"parameter", finite(c.parameter, at + "parameter")},
+                        {"type", c.type},
+                        {"eigenvalue", finite(c.eigenvalue, at + "eigenvalue")},
+                        {"index", c.index},
+                        {"cosine", finite(c.cosine, at + "cosine")},
+                        {"located", c.located}});
+  }
+  j["critical_points"] = critical;
   j["wall_time_s"] = finite(s.wall_time_s, "wall_time_s");
   j["version"] = memshell::version_string;
   ordered_json o = ordered_json::object();

@@ -497,6 +497,13 @@ SectionSchema solver_schema() {
        .help = "Where the negative count changes between two steps, re-solve inside the step to "
                "locate the critical point (regula falsi on the crossing eigenvalue) and classify "
                "it (summary.json `critical_points`)"},
+      {.name = "inertia_control",
+       .kinds = kind_boolean,
+       .default_value = "true",
+       .help = "Shift the Newton Hessian until the constrained Hessian is positive definite "
+               "(minimisation: steps descend); false = plain Newton root finding, which also "
+               "converges to unstable equilibria (to follow a symmetric branch past a "
+               "bifurcation, docs/stability.md)"},
   };
   return s;
 }
@@ -957,6 +964,7 @@ SolverSettings parse_solver(const Section& s) {
   k.stability = s.boolean("stability");
   k.eigenvalues = static_cast<int>(s.integer("eigenvalues"));
   k.locate_critical = s.boolean("locate_critical");
+  k.inertia_control = s.boolean("inertia_control");
   return k;
 }
 

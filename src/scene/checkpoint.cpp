@@ -1,4 +1,5 @@
-// Checkpoint (de)serialisation: the version-1 byte format of checkpoint.h.
+// Checkpoint (de)serialisation: the version-2 byte format of checkpoint.h (version 1 is
+// still read: its records have no eigenvalue list and there are no critical points).
 #include "memshell/scene/checkpoint.h"
 
 #include <cstdint>
@@ -15,7 +16,8 @@ namespace memshell::scene {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'S', 'H', 'C', 'K', 'P', 'T', '\0'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kOldestVersion = 1;
 
 class Writer {
  public:
@@ -121,11 +123,23 @@ std::string checkpoint_bytes(const Checkpoint& c) {
     if (r.negative_eigenvalues) w.pod(static_cast<std::int32_t>(*r.negative_eigenvalues));
     w.pod(static_cast<std::uint8_t>(r.min_eigenvalue.has_value()));
     if (r.min_eigenvalue) w.pod(*r.min_eigenvalue);
+    w.u64(r.smallest_eigenvalues.size());
+    w.doubles(r.smallest_eigenvalues.data(), r.smallest_eigenvalues.size());
     w.u64(r.measures.size());
     for (const auto& [name, value] : r.measures) {
       w.str(name);
       w.pod(value);
     }
+  }
+  w.u64(c.critical_points.size());
+  for (const auto& p : c.critical_points) {
+    w.pod(static_cast<std::int32_t>(p.step));
+    w.pod(p.parameter);
+    w.str(p.type);
+    w.pod(p.eigenvalue);
+    w.pod(static_cast<std::int32_t>(p.index));
+    w.pod(p.cosine);
+    w.pod(static_cast<std::uint8_t>(p.located));
   }
   return std::move(w.bytes());
 }
@@ -137,10 +151,10 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
     throw InputError("not a memshell checkpoint (bad magic)", file, "--resume");
   for (std::size_t i = 0; i < sizeof kMagic; ++i) r.pod<char>("magic");
   const auto version = r.pod<std::uint32_t>("version");
-  if (version != kVersion)
+  if (version < kOldestVersion || version > kVersion)
     throw InputError("checkpoint format version " + std::to_string(version) +
-                         " is not supported (this build reads version " +
-                         std::to_string(kVersion) + ")",
+                         " is not supported (this build reads versions " +
+                         std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) + ")",
                      file, "--resume");
   Checkpoint c;
   c.case_text = r.str("case text");
@@ -165,6 +179,10 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
     if (r.pod<std::uint8_t>("step record") != 0)
       s.negative_eigenvalues = r.pod<std::int32_t>("step record");
     if (r.pod<std::uint8_t>("step record") != 0) s.min_eigenvalue = r.pod<double>("step record");
+    if (version >= 2) {
+      s.smallest_eigenvalues.resize(r.u64("eigenvalues"));
+      r.doubles(s.smallest_eigenvalues.data(), s.smallest_eigenvalues.size(), "eigenvalues");
+    }
     const std::size_t n_meas = r.u64("measures");
     for (std::size_t m = 0; m < n_meas; ++m) {
       std::string name = r.str("measure name");
@@ -172,6 +190,20 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
       s.measures.emplace_back(std::move(name), value);
     }
     c.records.push_back(std::move(s));
+  }
+  if (version >= 2) {
+    const std::size_t n_critical = r.u64("critical points");
+    for (std::size_t k = 0; k < n_critical; ++k) {
+      output::CriticalPointRecord p;
+      p.step = r.pod<std::int32_t>("critical point");
+      p.parameter = r.pod<double>("critical point");
+      p.type = r.str("critical point type");
+      p.eigenvalue = r.pod<double>("critical point");
+      p.index = r.pod<std::int32_t>("critical point");
+      p.cosine = r.pod<double>("critical point");
+      p.located = r.pod<std::uint8_t>("critical point") != 0;
+      c.critical_points.push_back(std::move(p));
+    }
   }
   if (!r.at_end()) r.fail("trailing bytes");
   return c;

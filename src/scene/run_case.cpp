@@ -35,6 +35,7 @@
 #include "memshell/scene/checkpoint.h"
 #include "memshell/scene/measures.h"
 #include "memshell/scene/scene.h"
+#include "memshell/scene/step_stability.h"
 #include "memshell/scene/validate_case_mesh.h"
 #include "memshell/solver/load_stepping.h"
 #include "memshell/solver/newton.h"
@@ -218,6 +219,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     nopt.max_iterations = c.solver.max_iterations;
     nopt.line_search = c.solver.line_search;
     nopt.compute_inertia = c.solver.stability;
+    nopt.linear.inertia_control = c.solver.inertia_control;
     // Load scale for the relative residual: the bending force of one element, kB / h (pN).
     // Without it a start in exact equilibrium with no forces at all (a flat, tensionless
     // disk at zero load) has only round-off as its reference and can never converge.
@@ -244,6 +246,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                          (settings.resume / kCheckpointFile).string(), "--resume");
       first_step = resume->next_step;
       summary.steps = resume->records;
+      summary.critical_points = resume->critical_points;
       log.info("resuming at step " + std::to_string(first_step) + " of " +
                std::to_string(n_steps) + " from " + settings.resume.string());
     }
@@ -331,8 +334,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       report(false);
     });
 
+    // Stability of the previous converged step (critical points between steps).
+    std::optional<StateStability> previous_stability;
+    double eigen_seconds = 0.0;
     for (std::size_t i = first_step; i < n_steps; ++i) {
       const auto ts = Clock::now();
+      const assembly::State step_start = state;  // re-solves inside the step start here
       progress.step = i + 1;
       progress.parameter = c.continuation.values[i];
       const SceneParameters target = scene.parameters(step_cases[i]);
@@ -390,6 +397,41 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         if (scene.rereferences_state()) assembly::Assembler::rereference(state);
       }
 
+      // --- Stability: smallest eigenpairs, critical points (docs/stability.md) ---
+      std::optional<StateStability> stability;
+      std::optional<output::CriticalPointRecord> critical;
+      if (c.solver.stability) {
+        const auto te = Clock::now();
+        stability = analyse_state(scene.assembler(), state, c.continuation.values[i],
+                                  last.inertia.known() ? last.inertia.negative : -1,
+                                  c.solver.eigenvalues);
+        eigen_seconds = seconds_since(te);
+        if (c.solver.eigenvalues > 0 && !stability->pairs.ok)
+          log.warning("step " + std::to_string(i) +
+                      ": smallest eigenpairs not computed: " + stability->pairs.failure);
+        if (previous_stability && i > 0 &&
+            solver::crosses_critical(previous_stability->sample, stability->sample)) {
+          const int j = std::max(0, std::min(previous_stability->sample.negative,
+                                             stability->sample.negative));
+          const StepCritical cr = analyse_crossing(
+              scene, newton, previous, target, step_start, *previous_stability, state, *stability,
+              std::max(c.solver.eigenvalues, j + 1), c.solver.locate_critical);
+          const double p0 = c.continuation.values[i - 1], p1 = c.continuation.values[i];
+          critical = output::CriticalPointRecord{static_cast<int>(summary.steps.size()),
+                                                 p0 + cr.t * (p1 - p0),
+                                                 solver::to_string(cr.classification.type),
+                                                 cr.eigenvalue,
+                                                 cr.index,
+                                                 cr.classification.cosine,
+                                                 cr.located};
+          log.info(std::string("critical point between steps ") + std::to_string(i - 1) +
+                   " and " + std::to_string(i) + ": parameter " + fmt("%.8g", critical->parameter) +
+                   ", negative eigenvalues " + std::to_string(previous_stability->sample.negative) +
+                   " -> " + std::to_string(stability->sample.negative) + ", " + critical->type +
+                   fmt(" (cosine %.2e, %.0f re-solves)", critical->cosine, cr.samples));
+        }
+      }
+
       // --- Record the step ---
       const auto& surf = scene.surface_at(state.x);
       const auto& e = last.energy;
@@ -409,6 +451,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       rec.newton_iterations = iterations;
       if (c.solver.stability && last.inertia.known())
         rec.negative_eigenvalues = last.inertia.negative;
+      if (stability && stability->sample.eigenvalues.size() > 0) {
+        const Eigen::VectorXd& ev = stability->sample.eigenvalues;
+        rec.smallest_eigenvalues.assign(ev.data(), ev.data() + ev.size());
+        rec.min_eigenvalue = ev[0];
+      }
+      if (critical) summary.critical_points.push_back(*critical);
       rec.measures = compute_measures(scene, state, measures);
       // Multipliers: L = E + lambda_A (A - A0) + lambda_V (V - V0); lambda_A is the tension,
       // the pressure (inside minus outside, work -p V) is -lambda_V.
@@ -443,6 +491,27 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
             f.values.insert(f.values.end(), {lm.normals(v, 0), lm.normals(v, 1), lm.normals(v, 2)});
           fields.push_back(std::move(f));
         }
+        if (c.output.modes && stability && stability->pairs.ok) {
+          // Mode k on the limit surface: the limit positions are linear in the control points,
+          // so limit(x + U_k) - limit(x) is the mode's displacement; scaled to largest |component| 1.
+          for (Eigen::Index k = 0; k < stability->pairs.vectors.cols(); ++k) {
+            const Eigen::MatrixX3d u =
+                solver::mode_displacement(scene.assembler(), stability->pairs.vectors.col(k));
+            const discretisation::LimitMesh lk = scene.surface_at(state.x + u).limit_mesh(splits);
+            output::VtkField f{"mode_" + std::to_string(k), 3, {}};
+            double umax = 0.0;
+            for (std::size_t v = 0; v < n_display; ++v) {
+              const auto id = lk.mesh.vertex(v);
+              const Eigen::Vector3d d = lk.mesh.positions[id] - lm.mesh.positions[id];
+              umax = std::max(umax, d.cwiseAbs().maxCoeff());
+              f.values.insert(f.values.end(), {d.x(), d.y(), d.z()});
+            }
+            if (umax > 0.0)
+              for (double& x : f.values) x /= umax;
+            fields.push_back(std::move(f));
+          }
+          scene.surface_at(state.x);  // the cached surface back at the state
+        }
         char name[64];
         std::snprintf(name, sizeof name, "steps/step_%04d.vtp", rec.step);
         output::write_vtp(settings.out_dir / name, lm.mesh, fields);
@@ -453,18 +522,23 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
             mesh::io::write_mesh((settings.out_dir / ("final." + format)).string(), lm.mesh);
       }
       previous = target;
+      previous_stability = std::move(stability);
       if (last_step) {
         summary.status = "converged";
         summary.reason = "";
       }
       write_outputs();
       write_checkpoint(settings.out_dir / kCheckpointFile,
-                       Checkpoint{case_text, i + 1, state, summary.steps});
+                       Checkpoint{case_text, i + 1, state, summary.steps,
+                                  summary.critical_points});
       log.info(fmt("step %.0f/%.0f  parameter = %.6g  E_bending = %.8g pN nm", double(i + 1),
                    double(n_steps), rec.parameter, rec.energy.bending) +
                fmt("  total = %.8g  residual = %.2e  newton = %.0f", rec.energy.total, rec.residual,
                    iterations) +
                (passes > 0 ? fmt("  (%.0f stabilisation passes)", passes) : std::string()) +
+               (rec.min_eigenvalue ? fmt("  min eigenvalue %.3e (%.2f s)", *rec.min_eigenvalue,
+                                         eigen_seconds)
+                                   : std::string()) +
                fmt("  %.2f s", seconds_since(ts)));
       report(true);
       if (g_stop_signal != 0 && !last_step) {

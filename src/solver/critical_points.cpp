@@ -54,6 +54,8 @@ CriticalLocation locate_critical(const StabilitySample& a, const StabilitySample
   int last_side = 0;  // -1 lower moved, +1 upper moved
   bool bisect_next = false;
   const double width0 = std::abs(b.parameter - a.parameter);
+  double width_ref = width0;  // bracket width two regula-falsi steps ago
+  int falsi_steps = 0;
   while (out.samples < options.max_samples &&
          std::abs(hi.parameter - lo.parameter) > options.tolerance * width0) {
     double p = 0.5 * (lo.parameter + hi.parameter);
@@ -101,6 +103,21 @@ CriticalLocation locate_critical(const StabilitySample& a, const StabilitySample
       if (last_side == 1) w_lo *= 0.5;
     }
     last_side = side;
+    // Safeguard (Dekker's idea): two regula-falsi steps that together did not halve the
+    // bracket are followed by a bisection. The crossing function can be kinked (mu_j is the
+    // smallest of several eigenvalues: a flat in-plane mode until the crossing one passes
+    // below it).
+    const double width = std::abs(hi.parameter - lo.parameter);
+    if (falsi) {
+      if (++falsi_steps == 2) {
+        falsi_steps = 0;
+        if (width > 0.5 * width_ref) bisect_next = true;
+        width_ref = width;
+      }
+    } else {
+      falsi_steps = 0;
+      width_ref = width;
+    }
   }
   out.ok = true;
   out.lower = lo;

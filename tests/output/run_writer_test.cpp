@@ -29,6 +29,7 @@ StepRecord step(int i) {
   s.newton_iterations = 4 + i;
   s.negative_eigenvalues = 0;
   if (i > 0) s.min_eigenvalue = 0.125 * i;
+  if (i > 0) s.smallest_eigenvalues = {0.125 * i, 0.5};
   s.measures = {{"tip", -0.1 * i}, {"reaction_force", 2.0 * i}};
   return s;
 }
@@ -42,6 +43,7 @@ RunSummary summary() {
   s.mesh = MeshSummary{642, 1280, 0, 0};
   s.dofs = 1926;
   s.steps = {step(0), step(1), step(2)};
+  s.critical_points = {{2, 0.75, "limit_point", 1e-4, 0, 0.5, true}};
   s.wall_time_s = 1.5;
   s.overrides = {{"solver.tolerance", "1e-9"}};
   return s;
@@ -82,6 +84,12 @@ TEST(RunWriter, SummaryHasEveryField) {
   EXPECT_EQ(s["energy"]["bending"].get<double>(), 12.566370614359172);
   EXPECT_EQ(s["measures"]["tip"].get<double>(), -0.1);
   EXPECT_TRUE(j["steps"][0]["min_eigenvalue"].is_null());
+  EXPECT_TRUE(j["steps"][0]["smallest_eigenvalues"].empty());
+  ASSERT_EQ(j["steps"][2]["smallest_eigenvalues"].size(), 2u);
+  EXPECT_EQ(j["steps"][2]["smallest_eigenvalues"][1].get<double>(), 0.5);
+  ASSERT_EQ(j["critical_points"].size(), 1u);
+  EXPECT_EQ(j["critical_points"][0]["type"], "limit_point");
+  EXPECT_EQ(j["critical_points"][0]["step"], 2);
   EXPECT_EQ(j["final"], j["steps"][2]);
   EXPECT_EQ(j["overrides"]["solver.tolerance"], "1e-9");
 }

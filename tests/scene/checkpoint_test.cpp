@@ -36,9 +36,11 @@ Checkpoint sample() {
     r.newton_iterations = 4 + k;
     if (k == 0) r.negative_eigenvalues = 0;
     if (k == 1) r.min_eigenvalue = -0.25;
+    if (k == 1) r.smallest_eigenvalues = {-0.25, 0.5, 0.75};
     r.measures = {{"tip", 0.125 * k}, {"rim", -1.0}};
     c.records.push_back(r);
   }
+  c.critical_points.push_back({1, 0.75, "bifurcation", -1e-3, 0, 2e-9, true});
   return c;
 }
 
@@ -72,8 +74,14 @@ TEST(Checkpoint, RoundTripIsExact) {
     EXPECT_EQ(a.newton_iterations, b.newton_iterations);
     EXPECT_EQ(a.negative_eigenvalues, b.negative_eigenvalues);
     EXPECT_EQ(a.min_eigenvalue, b.min_eigenvalue);
+    EXPECT_EQ(a.smallest_eigenvalues, b.smallest_eigenvalues);
     EXPECT_EQ(a.measures, b.measures);
   }
+  ASSERT_EQ(r.critical_points.size(), 1u);
+  EXPECT_EQ(r.critical_points[0].parameter, 0.75);
+  EXPECT_EQ(r.critical_points[0].type, "bifurcation");
+  EXPECT_EQ(r.critical_points[0].cosine, 2e-9);
+  EXPECT_TRUE(r.critical_points[0].located);
   EXPECT_EQ(checkpoint_bytes(r), checkpoint_bytes(c));
 }
 

@@ -8,26 +8,17 @@
 
 #include "memshell/solver/eigen_analysis.h"
 #include "memshell/solver/kkt_solver.h"
-#include "solver/sparse_from_dense.h"
+#include "solver/test_matrices.h"
 
 namespace memshell::solver {
 namespace {
 
+using testing::shifted_laplacian;
 using testing::to_sparse;
-
-/// tridiag(-1, 2, -1) - sigma I, eigenvalues 2 - 2 cos(k pi / (n + 1)) - sigma.
-Eigen::MatrixXd laplacian(int n, double sigma) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i) {
-    a(i, i) = 2.0 - sigma;
-    if (i + 1 < n) a(i, i + 1) = a(i + 1, i) = -1.0;
-  }
-  return a;
-}
 
 /// A banded symmetric test matrix (bandwidth 3) with a spread of eigenvalues, minus s I.
 Eigen::MatrixXd banded(int n, double s) {
-  Eigen::MatrixXd a = laplacian(n, 0.0);
+  Eigen::MatrixXd a = shifted_laplacian(n, 0.0);
   for (int i = 0; i < n; ++i) {
     a(i, i) += 0.3 * std::sin(1.7 * i);
     if (i + 3 < n) a(i, i + 3) = a(i + 3, i) = 0.2 * std::cos(0.9 * i);
@@ -98,7 +89,7 @@ TEST(EigenAnalysis, LaplacianWithoutConstraintsMatchesExactEigenvalues) {
   const int n = 80;
   assembly::SparsePattern p;
   Eigen::VectorXd v;
-  to_sparse(laplacian(n, 0.0), p, v);
+  to_sparse(shifted_laplacian(n, 0.0), p, v);
   const EigenResult r = smallest_eigenpairs(p, v, Eigen::MatrixXd(n, 0), {.count = 4});
   ASSERT_TRUE(r.ok) << r.failure;
   for (int k = 1; k <= 4; ++k)
@@ -158,7 +149,7 @@ TEST(EigenAnalysis, NegativeCountAgreesWithConstrainedInertia) {
 TEST(EigenAnalysis, TooSmallProblemReportsFailure) {
   assembly::SparsePattern p;
   Eigen::VectorXd v;
-  to_sparse(laplacian(3, 0.0), p, v);
+  to_sparse(shifted_laplacian(3, 0.0), p, v);
   Eigen::MatrixXd c = Eigen::MatrixXd::Ones(3, 2);
   c(0, 1) = 0.0;
   const EigenResult r = smallest_eigenpairs(p, v, c, {.count = 2});

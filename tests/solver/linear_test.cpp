@@ -8,22 +8,13 @@
 
 #include "memshell/solver/kkt_solver.h"
 #include "memshell/solver/sparse_cholesky.h"
-#include "solver/sparse_from_dense.h"
+#include "solver/test_matrices.h"
 
 namespace memshell::solver {
 namespace {
 
+using testing::shifted_laplacian;
 using testing::to_sparse;
-
-/// tridiag(-1, 2, -1) - sigma I, eigenvalues 2 - 2 cos(k pi / (n + 1)) - sigma.
-Eigen::MatrixXd shifted_laplacian(int n, double sigma) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i) {
-    a(i, i) = 2.0 - sigma;
-    if (i + 1 < n) a(i, i + 1) = a(i + 1, i) = -1.0;
-  }
-  return a;
-}
 
 int analytic_negative_count(int n, double sigma) {
   int neg = 0;

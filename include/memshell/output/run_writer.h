@@ -33,8 +33,22 @@ struct StepRecord {
   int newton_iterations = 0;
   std::optional<int> negative_eigenvalues;  ///< inertia of the constrained Hessian, if computed
   std::optional<double> min_eigenvalue;     ///< smallest eigenvalue, if computed
+  /// The smallest eigenvalues of the constrained Hessian, ascending (pN/nm; empty if not
+  /// computed; solver/eigen_analysis.h). min_eigenvalue is the first.
+  std::vector<double> smallest_eigenvalues;
   /// Named measures in case-file order; every step must carry the same names.
   std::vector<std::pair<std::string, double>> measures;
+};
+
+/// A critical point between two converged steps (solver/critical_points.h).
+struct CriticalPointRecord {
+  int step = 0;            ///< the converged step after the crossing
+  double parameter = 0.0;  ///< located (or secant-estimated) continuation parameter
+  std::string type;        ///< "limit_point" | "bifurcation"
+  double eigenvalue = 0.0; ///< the crossing eigenvalue at the nearest solved state (pN/nm)
+  int index = 0;           ///< its index among the smallest eigenvalues (0 = smallest)
+  double cosine = 0.0;     ///< |q^T dF/dp| / (|q| |dF/dp|): ~0 bifurcation, else limit point
+  bool located = false;    ///< false: secant estimate between the two steps only
 };
 
 struct MeshSummary {
@@ -54,6 +68,7 @@ struct RunSummary {
   std::optional<MeshSummary> mesh;        ///< absent if the run stopped before the mesh
   std::size_t dofs = 0;
   std::vector<StepRecord> steps;  ///< converged steps, in order
+  std::vector<CriticalPointRecord> critical_points;  ///< in step order
   double wall_time_s = 0.0;
   /// --set overrides as given (key, value text), in command-line order.
   std::vector<std::pair<std::string, std::string>> overrides;
@@ -61,7 +76,9 @@ struct RunSummary {
 
 /// summary.json text (pretty-printed). Keys: status, reason, case, case_file, description,
 /// active_terms, mesh {vertices, faces, boundary_loops, genus} (or null), dofs, steps
-/// [...], final (last step or null), wall_time_s, version, overrides {key: value}.
+/// [...] (each with smallest_eigenvalues [...]), final (last step or null),
+/// critical_points [{step, parameter, type, eigenvalue, index, cosine, located}],
+/// wall_time_s, version, overrides {key: value}.
 /// Throws Error on a non-finite number or an unknown status.
 std::string summary_json(const RunSummary& summary);
 

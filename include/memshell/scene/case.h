@@ -130,6 +130,9 @@ struct SolverSettings {
   int eigenvalues = 3;
   /// Re-solve inside a step where the inertia changes to locate the critical point.
   bool locate_critical = true;
+  /// Newton's inertia control (minimisation); false = plain root finding, which follows
+  /// unstable branches (e.g. a symmetric state past its bifurcation).
+  bool inertia_control = true;
 };
 
 /// [output]

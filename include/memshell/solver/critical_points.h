@@ -10,9 +10,13 @@
 // Location: the eigenvalue with index j = min(neg_a, neg_b) (ascending; the one that
 // crosses zero) is a continuous function mu_j(p) with opposite signs at the two ends. Its
 // root is bracketed and found by the Illinois variant of regula falsi (superlinear,
-// never leaves the bracket; Dowell & Jarratt 1971); a sample that fails (Newton does not
-// converge there) or an index j that was not computed falls back to bisection, on the
-// negative count where mu_j is not available.
+// never leaves the bracket; Dowell & Jarratt 1971), safeguarded: two regula-falsi steps
+// that do not halve the bracket are followed by a bisection (mu_j may be kinked: the
+// smallest of several eigenvalues, e.g. a flat in-plane mode until the crossing one passes
+// below it, so successive estimates may agree far from the root). It stops when the
+// bracket is shorter than tolerance * |b - a|. A sample that fails (Newton does not converge there) or an index j
+// that was not computed falls back to bisection, on the negative count where mu_j is not
+// available.
 //
 // Classification (Seydel 2010, "Practical Bifurcation and Stability Analysis", sec. 5.5):
 // at a critical point the Jacobian of the extended residual F(u, lambda; p) (free dofs and

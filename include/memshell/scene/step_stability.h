@@ -1,0 +1,65 @@
+#pragma once
+// Stability of a converged continuation step (issue 7): the smallest eigenpairs of the
+// constrained Hessian (solver/eigen_analysis.h), and, between two steps whose inertia
+// differs, the critical point located by re-solving inside the step and classified
+// (solver/critical_points.h). run_case calls these; docs/stability.md has the story.
+//
+// The parameter of the location is the step's load factor t in [0, 1]: the scene is set
+// to interpolate(previous, target, t) (run_case's ramp inside a step); the reported
+// parameter is the continuation value p_{i-1} + t (p_i - p_{i-1}).
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "memshell/assembly/state.h"
+#include "memshell/scene/scene.h"
+#include "memshell/solver/critical_points.h"
+#include "memshell/solver/eigen_analysis.h"
+#include "memshell/solver/newton.h"
+
+namespace memshell::scene {
+
+/// Eigen analysis of one converged state.
+struct StateStability {
+  solver::StabilitySample sample;  ///< parameter, eigenvalues, negative count
+  solver::EigenResult pairs;       ///< empty (ok = false) when no eigenpairs were asked
+};
+
+/// Assemble the Hessian at state (the scene as currently applied) and compute `count`
+/// smallest eigenpairs (count = 0: none; the sample then carries the inertia only).
+/// @param[in] parameter  stored in the sample (t or the continuation value)
+/// @param[in] negative   the constrained inertia from Newton (-1 if unknown)
+StateStability analyse_state(const assembly::Assembler& assembler, const assembly::State& state,
+                             double parameter, int negative, int count);
+
+/// Extended residual [dE/du + C lambda; G - G0] at state for the scene as currently applied.
+Eigen::VectorXd extended_residual(const assembly::Assembler& assembler,
+                                  const assembly::State& state);
+
+/// A critical point between two steps, located and classified.
+struct StepCritical {
+  double t = 0.0;           ///< load factor inside the step
+  double eigenvalue = 0.0;  ///< crossing eigenvalue at the nearest sample (pN/nm)
+  int index = 0;            ///< its index among the smallest eigenvalues
+  solver::Classification classification;
+  int samples = 0;          ///< re-solves spent on the location
+  bool located = false;     ///< false: secant estimate between the two steps only
+  /// The converged state nearest the critical point and its mode (free dofs), for output
+  /// and branch switching.
+  assembly::State state;
+  Eigen::VectorXd mode;
+};
+
+/// Locate (if `locate`) and classify the critical point between the step start (state
+/// `start`, stability a at t = 0) and its end (stability b at t = 1, state `end`).
+/// Re-solves from `start` with the stabilisation reference at start.x; on return the scene
+/// is at `to` again with its reference at end.x.
+/// @param[in] count  eigenpairs per sample (>= index + 1 for the regula falsi)
+StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
+                              const SceneParameters& from, const SceneParameters& to,
+                              const assembly::State& start, const StateStability& a,
+                              const assembly::State& end, const StateStability& b, int count,
+                              bool locate);
+
+}  // namespace memshell::scene
