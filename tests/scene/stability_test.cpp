@@ -1,0 +1,67 @@
+// Stability end to end (docs/stability.md): the sphere of cases/sphere_pressure_buckling.toml
+// loses stability to its five l = 2 modes at p_c = -6 kB / R^3 (Ou-Yang & Helfrich 1987);
+// the run reports the negative count per step, the smallest eigenvalues, and the critical
+// point located inside the step and classified as a bifurcation; output.modes writes the
+// modes as point data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/run_case.h"
+
+namespace memshell::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
+  // Level 1 (42 vertices): one second; the level-2 case gives -0.12016.
+  const LoadedCase lc = load_case(std::string(MEMSHELL_SOURCE_DIR) +
+                                      "/cases/sphere_pressure_buckling.toml",
+                                  {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]"});
+  RunSettings settings;
+  settings.out_dir = fs::temp_directory_path() / "memshell_stability_test_sphere";
+  fs::remove_all(settings.out_dir);
+  settings.threads = 1;
+  const RunResult r = run_case(lc, settings, Log());
+  ASSERT_TRUE(r.converged);
+  const auto& steps = r.summary.steps;
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_EQ(steps[0].negative_eigenvalues, 0);
+  EXPECT_EQ(steps[1].negative_eigenvalues, 0);
+  EXPECT_EQ(steps[2].negative_eigenvalues, 5);  // the l = 2 quintet, degenerate on the icosphere
+  for (const auto& s : steps) {
+    ASSERT_EQ(s.smallest_eigenvalues.size(), 3u);
+    EXPECT_EQ(s.min_eigenvalue, s.smallest_eigenvalues.front());
+  }
+  EXPECT_GT(steps[1].smallest_eigenvalues[0], 0.0);
+  // Past p_c the three smallest are three of the five l = 2 eigenvalues (nearly degenerate:
+  // the fixed rigid-body dofs and the Euclidean dof metric split them by ~3 % at level 1).
+  const auto& last = steps[2].smallest_eigenvalues;
+  EXPECT_LT(last[0], 0.0);
+  EXPECT_NEAR(last[2], last[0], 0.05 * std::abs(last[0]));
+
+  const double kB = 20.0, R = 10.0, p_c = -6.0 * kB / (R * R * R);
+  ASSERT_EQ(r.summary.critical_points.size(), 1u);
+  const auto& cp = r.summary.critical_points.front();
+  EXPECT_EQ(cp.step, 2);
+  EXPECT_TRUE(cp.located);
+  EXPECT_EQ(cp.type, "bifurcation");
+  EXPECT_LT(cp.cosine, 1e-3);
+  EXPECT_NEAR(cp.parameter, p_c, 0.01 * std::abs(p_c));  // measured -0.12054 at level 1
+
+  // The modes as point data, scaled to largest component 1.
+  std::ifstream in(settings.out_dir / "steps" / "step_0002.vtp");
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const char* name : {"mode_0", "mode_1", "mode_2"})
+    EXPECT_NE(text.str().find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
+}
+
+}  // namespace
+}  // namespace memshell::scene
