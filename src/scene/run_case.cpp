@@ -337,6 +337,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     // Stability of the previous converged step (critical points between steps).
     std::optional<StateStability> previous_stability;
     double eigen_seconds = 0.0;
+    bool warned_inactive = false;
     for (std::size_t i = first_step; i < n_steps; ++i) {
       const auto ts = Clock::now();
       const assembly::State step_start = state;  // re-solves inside the step start here
@@ -406,6 +407,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                                   last.inertia.known() ? last.inertia.negative : -1,
                                   c.solver.eigenvalues);
         eigen_seconds = seconds_since(te);
+        if (stability->pairs.inactive_dofs > 0 && !warned_inactive) {
+          warned_inactive = true;
+          log.warning(std::to_string(stability->pairs.inactive_dofs) +
+                      " free dofs carry no stiffness (no term touches them: exact zero "
+                      "eigenvalues, so negative_eigenvalues is unknown); left out of the eigen "
+                      "analysis");
+        }
         if (c.solver.eigenvalues > 0 && !stability->pairs.ok)
           log.warning("step " + std::to_string(i) +
                       ": smallest eigenpairs not computed: " + stability->pairs.failure);

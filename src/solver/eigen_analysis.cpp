@@ -9,6 +9,7 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -84,11 +85,9 @@ class BorderedShiftSolve {
   mutable int operations_ = 0;
 };
 
-}  // namespace
-
-EigenResult smallest_eigenpairs(const assembly::SparsePattern& pattern,
-                                const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
-                                const EigenOptions& options) {
+/// The analysis on a matrix whose every dof is active.
+EigenResult eigenpairs_on(const assembly::SparsePattern& pattern, const Eigen::VectorXd& k_values,
+                          const Eigen::MatrixXd& c, const EigenOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   EigenResult out;
   const int n = pattern.size;
@@ -185,6 +184,55 @@ EigenResult smallest_eigenpairs(const assembly::SparsePattern& pattern,
           -(c.transpose() * c).ldlt().solve(c.transpose() * symmetric_product(pattern, k_values, phi));
   }
   return finish("");
+}
+
+}  // namespace
+
+EigenResult smallest_eigenpairs(const assembly::SparsePattern& pattern,
+                                const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
+                                const EigenOptions& options) {
+  // Active dofs: a nonzero in their row of K or of C.
+  const int n = pattern.size;
+  std::vector<char> active(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; ++j)
+    for (int k = pattern.column_starts[j]; k < pattern.column_starts[j + 1]; ++k)
+      if (k_values[k] != 0.0) active[pattern.row_indices[k]] = active[j] = 1;
+  for (int i = 0; i < n; ++i)
+    if (c.cols() > 0 && (c.row(i).array() != 0.0).any()) active[i] = 1;
+  std::vector<int> index(static_cast<std::size_t>(n), -1), dofs;
+  for (int i = 0; i < n; ++i)
+    if (active[i]) {
+      index[i] = static_cast<int>(dofs.size());
+      dofs.push_back(i);
+    }
+  const int n_active = static_cast<int>(dofs.size());
+  if (n_active == n) return eigenpairs_on(pattern, k_values, c, options);
+
+  // The submatrix of the active dofs (same upper-triangular CSC layout).
+  assembly::SparsePattern sub;
+  sub.size = n_active;
+  sub.column_starts.push_back(0);
+  std::vector<double> values;
+  for (int j : dofs) {
+    for (int k = pattern.column_starts[j]; k < pattern.column_starts[j + 1]; ++k)
+      if (index[pattern.row_indices[k]] >= 0) {
+        sub.row_indices.push_back(index[pattern.row_indices[k]]);
+        values.push_back(k_values[k]);
+      }
+    sub.column_starts.push_back(static_cast<int>(sub.row_indices.size()));
+  }
+  Eigen::MatrixXd c_sub(n_active, c.cols());
+  for (int a = 0; a < n_active; ++a) c_sub.row(a) = c.row(dofs[a]);
+  EigenResult r = eigenpairs_on(
+      sub, Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())),
+      c_sub, options);
+  r.inactive_dofs = n - n_active;
+  if (r.ok) {
+    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(n, r.vectors.cols());
+    for (int a = 0; a < n_active; ++a) full.row(dofs[a]) = r.vectors.row(a);
+    r.vectors = std::move(full);
+  }
+  return r;
 }
 
 Eigen::MatrixX3d mode_displacement(const assembly::Assembler& assembler,

@@ -141,20 +141,29 @@ TEST(CriticalPoints, CountOnlyBracketBisects) {
 TEST(CriticalPoints, FoldIsALimitPoint) {
   // E = x^3 / 3 - p x + 1/2 y^T L y: the branch x = sqrt(p) folds at p = 0, where
   // K = diag(0, L), the null mode is e_x and dF/dp = -e_x: not orthogonal -> limit point.
+  // The dofs (x, y_1) are rotated by a Givens rotation G (K -> G K G^T, dF/dp -> G dF/dp)
+  // so that no row of K is exactly zero (such a dof would be left out as inactive).
   const int n = 30;
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n + 1, n + 1);
   for (int i = 1; i <= n; ++i) {
     k(i, i) = 2.0;
     if (i < n) k(i, i + 1) = k(i + 1, i) = -1.0;
   }
+  Eigen::MatrixXd g = Eigen::MatrixXd::Identity(n + 1, n + 1);
+  g(0, 0) = g(1, 1) = std::cos(0.3);
+  g(0, 1) = -std::sin(0.3);
+  g(1, 0) = std::sin(0.3);
+  k = (g * k * g.transpose()).eval();
   assembly::SparsePattern pattern;
   Eigen::VectorXd v;
   to_sparse(k, pattern, v);
   const EigenResult r = smallest_eigenpairs(pattern, v, Eigen::MatrixXd(n + 1, 0), {.count = 1});
   ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.inactive_dofs, 0);
   EXPECT_NEAR(r.values[0], 0.0, 1e-10);
   Eigen::VectorXd dF = Eigen::VectorXd::Zero(n + 1);
   dF[0] = -1.0;
+  dF = (g * dF).eval();
   const Classification cl = classify_critical(r.vectors.col(0), dF);
   EXPECT_EQ(cl.type, CriticalType::limit_point);
   EXPECT_NEAR(cl.cosine, 1.0, 1e-10);

@@ -146,6 +146,35 @@ TEST(EigenAnalysis, NegativeCountAgreesWithConstrainedInertia) {
   EXPECT_EQ(negative, in.negative);
 }
 
+TEST(EigenAnalysis, DofsWithoutStiffnessAreLeftOut) {
+  // Every third dof has a zero row and column in K and C (a control point no element uses):
+  // the result is that of the active submatrix, not a list of exact zeros.
+  const int n = 60;
+  const Eigen::MatrixXd k_active = banded(n, -0.5);
+  const Eigen::MatrixXd c_active = two_constraints(n);
+  const int n_full = n + n / 2;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n_full, n_full), c = Eigen::MatrixXd::Zero(n_full, 2);
+  std::vector<int> where;
+  for (int i = 0, a = 0; i < n_full; ++i)
+    if (i % 3 != 2) where.push_back(i), ++a;
+  ASSERT_EQ(static_cast<int>(where.size()), n);
+  for (int a = 0; a < n; ++a) {
+    c.row(where[a]) = c_active.row(a);
+    for (int b = 0; b < n; ++b) k(where[a], where[b]) = k_active(a, b);
+  }
+  assembly::SparsePattern p;
+  Eigen::VectorXd v;
+  to_sparse(k, p, v);
+  const EigenResult r = smallest_eigenpairs(p, v, c, {.count = 3, .tolerance = 1e-10});
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.inactive_dofs, n / 2);
+  const DenseReference ref = dense_reference(k_active, c_active);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(r.values[j], ref.values[j], 1e-10 * k.cwiseAbs().maxCoeff());
+    for (int i = 2; i < n_full; i += 3) EXPECT_EQ(r.vectors(i, j), 0.0);
+  }
+}
+
 TEST(EigenAnalysis, TooSmallProblemReportsFailure) {
   assembly::SparsePattern p;
   Eigen::VectorXd v;

@@ -65,6 +65,10 @@ struct EigenResult {
   Eigen::MatrixXd multipliers;
   /// The shift sigma used (pN/nm), below all mu.
   double shift = 0.0;
+  /// Dofs left out: no energy term and no constraint touches them (their row of K and of C
+  /// is exactly zero, e.g. ghost control points outside every element's support); each
+  /// would be an exact zero eigenvalue. Their mode entries are 0.
+  int inactive_dofs = 0;
   /// Factorisations of K - sigma I, operator applications, wall time (s).
   int factorizations = 0;
   int operations = 0;
@@ -77,7 +81,9 @@ struct EigenResult {
 /// @param[in] c         n x m constraint gradients (m may be 0), full column rank
 /// @param[in] options   count, tolerance, shift strategy
 /// A count >= n - m is reduced to n - m - 1 (Lanczos needs a larger space); the result
-/// then holds fewer pairs.
+/// then holds fewer pairs. Dofs with an exactly zero row in K and C are left out (see
+/// EigenResult::inactive_dofs): they carry no energy, so they are no part of the stability
+/// question, and would otherwise fill the smallest eigenvalues with exact zeros.
 EigenResult smallest_eigenpairs(const assembly::SparsePattern& pattern,
                                 const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
                                 const EigenOptions& options = {});
