@@ -69,6 +69,12 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     if ((fa < 0.0) != (fb < 0.0)) out.t = fa / (fa - fb);
   }
   if (locate) {
+    // Re-solves start from a converged state a fraction of the step away: cap their Newton
+    // iterations (a sample that fails only costs a bisection step). Restored below.
+    const solver::NewtonOptions options = newton.options();
+    solver::NewtonOptions capped = options;
+    capped.max_iterations = std::min(options.max_iterations, 25);
+    newton.set_options(capped);
     const solver::SampleAt sample = [&](double t) -> std::optional<solver::StabilitySample> {
       assembly::State trial = start;
       scene.apply(interpolate(from, to, t));
@@ -82,6 +88,7 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     };
     const solver::CriticalLocation loc = solver::locate_critical(
         kept[0].stability.sample, kept[1].stability.sample, sample, {.tolerance = 1e-3, .max_samples = 16});
+    newton.set_options(options);
     out.samples = loc.samples;
     if (loc.ok) {
       out.t = loc.parameter;
