@@ -446,6 +446,19 @@ SectionSchema continuation_schema() {
        .default_value = "8",
        .help = "adaptive: halvings of a step before giving up",
        .min = 0.0},
+      {.name = "branch_switch",
+       .kinds = kind_boolean,
+       .default_value = "false",
+       .help = "At a bifurcation found by the stability analysis (solver.stability), perturb the "
+               "state along the unstable mode and re-solve with inertia control to leave the "
+               "unstable branch (docs/stability.md)"},
+      {.name = "branch_amplitude",
+       .kinds = kind_real,
+       .default_value = "0.1",
+       .help = "branch_switch: largest control-point displacement of the perturbation, in mean "
+               "edge lengths",
+       .min = 0.0,
+       .min_exclusive = true},
   };
   s.notes = "With `parameter`, give `values` or `start` + `stop` (+ `steps`).";
   return s;
@@ -903,6 +916,8 @@ Continuation parse_continuation(const Section& s, const toml::table& table, cons
   k.method = s.string("method") == "arc_length" ? Continuation::Method::arc_length
                                                 : Continuation::Method::load;
   k.max_cutbacks = static_cast<int>(s.integer("max_cutbacks"));
+  k.branch_switch = s.boolean("branch_switch");
+  k.branch_amplitude = s.real("branch_amplitude");
   const int steps = static_cast<int>(s.integer("steps"));
   if (!s.has("parameter")) {
     for (const char* key : {"values", "start", "stop"})

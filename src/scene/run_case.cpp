@@ -437,6 +437,31 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                    ", negative eigenvalues " + std::to_string(previous_stability->sample.negative) +
                    " -> " + std::to_string(stability->sample.negative) + ", " + critical->type +
                    fmt(" (cosine %.2e, %.0f re-solves)", critical->cosine, cr.samples));
+          // Branch switching: along the most unstable mode of the step's end state.
+          const auto& pairs = stability->pairs;
+          if (c.continuation.branch_switch &&
+              cr.classification.type == solver::CriticalType::bifurcation && pairs.ok &&
+              pairs.values.size() > 0 && pairs.values[0] < 0.0) {
+            const BranchSwitch bs =
+                switch_branch(newton, state, pairs.vectors.col(0),
+                              c.continuation.branch_amplitude * scene.edge_length());
+            iterations += bs.iterations;
+            if (bs.converged) {
+              state = bs.state;
+              last = bs.newton;
+              scene.set_reference_configuration(state.x);
+              if (scene.rereferences_state()) assembly::Assembler::rereference(state);
+              stability = analyse_state(scene.assembler(), state, c.continuation.values[i],
+                                        last.inertia.known() ? last.inertia.negative : -1,
+                                        c.solver.eigenvalues);
+              log.info("branch switch at step " + std::to_string(i) + fmt(": along %+.0f x mode 0", bs.sign) +
+                       ", negative eigenvalues now " + std::to_string(stability->sample.negative) +
+                       fmt(", energy %.8g pN nm", last.energy.total));
+            } else {
+              log.warning("branch switch at step " + std::to_string(i) + " failed (" +
+                          bs.newton.message + "); staying on the unstable branch");
+            }
+          }
         }
       }
 

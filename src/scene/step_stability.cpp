@@ -123,4 +123,30 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
   return out;
 }
 
+BranchSwitch switch_branch(solver::NewtonSolver& newton, const assembly::State& state,
+                           const Eigen::VectorXd& mode, double amplitude) {
+  BranchSwitch out;
+  const Eigen::MatrixX3d u = solver::mode_displacement(newton.assembler(), mode);
+  const double umax = u.cwiseAbs().maxCoeff();
+  if (!(umax > 0.0)) return out;
+  const solver::NewtonOptions options = newton.options();
+  solver::NewtonOptions minimise = options;
+  minimise.linear.inertia_control = true;
+  newton.set_options(minimise);
+  for (double sign : {1.0, -1.0}) {
+    assembly::State trial = state;
+    trial.x += (sign * amplitude / umax) * u;
+    out.newton = newton.solve(trial);
+    out.iterations += out.newton.iterations;
+    if (out.newton.converged()) {
+      out.converged = true;
+      out.state = std::move(trial);
+      out.sign = sign;
+      break;
+    }
+  }
+  newton.set_options(options);
+  return out;
+}
+
 }  // namespace memshell::scene

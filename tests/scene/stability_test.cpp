@@ -63,5 +63,26 @@ TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
     EXPECT_NE(text.str().find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
 }
 
+TEST(Stability, BranchSwitchWithoutAStableNeighbourStaysOnTheSymmetricBranch) {
+  // Under pressure control the sphere's l = 2 buckling has no nearby stable state (the
+  // vesicle would deflate all the way): the perturbed re-solve with inertia control fails
+  // both ways, the run warns and continues on the symmetric (unstable) branch.
+  const LoadedCase lc = load_case(std::string(MEMSHELL_SOURCE_DIR) +
+                                      "/cases/sphere_pressure_buckling.toml",
+                                  {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]",
+                                   "continuation.branch_switch=true", "solver.max_iterations=15",
+                                   "output.modes=false"});
+  RunSettings settings;
+  settings.out_dir = fs::temp_directory_path() / "memshell_stability_test_switch";
+  fs::remove_all(settings.out_dir);
+  settings.threads = 1;
+  const RunResult r = run_case(lc, settings, Log());
+  ASSERT_TRUE(r.converged);
+  ASSERT_EQ(r.summary.steps.size(), 3u);
+  EXPECT_EQ(r.summary.steps[2].negative_eigenvalues, 5);
+  ASSERT_EQ(r.summary.critical_points.size(), 1u);
+  EXPECT_EQ(r.summary.critical_points[0].type, "bifurcation");
+}
+
 }  // namespace
 }  // namespace memshell::scene

@@ -116,6 +116,10 @@ struct Continuation {
   bool adaptive = false;
   Method method = Method::load;
   int max_cutbacks = 8;
+  /// At a detected bifurcation, perturb along the critical mode and re-solve with inertia
+  /// control (docs/stability.md); amplitude = branch_amplitude * mean edge length.
+  bool branch_switch = false;
+  double branch_amplitude = 0.1;
 };
 
 /// [solver]

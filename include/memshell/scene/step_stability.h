@@ -62,4 +62,18 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
                               const assembly::State& end, const StateStability& b, int count,
                               bool locate);
 
+/// Branch switching (continuation.branch_switch): the state x + U, U the free-dof mode as a
+/// control-point field scaled to largest displacement `amplitude` (nm), re-solved by Newton
+/// with inertia control on (minimisation, so it leaves the unstable branch if a stable
+/// state is near); then, if that fails, x - U. The Newton options are restored on return.
+struct BranchSwitch {
+  bool converged = false;
+  assembly::State state;       ///< the new state (if converged)
+  solver::NewtonResult newton; ///< of the successful (or last) attempt
+  double sign = 0.0;           ///< +1 or -1: the direction that converged
+  int iterations = 0;          ///< Newton iterations of all attempts
+};
+BranchSwitch switch_branch(solver::NewtonSolver& newton, const assembly::State& state,
+                           const Eigen::VectorXd& mode, double amplitude);
+
 }  // namespace memshell::scene
