@@ -97,17 +97,31 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
     fixed_dofs_.push_back(d);
     fixed_values_.push_back(v);
   }
+  build_tasks();
+
+  // Free dofs: neither fixed nor idle. A control point that no integrated element of any
+  // term or constraint touches (e.g. the outer ring of the ghost layer after a global
+  // subdivision, control_mesh.h) has a zero row and column: kept as an unknown it makes the
+  // Hessian singular, so every Cholesky attempt fails and inertia control shifts the whole
+  // system on every iteration (a Levenberg-Marquardt crawl even on linear problems). Such
+  // dofs are held at their values instead (not fixed: apply_fixed leaves them alone).
+  std::vector<char> touched(dof_count(), 0);
+  const int item_total = surface_count() + static_cast<int>(boundary_.size());
+  for (int i = 0; i < item_total; ++i) {
+    if (task_starts_[i] == task_starts_[i + 1]) continue;
+    for (ControlId c : element(i).controls)
+      for (int k = 0; k < 3; ++k) touched[dof_index(c, k)] = 1;
+  }
   free_index_.assign(dof_count(), -1);
   for (const auto& [d, v] : fixed_map) free_index_[d] = -2;
   for (int d = 0; d < dof_count(); ++d)
-    if (free_index_[d] == -1) {
+    if (free_index_[d] == -1 && touched[d]) {
       free_index_[d] = static_cast<int>(free_dofs_.size());
       free_dofs_.push_back(d);
     } else {
       free_index_[d] = -1;
+      if (!touched[d]) ++idle_dof_count_;
     }
-
-  build_tasks();
   for (const auto* list : {&surface_, &boundary_})
     for (const ElementBasis& b : *list) max_points_ = std::max(max_points_, b.quadrature_count());
   const int item_count = surface_count() + static_cast<int>(boundary_.size());

@@ -249,5 +249,46 @@ TEST(RunCase, ResumeWithoutCheckpointIsAnInputError) {
   EXPECT_THROW(run_case(lc, rs, Log()), InputError);
 }
 
+TEST(Scene, GhostControlPointsNoElementUsesAreNotUnknowns) {
+  // A graded annulus has faces with two extraordinary vertices, so the control mesh is
+  // refined once and the outer ring of the ghost layer then lies in no integrated patch
+  // (control_mesh.h). Kept as unknowns those dofs gave zero rows: the Hessian was singular,
+  // every Cholesky failed, and inertia control shifted every Newton step (16 iterations on
+  // the 10-degree Piezo step, 11 without; the linear small-slope problem took 18).
+  const char* annulus =
+      "[mesh]\ngenerator = \"annulus\"\ninner = 11.0\nouter = 30.0\nedge_length = 2.0\n"
+      "edge_length_outer = 4.0\n[material]\nkB = 30.0\n[constraints]\ntension = 1.0\n"
+      "[[boundary]]\nloop = \"inner\"\ncondition = \"slope\"\nangle_deg = 2.0\n"
+      "[[boundary]]\nloop = \"outer\"\ncondition = \"roller\"\n";
+  const LoadedCase lc = load_case_from_string(annulus, "annulus.toml");
+  Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+  const auto& A = scene.assembler();
+  ASSERT_GT(A.idle_dof_count(), 0) << "the mesh should need the global refinement";
+  EXPECT_EQ(A.free_dof_count() + A.idle_dof_count() + static_cast<int>(scene.fixed_dofs().size()),
+            A.dof_count());
+  auto s = scene.initial_state();
+  assembly::SystemValues v = A.make_values();
+  A.assemble(s, {true, true}, v);
+  const auto& P = A.pattern();
+  for (int col = 0; col < A.free_dof_count(); ++col) {
+    const int last = P.column_starts[col + 1] - 1;  // upper CSC: the diagonal closes a column
+    ASSERT_EQ(P.row_indices[last], col);
+    EXPECT_GT(v.hessian[last], 0.0) << "free dof " << A.free_dof(col) << " has no stiffness";
+  }
+  // Near the solution the Hessian is positive definite, so the last Newton steps are taken
+  // unshifted and converge quadratically (with the zero rows every step was shifted). The
+  // first steps may be shifted: the slope penalty is indefinite while the rim is far from
+  // its target (docs/solver.md).
+  solver::NewtonSolver newton(A);
+  const auto nr = newton.solve(s);
+  ASSERT_TRUE(nr.converged()) << nr.message;
+  ASSERT_GE(nr.history.size(), 4u);
+  for (std::size_t k = nr.history.size() - 3; k < nr.history.size(); ++k)
+    EXPECT_EQ(nr.history[k].shift, 0.0) << "iteration " << k;
+  const auto& h = nr.history;
+  const std::size_t n = h.size();
+  EXPECT_LT(h[n - 1].relative_residual, 1e-3 * h[n - 2].relative_residual);  // quadratic tail
+}
+
 }  // namespace
 }  // namespace memshell::scene

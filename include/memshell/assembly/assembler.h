@@ -4,7 +4,8 @@
 // Lagrangian L = E + sum_k lambda_k (G_k - G_k0) in a fixed upper-triangular CSC pattern.
 //
 // Structure (built once in the constructor):
-//  - free dofs: all 3 * control_count dofs minus the fixed ones, numbered in increasing
+//  - free dofs: all 3 * control_count dofs minus the fixed ones and minus the idle ones
+//    (touched by no element that a term or constraint integrates), numbered in increasing
 //    global dof order;
 //  - the pattern of the free Hessian (SparsePattern), reused for every assembly;
 //  - a greedy colouring of all elements (surface then boundary) by shared control points.
@@ -85,6 +86,8 @@ class Assembler {
   int control_count() const { return control_count_; }
   int dof_count() const { return 3 * control_count_; }
   int free_dof_count() const { return static_cast<int>(free_dofs_.size()); }
+  /// Dofs that no integrated element touches (held at their values, not unknowns).
+  int idle_dof_count() const { return idle_dof_count_; }
   int constraint_count() const { return static_cast<int>(constraints_.size()); }
   int term_count() const { return static_cast<int>(terms_.size()); }
   int colour_count() const { return static_cast<int>(colours_.size()); }
@@ -173,6 +176,7 @@ class Assembler {
                      double* h_values) const;
 
   int control_count_ = 0;
+  int idle_dof_count_ = 0;
   std::vector<discretisation::ElementBasis> surface_;
   std::vector<discretisation::ElementBasis> boundary_;
   std::vector<TermBinding> terms_;
