@@ -68,13 +68,21 @@ LoadSteppingResult ramp_parameter(NewtonSolver& newton, assembly::State& state,
     const double step = std::min(dp, direction * (o.end - p));  // do not overshoot end
     const double p_next = p + direction * step;
     assembly::State trial = state;
+    if (set_parameter) set_parameter(p_next, trial);
     if (o.extrapolate && have_previous && last_dp != 0.0) {
       const double ratio = step / last_dp;
-      trial.x = state.x + ratio * (state.x - previous.x);
+      assembly::State predicted = state;
+      predicted.x = state.x + ratio * (state.x - previous.x);
       if (previous.multipliers.size() == state.multipliers.size())
-        trial.multipliers = state.multipliers + ratio * (state.multipliers - previous.multipliers);
+        predicted.multipliers = state.multipliers + ratio * (state.multipliers - previous.multipliers);
+      if (set_parameter) set_parameter(p_next, predicted);
+      // Keep the secant prediction only where it helps (header comment).
+      const double r_predicted = newton.residual_norm(predicted);
+      const double r_plain = newton.residual_norm(trial);
+      if (std::isfinite(r_predicted) && r_predicted < r_plain) trial = std::move(predicted);
+      else log.info(fmt("load step  p = %.6g: secant predictor rejected (|F| %.3g > %.3g)", p_next,
+                        r_predicted, r_plain));
     }
-    if (set_parameter) set_parameter(p_next, trial);
     NewtonResult nr = newton.solve(trial);
     if (nr.converged()) {
       previous = state;

@@ -67,6 +67,15 @@ NewtonSolver::Residual NewtonSolver::residual(const assembly::State& s,
   return r;
 }
 
+double NewtonSolver::residual_norm(const assembly::State& s) {
+  assembly::State t = s;
+  assembler_.apply_fixed(t.x);
+  if (t.multipliers.size() != assembler_.constraint_count())
+    t.multipliers = Eigen::VectorXd::Zero(assembler_.constraint_count());
+  assembler_.assemble(t, assembly::AssemblyRequest{true, false}, trial_);
+  return residual(t, trial_).norm;
+}
+
 NewtonResult NewtonSolver::solve(assembly::State& state) {
   const NewtonOptions& o = options_;
   const int m = assembler_.constraint_count();

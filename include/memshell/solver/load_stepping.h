@@ -9,7 +9,13 @@
 //
 // Predictor: with `extrapolate`, the first Newton iterate at p_{k+1} is the secant
 // extrapolation x_k + (dp_new / dp_old) (x_k - x_{k-1}) (multipliers likewise), which
-// usually saves an iteration or two on smooth branches; otherwise x_k itself.
+// usually saves an iteration or two on smooth branches; otherwise x_k itself. The
+// prediction is kept only if its residual at p_{k+1} is below that of x_k: the secant
+// also extrapolates whatever drifted between the two states, e.g. the in-plane
+// reparametrisation that the Helfrich energy does not see (a fluid membrane) and the
+// previous-step stabilisation lets through, and pushed into stiff rim penalties that
+// drift costs far more than the prediction saves (measured on the Piezo1 slope ramp:
+// |F| = 1.1e7 at the predicted start against 1.8e4 at x_k; docs/solver.md).
 //
 // The parameter acts on the problem only through set_parameter (the scene sets H0, a
 // force, a fixed displacement through Assembler::set_fixed_value or a constraint target).

@@ -131,6 +131,10 @@ class NewtonSolver {
   /// @param[in,out] state  converged state on success; unchanged on failure
   NewtonResult solve(assembly::State& state);
 
+  /// ||F|| (pN; the norm the solver tests) at state s with fixed values applied, e.g. to
+  /// compare two starting points. Non-finite if the state is.
+  double residual_norm(const assembly::State& s);
+
   const NewtonOptions& options() const { return options_; }
   void set_options(const NewtonOptions& o) { options_ = o; }
   /// Progress hook: called with every history row as it is made.
