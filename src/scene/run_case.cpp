@@ -256,10 +256,14 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     const Eigen::MatrixX3d X0 = state.x;  // the start, also when resuming
     const discretisation::LimitMesh ref_mesh = scene.surface_at(X0).limit_mesh(splits);
     const std::size_t n_display = ref_mesh.mesh.vertex_count();
-    std::vector<double> H0_display;
-    if (scene.has_H0())
+    // H0 over the reference display points for the step being written (the field may be
+    // ramped: coat radius, H0 inside), so evaluated per written step, not once.
+    const auto H0_display = [&] {
+      std::vector<double> v;
       for (std::size_t i = 0; i < n_display; ++i)
-        H0_display.push_back(scene.H0_at(ref_mesh.mesh.positions[ref_mesh.mesh.vertex(i)]));
+        v.push_back(scene.H0_at(ref_mesh.mesh.positions[ref_mesh.mesh.vertex(i)]));
+      return v;
+    };
     fs::create_directories(settings.out_dir / "steps");
     std::vector<std::pair<double, std::string>> pvd;
 
@@ -336,6 +340,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
 
     // Stability of the previous converged step (critical points between steps).
     std::optional<StateStability> previous_stability;
+    std::vector<std::string> unrelaxed;  // steps whose stabilisation passes did not finish
     double eigen_seconds = 0.0;
     bool warned_inactive = false;
     for (std::size_t i = first_step; i < n_steps; ++i) {
@@ -378,9 +383,11 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           assembly::State trial = state;
           solver::NewtonResult nr = newton.solve(trial);
           if (!nr.converged()) {
-            log.warning("stabilisation pass " + std::to_string(passes) + " of step " +
-                        std::to_string(i) + " did not converge (" + nr.message +
-                        "); keeping the step's state");
+            const std::string note = "stabilisation pass " + std::to_string(passes + 2) +
+                                     " of step " + std::to_string(i) + " did not converge (" +
+                                     nr.message + "); the step keeps the state of the pass before";
+            log.warning(note);
+            unrelaxed.push_back(note);
             break;
           }
           iterations += nr.iterations;
@@ -393,6 +400,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           state = trial;
           last = std::move(nr);
           if (done) break;
+          if (passes + 1 == max_passes)
+            unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
+                                "still moving after the last of " + std::to_string(max_passes + 1) +
+                                " passes (raise material.stabilisation.passes)");
         }
         scene.set_reference_configuration(state.x);
         if (scene.rereferences_state()) assembly::Assembler::rereference(state);
@@ -517,7 +528,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           fields.push_back({"H", 1, std::vector<double>(lm.H.data(), lm.H.data() + lm.H.size())});
         if (wants_field(c.output, "K"))
           fields.push_back({"K", 1, std::vector<double>(lm.K.data(), lm.K.data() + lm.K.size())});
-        if (scene.has_H0() && wants_field(c.output, "H0")) fields.push_back({"H0", 1, H0_display});
+        if (scene.has_H0() && wants_field(c.output, "H0")) fields.push_back({"H0", 1, H0_display()});
         if (wants_field(c.output, "normal")) {
           output::VtkField f{"normal", 3, {}};
           for (Eigen::Index v = 0; v < lm.normals.rows(); ++v)
@@ -558,7 +569,11 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       previous_stability = std::move(stability);
       if (last_step) {
         summary.status = "converged";
-        summary.reason = "";
+        // Converged, but say where the stabilisation bias was not fully relaxed (a note, not
+        // a failure: every step is an equilibrium of the stabilised problem).
+        summary.reason = unrelaxed.empty() ? std::string() : unrelaxed.front();
+        if (unrelaxed.size() > 1)
+          summary.reason += " (and " + std::to_string(unrelaxed.size() - 1) + " more such notes)";
       }
       write_outputs();
       write_checkpoint(settings.out_dir / kCheckpointFile,

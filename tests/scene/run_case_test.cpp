@@ -8,6 +8,7 @@
 #include <iostream>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -199,6 +200,55 @@ TEST(RunCase, RigidBodyDofsCarryNoReaction) {
   const std::vector<const physics::Term*> bending{scene.assembler().terms().front().term};
   const double scale = full_gradient(scene, s0, &bending).cwiseAbs().maxCoeff();
   EXPECT_LT(reaction, 1e-8 * scale) << "reaction " << reaction << " scale " << scale;
+}
+
+TEST(RunCase, UnfinishedStabilisationPassesAreNotedInTheSummary) {
+  // Two passes do not relax the ellipsoid's in-plane stabilisation (8 do, the default):
+  // the run is an equilibrium of the stabilised problem and converges, but the summary
+  // must say that the bias was not fully removed (it said nothing before).
+  const std::string fixed = [&] {  // passes belongs to [material.stabilisation]
+    std::string t(kEllipsoid);
+    const std::string key = "mu = 0.01\n";
+    t.insert(t.find(key) + key.size(), "passes = 2\n");
+    return t;
+  }();
+  const LoadedCase lc = load_case_from_string(fixed, "ellipsoid.toml");
+  RunSettings rs;
+  rs.out_dir = fresh_dir("ellipsoid_two_passes");
+  const RunResult r = run_case(lc, rs, Log());
+  ASSERT_TRUE(r.converged);
+  EXPECT_EQ(r.summary.status, "converged");
+  EXPECT_NE(r.summary.reason.find("stabilisation"), std::string::npos) << r.summary.reason;
+}
+
+TEST(RunCase, WrittenH0FollowsTheRampedField) {
+  // The H0 point data of each written step is the field of that step (it was evaluated
+  // once, so a ramped coat showed its first value in every step).
+  const std::string text =
+      "[mesh]\ngenerator = \"disk\"\nradius = 60.0\nedge_length = 15.0\n"
+      "[material]\nkB = 40.0\n[material.H0_field]\ntype = \"disk_tanh\"\nradius = 20.0\nwidth = 5.0\n"
+      "value_inside = 0.001\nvalue_outside = 0.0\n[constraints]\ntension = 0.01\n"
+      "[[boundary]]\nloop = \"outer\"\ncondition = \"clamped\"\n"
+      "[continuation]\nparameter = \"material.H0_field.value_inside\"\nvalues = [0.001, 0.003]\n"
+      "[output]\nformats = []\nfields = [\"H0\"]\n";
+  const LoadedCase lc = load_case_from_string(text, "coat.toml");
+  RunSettings rs;
+  rs.out_dir = fresh_dir("coat_h0");
+  ASSERT_TRUE(run_case(lc, rs, Log()).converged);
+  auto max_H0 = [&](const char* file) {
+    std::ifstream in(rs.out_dir / "steps" / file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string t = ss.str();
+    const auto at = t.find("Name=\"H0\"");
+    EXPECT_NE(at, std::string::npos);
+    std::istringstream values(t.substr(t.find('>', at) + 1));
+    double v = 0.0, m = -1.0;
+    while (values >> v) m = std::max(m, v);
+    return m;
+  };
+  EXPECT_NEAR(max_H0("step_0000.vtp"), 0.001, 1e-5);
+  EXPECT_NEAR(max_H0("step_0001.vtp"), 0.003, 1e-5);  // the tanh at the centre: 0.99966
 }
 
 TEST(RunCase, ClampedDiskUnderPointForce) {
