@@ -3,7 +3,10 @@
 
 #include "memshell/solver/load_stepping.h"
 
+#include <algorithm>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -108,4 +111,29 @@ TEST(LoadStepping, MinimumStepFailureKeepsTheLastConvergedState) {
 }
 
 }  // namespace
+TEST(LoadStepping, SecantPredictorIsRejectedWhenItStartsFurtherFromEquilibrium) {
+  // The load rises to p = 0.5 and falls back: at p = 0.75 the equilibrium is that of
+  // p = 0.25, so the secant prediction x(0.5) + (x(0.5) - x(0.25)) starts further away than
+  // x(0.5) itself and must be dropped; on the rising part it is kept.
+  Net net;
+  NewtonSolver newton(*net.assembler);
+  State s = net.assembler->make_state(net.grid.x);
+  LoadSteppingOptions o;
+  o.initial_step = 0.25;
+  o.growth = 1.0;
+  std::vector<std::string> rejected;
+  const Log log(
+      [&](LogLevel, const std::string& m) {
+        if (m.find("secant predictor rejected") != std::string::npos) rejected.push_back(m);
+      },
+      LogLevel::debug);
+  const SetParameter tent = [&](double p, State&) { net.load.set_force(std::min(p, 1.0 - p) * net.f0); };
+  const LoadSteppingResult r = ramp_parameter(newton, s, o, tent, {}, log);
+  ASSERT_TRUE(r.completed) << r.message;
+  ASSERT_EQ(rejected.size(), 1u);  // p = 0.75 only (p = 0.5 extrapolates the rise)
+  EXPECT_NE(rejected.front().find("p = 0.75"), std::string::npos) << rejected.front();
+  // The end (load 0) is the flat net again.
+  EXPECT_LT((s.x - net.grid.x).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
 }  // namespace memshell::solver
