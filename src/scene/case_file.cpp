@@ -581,10 +581,13 @@ SectionSchema measure_schema() {
                "on 20 cuts at heights of the displacement `component`, median; 0 when "
                "axisymmetric); `coat_area` (area of the spontaneous-curvature coat in the current "
                "configuration, ∫ (H0 − H0_min)/(H0_max − H0_min) dA over the quadrature points, "
-               "nm²; 0 for a constant H0)",
+               "nm²; 0 for a constant H0); `neck_axis_ratio` (ratio ≥ 1 of the principal axes "
+               "of the tube's cross-section, from its second area moments over the band "
+               "between `above_base` and `below_tip` around `axis`; 1 when axisymmetric, a/b "
+               "for an elliptic section)",
        .allowed = {"reaction_force", "displacement", "max_H", "min_H", "footprint_radius",
                    "symmetry", "area", "volume", "tube_radius", "rim_asymmetry",
-                   "delta_h_median", "coat_area"}},
+                   "delta_h_median", "coat_area", "neck_axis_ratio"}},
       {.name = "name",
        .kinds = kind_string,
        .help = "Column name (letters, digits, `_`; default: the type)"},
@@ -1013,13 +1016,15 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                                {"tube_radius", T::tube_radius},
                                {"rim_asymmetry", T::rim_asymmetry},
                                {"delta_h_median", T::delta_h_median},
-                               {"coat_area", T::coat_area}});
+                               {"coat_area", T::coat_area},
+                               {"neck_axis_ratio", T::neck_axis_ratio}});
     const bool needs_region = m.type == T::reaction_force || m.type == T::displacement;
     m.where = parse_selector(s, !needs_region);
     if (m.type == T::displacement && m.where.kind != K::nearest_vertex)
       throw InputError("a displacement measure is taken at one vertex: give point = [x, y, z]",
                        m.where.file, m.where.key, m.where.line);
-    if (m.type == T::tube_radius && m.where.kind != K::all && m.where.kind != K::cylinder)
+    if ((m.type == T::tube_radius || m.type == T::neck_axis_ratio) && m.where.kind != K::all &&
+        m.where.kind != K::cylinder)
       throw InputError("a tube_radius measure takes its axis from axis = [x, y, z] (+ axis_point)",
                        m.where.file, m.where.key, m.where.line);
     m.above_base = s.real("above_base");
@@ -1257,6 +1262,8 @@ std::string to_string(Measure::Type t) {
       return "delta_h_median";
     case Measure::Type::coat_area:
       return "coat_area";
+    case Measure::Type::neck_axis_ratio:
+      return "neck_axis_ratio";
   }
   return "?";
 }

@@ -10,6 +10,7 @@
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/discretisation/surface_point.h"
 #include "memshell/scene/delta_h_median.h"
+#include "memshell/scene/neck_shape.h"
 #include "memshell/scene/region_selector.h"
 #include "memshell/scene/rim_measures.h"
 #include "memshell/scene/select_controls.h"
@@ -211,6 +212,19 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
                     : tube_radius(surf, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(),
                                   m.above_base, m.below_tip)
                           .radius;
+        break;
+      }
+      case T::neck_axis_ratio: {
+        // The band of tube_radius (same keys), as the slab of the neck_shape moments.
+        const bool cyl = m.where.kind == RegionSelector::Kind::cylinder;
+        const Eigen::Vector3d p0 = cyl ? m.where.point : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d ax = cyl ? m.where.axis : Eigen::Vector3d::UnitZ();
+        const TubeRadius t = tube_radius(surf, p0, ax, m.above_base, m.below_tip);
+        value = t.band_high > t.band_low
+                    ? neck_shape(surf, p0, ax, 0.5 * (t.band_low + t.band_high),
+                                 0.5 * (t.band_high - t.band_low))
+                          .axis_ratio
+                    : 1.0;
         break;
       }
       case T::footprint_radius:

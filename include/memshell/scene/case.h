@@ -163,7 +163,8 @@ struct Measure {
     tube_radius,
     rim_asymmetry,
     delta_h_median,
-    coat_area
+    coat_area,
+    neck_axis_ratio
   };
   Type type = Type::displacement;
   std::string name;  ///< column name (default: the type)
