@@ -211,5 +211,47 @@ TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
   }
 }
 
+TEST(PiezoFootprintCase, SlopeRampReachesSeventyDegrees) {
+  namespace fs = std::filesystem;
+  // The paper's dome angle. Before session 3 the ramp stalled past 10-12 degrees: idle ghost
+  // dofs made K singular, the secant predictor pushed in-plane drift into the rim penalty,
+  // and the default rim penalty was too stiff for a steep rim (docs/cases/piezo_footprint.md,
+  // section 5). Coarse mesh (2325 dofs, ~9 s CPU), gamma = 1 pN/nm, three 25-degree steps.
+  const LoadedCase lc = load_case(
+      (fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "piezo_footprint.toml").string(),
+      {"constraints.tension=1.0", "mesh.outer=30.0", "mesh.edge_length=2.5",
+       "mesh.edge_length_outer=6.0", "boundary.0.penalty=100.0",
+       "continuation.values=[20.0, 45.0, 70.0]", "output.formats=[]"});
+  RunSettings rs;
+  rs.out_dir = fs::temp_directory_path() / "memshell_piezo_seventy_test";
+  fs::remove_all(rs.out_dir);
+  fs::create_directories(rs.out_dir);
+  rs.quiet = true;
+  const RunResult r = run_case(lc, rs, Log());
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  ASSERT_EQ(r.summary.steps.size(), 3u);
+  auto m = [](const output::StepRecord& st, const std::string& name) {
+    for (const auto& [n, v] : st.measures)
+      if (n == name) return v;
+    ADD_FAILURE() << "no measure " << name;
+    return 0.0;
+  };
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& st = r.summary.steps[i];
+    EXPECT_LE(st.newton_iterations, 40) << "step " << i;  // measured 12, 12, 27
+    ASSERT_TRUE(st.negative_eigenvalues.has_value());
+    EXPECT_EQ(*st.negative_eigenvalues, 0) << "the axisymmetric state is stable";
+    // Mesh noise on this coarse rim: measured 2.7e-3 .. 4.3e-3 (1e-5 on the 1.5 nm rim).
+    EXPECT_LT(m(st, "rim_m3"), 1e-2) << "no three-fold deformation of a circular rim";
+    if (i > 0) {
+      const auto& prev = r.summary.steps[i - 1];
+      // u(a) = -z_outer grows with the slope; the footprint narrows (measured on the finer
+      // mesh: 18.82 -> 17.69 nm from 20 to 70 degrees).
+      EXPECT_GT(-m(st, "z_outer"), -m(prev, "z_outer") + 0.5);
+      EXPECT_LT(m(st, "footprint"), m(prev, "footprint"));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace memshell::scene
