@@ -338,12 +338,30 @@ SectionSchema constraints_schema() {
        .default_value = "0.0",
        .unit = "pN/nm²",
        .help = "Pressure difference inside − outside (closed surfaces, energy −p V)"},
+      {.name = "area_modulus",
+       .kinds = kind_real,
+       .unit = "pN/nm",
+       .help = "area = `local`: modulus K_a of the augmented Lagrangian ∫[λ(J−1) + K_a/2 "
+               "(J−1)²] dA (absent: max(1e4 kB/h², 100 γ), h the mean edge length); larger "
+               "values need fewer Uzawa updates: docs/solver.md",
+       .min = 0.0,
+       .min_exclusive = true},
+      {.name = "area_tolerance",
+       .kinds = kind_real,
+       .default_value = "1e-6",
+       .help = "area = `local`: the Uzawa updates λ ← λ + K_a (J−1) after each step stop when "
+               "max |J−1| over the quadrature points is at most this (at most 30 updates)",
+       .min = 0.0,
+       .min_exclusive = true},
   };
   s.notes =
       "`volume` and `reduced_volume` exclude each other; a volume constraint excludes a "
       "`pressure` (the pressure is then its multiplier) and `area = \"global\"` excludes a "
       "`tension` (the tension is then its multiplier). Volume and pressure need a closed "
-      "surface.";
+      "surface. `area = \"local\"` (J = 1 at every quadrature point, against the initial "
+      "configuration) reports max |J−1| and the mean multiplier (a tension) per step as "
+      "measures `local_area_error` and `local_area_tension`; `area_modulus` and "
+      "`area_tolerance` apply to it only.";
   return s;
 }
 
@@ -793,6 +811,12 @@ Constraints parse_constraints(const Section& s) {
   k.reduced_volume = s.optional_real("reduced_volume");
   k.tension = s.real("tension");
   k.pressure = s.real("pressure");
+  k.area_modulus = s.optional_real("area_modulus");
+  k.area_tolerance = s.real("area_tolerance");
+  if (k.area != A::local && (s.has("area_modulus") || s.has("area_tolerance")))
+    s.fail(s.has("area_modulus") ? "area_modulus" : "area_tolerance",
+           "area_modulus and area_tolerance belong to area = \"local\" (the augmented "
+           "Lagrangian of J = 1); remove them or set area = \"local\"");
   if (k.reduced_volume && k.volume != Constraints::Volume::none)
     s.fail("reduced_volume", "give either 'volume' or 'reduced_volume', not both");
   if (k.reduced_volume && k.area == A::none)
@@ -806,7 +830,9 @@ Constraints parse_constraints(const Section& s) {
   if (k.area == A::global && s.has("tension") && k.tension != 0.0)
     s.fail("tension",
            "area = \"global\" and a tension contradict each other (the tension is the multiplier "
-           "of the area constraint); use area = \"local\" or \"none\" with a reservoir tension");
+           "of the area constraint); use area = \"none\" with a reservoir tension, or "
+           "area = \"local\" (open surfaces: the tension then acts at the rim, which draws "
+           "area in)");
   return k;
 }
 

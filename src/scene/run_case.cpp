@@ -31,6 +31,7 @@
 #include "memshell/mesh/io/write_mesh.h"
 #include "memshell/mesh/topology.h"
 #include "memshell/output/vtk_writer.h"
+#include "memshell/physics/quadrature_field.h"
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/checkpoint.h"
 #include "memshell/scene/measures.h"
@@ -97,6 +98,10 @@ bool wants_field(const OutputSettings& o, const std::string& name) {
 // control net slide in-plane (a discretisation effect of the coarse mesh, h = 20 nm against
 // lambda = 44.7 nm) and converge slowly; 8 is the compromise between bias and run time.
 constexpr int kPassesClosed = 8, kPassesOpen = 1;
+// Cap on the Uzawa updates of the local area multiplier field per step (scene.h); each
+// update contracts max |J - 1| by a roughly constant factor (docs/solver.md "Local area
+// incompressibility").
+constexpr int kUzawaMax = 30;
 
 std::string table_text(const toml::table& t) {
   std::ostringstream os;
@@ -372,39 +377,83 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                                static_cast<int>(i), last.relative_residual);
       }
       scene.apply_case(step_cases[i]);
-      int passes = 0;
+      // Relaxation after the step: passes of the previous-step stabilisation (re-solve
+      // against the re-referenced shear metric) and, with area = "local", Uzawa updates
+      // lambda <- lambda + K_a (J - 1) of the multiplier field, each followed by one Newton
+      // re-solve, until both are done (scene.h; docs/solver.md "Local area
+      // incompressibility").
+      int passes = 0, uzawa = 0;
       const int asked = c.material.stabilisation ? c.material.stabilisation->passes : 0;
       const int max_passes =
           (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1;
-      if (scene.stabilisation_follows_steps() && scene.stabilisation_modulus() > 0.0) {
-        for (; passes < max_passes; ++passes) {
+      const bool relax_stabilisation =
+          scene.stabilisation_follows_steps() && scene.stabilisation_modulus() > 0.0;
+      bool stab_pending = relax_stabilisation && max_passes > 0;
+      double area_error = scene.local_area_error(state);
+      bool area_pending = scene.has_local_area() && area_error > c.constraints.area_tolerance;
+      while (stab_pending || area_pending) {
+        if (stab_pending) {
           scene.set_reference_configuration(state.x);
           if (scene.rereferences_state()) assembly::Assembler::rereference(state);
-          assembly::State trial = state;
-          solver::NewtonResult nr = newton.solve(trial);
-          if (!nr.converged()) {
-            const std::string note = "stabilisation pass " + std::to_string(passes + 2) +
-                                     " of step " + std::to_string(i) + " did not converge (" +
-                                     nr.message + "); the step keeps the state of the pass before";
-            log.warning(note);
-            unrelaxed.push_back(note);
-            break;
-          }
-          iterations += nr.iterations;
-          // Done when the pass starts in equilibrium of the unstabilised problem to
-          // sqrt(tolerance) (the stabilisation gradient vanishes at its reference; energies are
-          // stationary, so their error is second order in that residual).
-          const double start_residual =
-              nr.history.empty() ? 0.0 : nr.history.front().relative_residual;
-          const bool done = nr.iterations == 0 || start_residual <= std::sqrt(c.solver.tolerance);
-          state = trial;
-          last = std::move(nr);
-          if (done) break;
-          if (passes + 1 == max_passes)
+        }
+        std::optional<physics::QuadratureField> lambda_before;
+        if (area_pending) {
+          lambda_before = scene.local_multipliers();
+          scene.update_local_area(state);
+          ++uzawa;
+        }
+        assembly::State trial = state;
+        solver::NewtonResult nr = newton.solve(trial);
+        if (!nr.converged()) {
+          const std::string what =
+              stab_pending ? "stabilisation pass " + std::to_string(passes + 2)
+                           : "local area Uzawa update " + std::to_string(uzawa);
+          const std::string note = what + " of step " + std::to_string(i) +
+                                   " did not converge (" + nr.message +
+                                   "); the step keeps the state of the pass before";
+          if (lambda_before) scene.set_local_multipliers(*lambda_before);
+          log.warning(note);
+          unrelaxed.push_back(note);
+          break;
+        }
+        iterations += nr.iterations;
+        // Stabilisation done when the pass starts in equilibrium of the unstabilised problem
+        // to sqrt(tolerance) (the stabilisation gradient vanishes at its reference; energies
+        // are stationary, so their error is second order in that residual).
+        const double start_residual =
+            nr.history.empty() ? 0.0 : nr.history.front().relative_residual;
+        const bool stab_done =
+            nr.iterations == 0 || start_residual <= std::sqrt(c.solver.tolerance);
+        state = trial;
+        last = std::move(nr);
+        if (stab_pending) {
+          if (stab_done) {
+            stab_pending = false;
+          } else if (++passes == max_passes) {
+            stab_pending = false;
             unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
                                 "still moving after the last of " + std::to_string(max_passes + 1) +
                                 " passes (raise material.stabilisation.passes)");
+          }
         }
+        if (scene.has_local_area()) {
+          area_error = scene.local_area_error(state);
+          log.debug(fmt("step %.0f: Uzawa update %.0f, max |J - 1| = %.3e, mean multiplier "
+                        "%.6g pN/nm",
+                        double(i), double(uzawa), area_error, scene.mean_local_multiplier()));
+          area_pending = area_error > c.constraints.area_tolerance;
+          if (area_pending && uzawa == kUzawaMax) {
+            area_pending = false;
+            const std::string note =
+                "step " + std::to_string(i) + ": local area J = 1 not reached after " +
+                std::to_string(kUzawaMax) + fmt(" Uzawa updates (max |J - 1| = %.3e > ", area_error) +
+                fmt("%.1e; raise constraints.area_modulus)", c.constraints.area_tolerance);
+            log.warning(note);
+            unrelaxed.push_back(note);
+          }
+        }
+      }
+      if (relax_stabilisation) {
         scene.set_reference_configuration(state.x);
         if (scene.rereferences_state()) assembly::Assembler::rereference(state);
       }
@@ -509,6 +558,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       if (scene.volume_constraint() >= 0)
         rec.measures.emplace_back("pressure_multiplier",
                                   -state.multipliers[scene.volume_constraint()]);
+      // Local area: max |J - 1| and the mean multiplier lambda, the membrane tension (pN/nm).
+      if (scene.has_local_area()) {
+        rec.measures.emplace_back("local_area_error", area_error);
+        rec.measures.emplace_back("local_area_tension", scene.mean_local_multiplier());
+        rec.measures.emplace_back("local_area_tension_spread", scene.local_multiplier_spread());
+        rec.measures.emplace_back("local_area_updates", static_cast<double>(uzawa));
+      }
       summary.steps.push_back(rec);
 
       const bool last_step = i + 1 == n_steps;
@@ -584,6 +640,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                fmt("  total = %.8g  residual = %.2e  newton = %.0f", rec.energy.total, rec.residual,
                    iterations) +
                (passes > 0 ? fmt("  (%.0f stabilisation passes)", passes) : std::string()) +
+               (scene.has_local_area()
+                    ? fmt("  (%.0f Uzawa updates, max |J - 1| %.2e, tension %.4g pN/nm)", uzawa,
+                          area_error, scene.mean_local_multiplier())
+                    : std::string()) +
                (rec.min_eigenvalue ? fmt("  min eigenvalue %.3e (%.2f s)", *rec.min_eigenvalue,
                                          eigen_seconds)
                                    : std::string()) +

@@ -37,6 +37,8 @@ constexpr double kPositionPenaltyFactor = 1e3;
 constexpr double kSlopePenaltyFactor = 1e3;
 // Default stabilisation mu = 1e-3 kB / h^2 (scene.h).
 constexpr double kStabilisationFactor = 1e-3;
+// Default local area modulus K_a = max(1e4 kB / h^2, 100 gamma) (scene.h).
+constexpr double kLocalAreaFactor = 1e4;
 
 double mean_edge_length(const mesh::TriangleMesh& m) {
   double sum = 0.0;
@@ -127,6 +129,7 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       qp_area.push_back(e.weights[q] * sp.area_element);
     }
   }
+  qp_area_ = qp_area;
   // Input face of every surface element.
   std::vector<mesh::FaceId> element_face(elements.size());
   for (std::size_t i = 0; i < elements.size(); ++i)
@@ -141,11 +144,6 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     for (const auto& l : s.loads) need_pressure |= l.type == Load::Type::pressure;
     has_H0_ |= s.material.H0 != 0.0 || s.material.H0_field.has_value();
   }
-  if (c.constraints.area == Constraints::Area::local)
-    throw InputError(
-        "area = \"local\" is not supported by `memshell run` yet (the LocalAreaTerm exists but "
-        "its Uzawa multiplier updates are not wired into the continuation); use \"global\"",
-        c.file, "constraints.area", c.line("constraints.area"));
   if (need_pressure && !surface_->closed())
     throw InputError("a pressure needs a closed surface; use a band_pressure load on open ones",
                      c.file, "constraints.pressure", c.line("constraints.pressure"));
@@ -332,13 +330,32 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
   // Dilational stabilisation (scene.h): where nothing holds the reference configuration
   // (no rim penalty, no displacement load), the reference X follows the converged steps and
   // LocalAreaTerm(Ka = mu, lambda = 0) resists in-plane dilation against it.
-  if (stab_follows_ && rims_.empty() && fixed_.size() <= 6 && mu_ > 0.0) {
+  // With local area incompressibility the LocalAreaTerm below does that job against the
+  // initial configuration, so the state is not re-referenced.
+  const bool local_area = c.constraints.area == Constraints::Area::local;
+  if (!local_area && stab_follows_ && rims_.empty() && fixed_.size() <= 6 && mu_ > 0.0) {
     bool displacement = false;
     for (const auto& l : c.loads) displacement |= l.type == Load::Type::displacement;
     if (!displacement) {
       bind(std::make_unique<physics::LocalAreaTerm>(mu_));
       rereference_state_ = true;
     }
+  }
+
+  // --- Local area incompressibility (scene.h) --------------------------------------------
+  if (local_area) {
+    double gamma_max = 0.0;
+    for (const auto& st : all) gamma_max = std::max(gamma_max, std::abs(st.constraints.tension));
+    const double Ka = c.constraints.area_modulus
+                          ? *c.constraints.area_modulus
+                          : std::max(kLocalAreaFactor * kB / (h_ * h_), 100.0 * gamma_max);
+    auto t = std::make_unique<physics::LocalAreaTerm>(
+        Ka, physics::QuadratureField(qp_counts_, 0.0));
+    local_area_ = t.get();
+    bind(std::move(t));
+    if (!c.constraints.area_modulus)
+      log.info("local area: default K_a = max(1e4 kB/h^2, 100 gamma) = " + std::to_string(Ka) +
+               " pN/nm");
   }
 
   // --- Global constraints ---------------------------------------------------------------
@@ -520,6 +537,83 @@ void Scene::apply(const SceneParameters& p) {
 
 void Scene::set_reference_configuration(const Eigen::MatrixX3d& x) {
   if (stab_follows_) stabilisation_->set_previous_configuration(x);
+}
+
+namespace {
+// Calls f(element index, ElementState) for every surface element at state s.
+template <class F>
+void for_each_surface_element(const assembly::Assembler& A, const assembly::State& s, F&& f) {
+  const auto& elems = A.surface_elements();
+  Eigen::MatrixX3d x, X;
+  for (std::size_t ei = 0; ei < elems.size(); ++ei) {
+    const auto& e = elems[ei];
+    const int n = static_cast<int>(e.controls.size());
+    x.resize(n, 3);
+    X.resize(n, 3);
+    for (int a = 0; a < n; ++a) {
+      x.row(a) = s.x.row(e.controls[a].value);
+      X.row(a) = s.X.row(e.controls[a].value);
+    }
+    f(static_cast<int>(ei), physics::ElementState{e, x, X, static_cast<int>(ei)});
+  }
+}
+}  // namespace
+
+double Scene::local_area_modulus() const { return local_area_ ? local_area_->modulus() : 0.0; }
+
+double Scene::local_area_error(const assembly::State& s) const {
+  if (!local_area_) return 0.0;
+  double worst = 0.0;
+  Eigen::VectorXd J;
+  for_each_surface_element(*assembler_, s, [&](int, const physics::ElementState& es) {
+    physics::LocalAreaTerm::area_ratios(es, J);
+    worst = std::max(worst, (J.array() - 1.0).abs().maxCoeff());
+  });
+  return worst;
+}
+
+double Scene::update_local_area(const assembly::State& s) {
+  if (!local_area_) return 0.0;
+  double worst = 0.0;
+  for_each_surface_element(*assembler_, s, [&](int, const physics::ElementState& es) {
+    worst = std::max(worst, local_area_->update_multipliers(es));
+  });
+  return worst;
+}
+
+double Scene::mean_local_multiplier() const {
+  if (!local_area_) return 0.0;
+  const auto& lambda = local_area_->multipliers();
+  double sum = 0.0, area = 0.0;
+  std::size_t k = 0;
+  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
+    for (int q = 0; q < qp_counts_[e]; ++q, ++k) {
+      sum += qp_area_[k] * lambda(static_cast<int>(e), q);
+      area += qp_area_[k];
+    }
+  return area > 0.0 ? sum / area : 0.0;
+}
+
+double Scene::local_multiplier_spread() const {
+  if (!local_area_) return 0.0;
+  const auto& lambda = local_area_->multipliers();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
+    for (int q = 0; q < qp_counts_[e]; ++q) {
+      lo = std::min(lo, lambda(static_cast<int>(e), q));
+      hi = std::max(hi, lambda(static_cast<int>(e), q));
+    }
+  return hi - lo;
+}
+
+const physics::QuadratureField& Scene::local_multipliers() const {
+  if (!local_area_) throw Error("the scene has no local area term");
+  return local_area_->multipliers();
+}
+
+void Scene::set_local_multipliers(const physics::QuadratureField& lambda) {
+  if (!local_area_) throw Error("the scene has no local area term");
+  local_area_->multipliers() = lambda;
 }
 
 }  // namespace memshell::scene

@@ -136,10 +136,10 @@ TEST(RunCli, NewtonFailureExitsThreeAndKeepsConvergedSteps) {
 TEST(RunCli, UnsupportedOptionsAreInputErrors) {
   const fs::path dir = fresh_dir("unsupported");
   std::string text = kEllipsoid;
-  text.replace(text.find("area = \"global\""), 15, "area = \"local\"");
+  text += "[continuation]\nmethod = \"arc_length\"\n";  // (area = "local" is supported now)
   const fs::path out = dir / "out";
   EXPECT_EQ(run(write_case(dir, text), out), 2);
-  EXPECT_NE(read(dir / "out.log").find("constraints.area"), std::string::npos)
+  EXPECT_NE(read(dir / "out.log").find("continuation.method"), std::string::npos)
       << read(dir / "out.log");
   // --resume of a directory without checkpoint.bin is refused (exit 2), not ignored.
   fs::create_directories(dir / "previous");

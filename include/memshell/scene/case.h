@@ -82,6 +82,12 @@ struct Constraints {
   std::optional<double> reduced_volume;
   double tension = 0.0;   ///< pN/nm, γ ≥ 0 (reservoir tension at the rim / area penalty)
   double pressure = 0.0;  ///< pN/nm², inside minus outside (closed surfaces)
+  /// area = local: modulus K_a of the augmented Lagrangian (pN/nm); absent = the scene's
+  /// default (scene.h).
+  std::optional<double> area_modulus;
+  /// area = local: the Uzawa updates stop when max |J - 1| over the quadrature points is
+  /// at most this.
+  double area_tolerance = 1e-6;
 };
 
 /// [[boundary]]: a condition on one boundary loop, imposed on the limit surface.

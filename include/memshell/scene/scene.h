@@ -44,6 +44,17 @@
 //    weight 1/A_patch); patch forces over the selected faces. Displacement loads fix the
 //    three components of the selected vertices' control points at X + u d (the region
 //    translates rigidly by u d).
+//  * Local area incompressibility (constraints.area = "local"): LocalAreaTerm on every
+//    surface element, int [lambda (J - 1) + K_a/2 (J - 1)^2] dA with a per-quadrature-point
+//    multiplier field lambda (pN/nm, the local tension) that run_case updates between Newton
+//    solves (Uzawa, update_local_area) until max |J - 1| <= constraints.area_tolerance.
+//    J is measured against the initial configuration: the dilational part above is then not
+//    added and the state is never re-referenced (the shear stabilisation keeps its own
+//    previous-step reference). K_a default max(1e4 kB / h^2, 100 gamma): Uzawa contracts
+//    max |J - 1| per update by a factor that falls as K_a grows against the bending and
+//    tension stiffness (docs/solver.md "Local area incompressibility": on a level-2 sphere
+//    with H0, 1e3 kB / h^2 leaves max |J - 1| = 5e-5 after 30 updates, 1e4 kB / h^2 reaches
+//    5e-7 in 7; 10 kB / h^2 makes Newton stall on the soft in-plane modes).
 //  * Reduced volume v: target V = v (4 pi / 3) R_A^3, R_A = sqrt(A / 4 pi), A = the area
 //    target (the initial area).
 
@@ -70,6 +81,8 @@ class ShearStabilisationTerm;
 class SurfaceForceTerm;
 class BandPressureTerm;
 class SlopePenaltyTerm;
+class LocalAreaTerm;
+class QuadratureField;
 }  // namespace memshell::physics
 
 namespace memshell::scene {
@@ -156,6 +169,26 @@ class Scene {
   /// True if State::X must be set to the converged x after each step (dilational part).
   bool rereferences_state() const { return rereference_state_; }
 
+  /// Local area incompressibility (constraints.area = "local"): the LocalAreaTerm on all
+  /// surface elements, J against the state's reference X (the initial configuration; the
+  /// state is then never re-referenced).
+  bool has_local_area() const { return local_area_ != nullptr; }
+  /// K_a of the local area term (pN/nm; 0 without one).
+  double local_area_modulus() const;
+  /// max |J - 1| over all surface quadrature points at state s (0 without local area).
+  double local_area_error(const assembly::State& s) const;
+  /// One Uzawa update lambda <- lambda + K_a (J - 1) at every surface quadrature point of
+  /// state s; returns max |J - 1| before the update (0 without local area).
+  double update_local_area(const assembly::State& s);
+  /// Reference-area-weighted mean of the multiplier field (pN/nm): the tension of the
+  /// incompressible membrane (sum over the surface of w dA lambda / A0).
+  double mean_local_multiplier() const;
+  /// Spread max - min of the multiplier field (pN/nm).
+  double local_multiplier_spread() const;
+  /// The multiplier field (for rollback of a failed re-solve, and tests).
+  const physics::QuadratureField& local_multipliers() const;
+  void set_local_multipliers(const physics::QuadratureField& lambda);
+
   /// H0 (1/nm) of the last applied case's field (or constant) at a reference point (output).
   double H0_at(const Eigen::Vector3d& reference_point) const;
   bool has_H0() const { return has_H0_; }
@@ -182,6 +215,7 @@ class Scene {
   physics::TensionTerm* tension_ = nullptr;
   physics::PressureTerm* pressure_ = nullptr;
   physics::ShearStabilisationTerm* stabilisation_ = nullptr;
+  physics::LocalAreaTerm* local_area_ = nullptr;  // constraints.area = "local"
   struct LoadHandle {
     int load = -1;
     physics::SurfaceForceTerm* force = nullptr;
@@ -196,6 +230,7 @@ class Scene {
   Eigen::MatrixX3d X0_;                  // initial control points
   std::vector<Eigen::Vector3d> qp_ref_;  // reference quadrature points, flat
   std::vector<int> qp_counts_;           // per surface element
+  std::vector<double> qp_area_;          // w dA of the reference, flat
   Eigen::MatrixX3d ref_limit_, ref_normals_;
   double h_ = 1.0;
   double mu_ = 0.0;

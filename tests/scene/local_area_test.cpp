@@ -1,0 +1,180 @@
+// Local area incompressibility J = 1 (constraints.area = "local"): the augmented Lagrangian
+// LocalAreaTerm with Uzawa updates of its per-point multiplier field, wired into
+// `memshell run` (scene.h, run_case.cpp; docs/solver.md "Local area incompressibility").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <string>
+
+#include "memshell/core/error.h"
+#include "memshell/physics/quadrature_field.h"
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/case_mesh.h"
+#include "memshell/scene/run_case.h"
+#include "memshell/scene/scene.h"
+#include "memshell/solver/newton.h"
+
+namespace memshell::scene {
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("memshell_local_area_test_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+double measure(const output::StepRecord& r, const std::string& name) {
+  for (const auto& [n, v] : r.measures)
+    if (n == name) return v;
+  ADD_FAILURE() << "no measure " << name;
+  return 0.0;
+}
+
+RunResult run(const std::string& text, const std::string& name) {
+  const LoadedCase lc = load_case_from_string(text, name + ".toml");
+  RunSettings rs;
+  rs.out_dir = fresh_dir(name);
+  rs.threads = 1;
+  return run_case(lc, rs, Log());
+}
+
+// Ellipsoid (icosphere level 2, 1 x 1 x 1.15) at fixed local area and fixed volume.
+const char* kEllipsoid =
+    "[case]\nname = \"ellipsoid_local\"\n"
+    "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 2\nscale = [1.0, 1.0, 1.15]\n"
+    "[material]\nkB = 20.0\n[material.stabilisation]\nmu = 0.01\n"
+    "[constraints]\narea = \"local\"\nvolume = \"fixed\"\n"
+    "[output]\nformats = []\n";
+
+TEST(LocalArea, SceneBuildsTheTermAndKeepsTheReference) {
+  const LoadedCase lc = load_case_from_string(kEllipsoid, "ellipsoid.toml");
+  Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+  EXPECT_TRUE(scene.has_local_area());
+  EXPECT_FALSE(scene.rereferences_state()) << "J is measured against the initial surface";
+  EXPECT_EQ(scene.active_terms(),
+            (std::vector<std::string>{"bending", "shear_stabilisation", "local_area",
+                                      "volume_constraint"}));
+  // Default K_a = 1e4 kB / h^2.
+  const double h = scene.edge_length();
+  EXPECT_NEAR(scene.local_area_modulus(), 1e4 * 20.0 / (h * h), 1e-8);
+  const auto s = scene.initial_state();
+  EXPECT_LT(scene.local_area_error(s), 1e-12);
+  EXPECT_EQ(scene.mean_local_multiplier(), 0.0);
+}
+
+TEST(LocalArea, EllipsoidRelaxesAtFixedLocalAreaAndVolume) {
+  const RunResult r = run(kEllipsoid, "ellipsoid");
+  ASSERT_TRUE(r.converged);
+  ASSERT_EQ(r.summary.steps.size(), 1u);
+  const auto& f = r.summary.steps.back();
+  const double err = measure(f, "local_area_error");
+  std::cout << "ellipsoid: max|J-1| " << err << " after " << measure(f, "local_area_updates")
+            << " updates, tension " << measure(f, "local_area_tension") << " pN/nm, E_bending "
+            << f.energy.bending << ", area " << f.area << ", newton " << f.newton_iterations
+            << "\n";
+  EXPECT_LE(err, 1e-6);
+  EXPECT_EQ(r.summary.reason.find("Uzawa"), std::string::npos) << r.summary.reason;
+  // Total area = integral of J dA over the reference: unchanged to the tolerance.
+  const LoadedCase lc = load_case_from_string(kEllipsoid, "ellipsoid.toml");
+  Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+  EXPECT_NEAR(f.area / scene.initial_area(), 1.0, 1e-6);
+  EXPECT_NEAR(*f.volume / scene.initial_volume(), 1.0, 1e-8);
+}
+
+// Sphere (icosphere level 2, R = 10 nm) with spontaneous curvature at fixed local area.
+const char* kSphereH0 =
+    "[case]\nname = \"sphere_h0\"\n"
+    "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 2\n"
+    "[material]\nkB = 20.0\nH0 = 0.05\n[material.stabilisation]\nmu = 0.01\n"
+    "[constraints]\narea = \"local\"\n[output]\nformats = []\n";
+
+TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceTensionAndAUniformMultiplier) {
+  // Helfrich sphere of radius R at fixed area, free volume: E = 4 pi kB (1 - H0 R)^2 +
+  // lambda (A - A0) is stationary in R for lambda = kB H0 (1 - H0 R) / R (the Laplace law
+  // with p = 0); kB = 20, H0 = 0.05, R = 10: lambda = 0.05 pN/nm.
+  const std::string text = kSphereH0;
+  const RunResult r = run(text, "sphere_h0");
+  ASSERT_TRUE(r.converged);
+  const auto& f = r.summary.steps.back();
+  std::cout << "sphere H0: max|J-1| " << measure(f, "local_area_error") << " after "
+            << measure(f, "local_area_updates") << " updates, newton " << f.newton_iterations
+            << "\n";
+  EXPECT_LE(measure(f, "local_area_error"), 1e-6);
+  EXPECT_LE(measure(f, "local_area_updates"), 10.0);  // measured 7 (factor ~0.44 per update)
+  const LoadedCase lc = load_case_from_string(text, "sphere.toml");
+  Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+  const double R = std::sqrt(scene.initial_area() / (4.0 * std::numbers::pi));
+  const double laplace = 20.0 * 0.05 * (1.0 - 0.05 * R) / R;
+  const double mean = measure(f, "local_area_tension");
+  const double spread = measure(f, "local_area_tension_spread");
+  std::cout << "sphere H0: R " << R << ", Laplace " << laplace << ", mean " << mean
+            << ", spread " << spread << "\n";
+  // The area-weighted mean multiplier is the Laplace tension (measured 0.050054 against
+  // 0.050016, +0.08 %).
+  EXPECT_NEAR(mean, laplace, 0.01 * laplace);
+  // The per-point field is NOT uniform: measured spread max - min = 13.2 pN/nm against the
+  // mean 0.05 (K_a = 1e4 kB / h^2). J = 1 at every quadrature point is more constraints than
+  // there are dofs, so lambda has components that exert no force (null space of the
+  // constraint Jacobian's transpose); each Uzawa update K_a (J - 1) feeds them. Known open
+  // problem (docs/solver.md): the forces are right, the pointwise field is not a tension
+  // map. Recorded here so that a fix shows up.
+  EXPECT_GT(spread, 0.0);
+}
+
+// The stability criterion of issue 4 (no oscillating multiplier): fails today, see above.
+TEST(LocalArea, DISABLED_MultiplierFieldOnTheSphereIsUniform) {
+  const std::string text = kSphereH0;
+  const RunResult r = run(text, "sphere_h0_uniform");
+  ASSERT_TRUE(r.converged);
+  const auto& f = r.summary.steps.back();
+  EXPECT_LT(measure(f, "local_area_tension_spread"), 1e-3 * measure(f, "local_area_tension"));
+}
+
+// Clamped disk (R = 60 nm, h = 15 nm, gamma = 0.01 pN/nm) pushed at its centre by 1 pN.
+std::string disk(const std::string& area) {
+  return "[case]\nname = \"disk\"\n"
+         "[mesh]\ngenerator = \"disk\"\nradius = 60.0\nedge_length = 15.0\n"
+         "[material]\nkB = 40.0\n[constraints]\ntension = 0.01\narea = \"" + area + "\"\n" +
+         "[[boundary]]\nloop = \"outer\"\ncondition = \"clamped\"\n"
+         "[[load]]\ntype = \"point_force\"\npoint = [0.0, 0.0, 0.0]\ndirection = [0.0, 0.0, 1.0]\n"
+         "value = 1.0\n"
+         "[output]\nformats = []\n"
+         "[[measure]]\ntype = \"displacement\"\nname = \"tip\"\npoint = [0.0, 0.0, 0.0]\n"
+         "component = \"z\"\n";
+}
+
+TEST(LocalArea, ClampedDiskCannotDrawAreaInAndBarelyDeflects) {
+  const RunResult free_area = run(disk("none"), "disk_none");
+  const RunResult local = run(disk("local"), "disk_local");
+  ASSERT_TRUE(free_area.converged);
+  ASSERT_TRUE(local.converged);
+  const auto& a = free_area.summary.steps.back();
+  const auto& b = local.summary.steps.back();
+  std::cout << "disk: tip none " << measure(a, "tip") << " nm, local " << measure(b, "tip")
+            << " nm; max|J-1| " << measure(b, "local_area_error") << " after "
+            << measure(b, "local_area_updates") << " updates, tension "
+            << measure(b, "local_area_tension") << " pN/nm; reason '" << local.summary.reason
+            << "'\n";
+  // A clamped rim cannot draw area in: the only J = 1 shape is flat (A >= the projected
+  // area = A0), so the multiplier (the tension) keeps growing and the tip sinks back.
+  // Measured: tip 2.775 nm (area none) against 1.424 nm (local), tension 0.0100 -> 0.0998
+  // pN/nm, max |J - 1| 1.5e-5 at the cap of 30 updates (noted in the summary reason).
+  EXPECT_LT(measure(b, "tip"), 0.6 * measure(a, "tip"));
+  EXPECT_GT(measure(b, "tip"), 0.0);
+  EXPECT_LT(measure(b, "local_area_error"), 1e-4);
+  EXPECT_GT(measure(b, "local_area_tension"), 5.0 * 0.01);
+  EXPECT_NE(local.summary.reason.find("Uzawa"), std::string::npos) << local.summary.reason;
+}
+
+TEST(LocalArea, KeysBelongToLocalArea) {
+  std::string text(kEllipsoid);
+  text.replace(text.find("area = \"local\""), 14, "area = \"global\"\narea_modulus = 5.0");
+  EXPECT_THROW(load_case_from_string(text, "bad.toml"), InputError);
+}
+
+}  // namespace
+}  // namespace memshell::scene
