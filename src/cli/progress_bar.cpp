@@ -29,7 +29,11 @@ std::string ProgressBar::text(const scene::RunProgress& p, int width) {
                                    : (static_cast<double>(p.step) - (p.step_done ? 0.0 : 1.0)) /
                                          static_cast<double>(p.steps);
   const int filled = std::clamp(static_cast<int>(std::floor(done * width)), 0, width);
-  std::string bar = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "]";
+  // Built by append: GCC 12 warns (-Wrestrict, a known false positive) on "[" + string&&.
+  std::string bar;
+  bar.reserve(static_cast<std::size_t>(width) + 2);
+  bar.append(1, '[').append(static_cast<std::size_t>(filled), '#');
+  bar.append(static_cast<std::size_t>(width - filled), '.').append(1, ']');
   char buf[200];
   std::snprintf(buf, sizeof buf, " step %zu/%zu  p = %.4g  newton %d  rel %.1e  %s  ETA %s",
                 p.step, p.steps, p.parameter, p.newton_iteration, p.relative_residual,
