@@ -13,6 +13,10 @@
 // point, so CHOLMOD's Cholesky path applies), and the Uzawa updates drive J -> 1 without
 // letting K_a grow (no penalty locking). With lambda = 0 it is the plain penalty
 // (1/2) K_a (J - 1)^2, a compressible membrane of area modulus K_a.
+// Measured caveat (docs/solver.md "Local area incompressibility"): J = 1 at every
+// quadrature point is more constraints than dofs, and the converged per-point lambda is not
+// uniform on a sphere (max - min 13.2 pN/nm against the mean 0.05 = the Laplace tension):
+// the forces and the mean are right, the pointwise field oscillates.
 
 #include <string>
 
