@@ -92,7 +92,7 @@ const char* kSphereH0 =
     "[material]\nkB = 20.0\nH0 = 0.05\n[material.stabilisation]\nmu = 0.01\n"
     "[constraints]\narea = \"local\"\n[output]\nformats = []\n";
 
-TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceTensionAndAUniformMultiplier) {
+TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceMeanTension) {
   // Helfrich sphere of radius R at fixed area, free volume: E = 4 pi kB (1 - H0 R)^2 +
   // lambda (A - A0) is stationary in R for lambda = kB H0 (1 - H0 R) / R (the Laplace law
   // with p = 0); kB = 20, H0 = 0.05, R = 10: lambda = 0.05 pN/nm.
