@@ -17,22 +17,13 @@
 #include "memshell/scene/scene.h"
 #include "memshell/solver/newton.h"
 
+#include "scene/run_test_helpers.h"
+
 namespace memshell::scene {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("memshell_local_area_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
-double measure(const output::StepRecord& r, const std::string& name) {
-  for (const auto& [n, v] : r.measures)
-    if (n == name) return v;
-  ADD_FAILURE() << "no measure " << name;
-  return 0.0;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("local_area_test", name); }
+using test::measure;
 
 RunResult run(const std::string& text, const std::string& name) {
   const LoadedCase lc = load_case_from_string(text, name + ".toml");

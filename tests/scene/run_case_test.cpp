@@ -21,6 +21,8 @@
 #include "memshell/solver/kkt_solver.h"
 #include "memshell/solver/newton.h"
 
+#include "scene/run_test_helpers.h"
+
 namespace memshell::scene {
 namespace {
 
@@ -143,19 +145,8 @@ std::string disk_case(int steps) {
          "[[measure]]\ntype = \"delta_h_median\"\n";
 }
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("memshell_run_case_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
-double measure(const output::StepRecord& r, const std::string& name) {
-  for (const auto& [n, v] : r.measures)
-    if (n == name) return v;
-  ADD_FAILURE() << "no measure " << name;
-  return 0.0;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("run_case_test", name); }
+using test::measure;
 
 TEST(RunCase, EllipsoidAtFixedAreaRelaxesToTheSphere) {
   const LoadedCase lc = load_case_from_string(kEllipsoid, "ellipsoid.toml");
