@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "memshell/assembly/gather_controls.h"
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/discretisation/surface_point.h"
@@ -46,12 +47,7 @@ void add_term_gradient(const Scene& scene, const assembly::State& s, const physi
   for (int ei : list) {
     const auto& e = elems[ei];
     const int n = static_cast<int>(e.controls.size());
-    x.resize(n, 3);
-    X.resize(n, 3);
-    for (int a = 0; a < n; ++a) {
-      x.row(a) = s.x.row(e.controls[a].value);
-      X.row(a) = s.X.row(e.controls[a].value);
-    }
+    assembly::gather_controls(e, s, x, X);
     ge.resize(3 * n);
     const physics::ElementState es{e, x, X, ei};
     term.gradient(es, ge);

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "memshell/assembly/gather_controls.h"
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/discretisation/surface_point.h"
@@ -547,13 +548,7 @@ void for_each_surface_element(const assembly::Assembler& A, const assembly::Stat
   Eigen::MatrixX3d x, X;
   for (std::size_t ei = 0; ei < elems.size(); ++ei) {
     const auto& e = elems[ei];
-    const int n = static_cast<int>(e.controls.size());
-    x.resize(n, 3);
-    X.resize(n, 3);
-    for (int a = 0; a < n; ++a) {
-      x.row(a) = s.x.row(e.controls[a].value);
-      X.row(a) = s.X.row(e.controls[a].value);
-    }
+    assembly::gather_controls(e, s, x, X);
     f(static_cast<int>(ei), physics::ElementState{e, x, X, static_cast<int>(ei)});
   }
 }
