@@ -21,6 +21,7 @@
 #include "memshell/scene/monge_annulus.h"
 #include "memshell/scene/rim_asymmetry.h"
 #include "memshell/scene/run_case.h"
+#include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
 namespace {
@@ -170,25 +171,28 @@ double measure(const output::StepRecord& r, const std::string& name) {
   return 0.0;
 }
 
+/// The Piezo1 case file with overrides, run quietly into a fresh directory.
+RunResult run_piezo(const std::vector<std::string>& overrides, const std::string& name) {
+  const LoadedCase lc = load_case(
+      (std::filesystem::path(MEMSHELL_SOURCE_DIR) / "cases" / "piezo_footprint.toml").string(),
+      overrides);
+  RunSettings rs;
+  rs.out_dir = test::fresh_dir("piezo", name);
+  rs.quiet = true;
+  return run_case(lc, rs, Log());
+}
+
 TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
   // The case file at phi = 5 degrees on a coarse graded mesh (465 vertices, R = 100 nm,
   // edge 3 -> 16 nm) and two tensions by continuation; the Monge solution has the same four
   // conditions. Measured: u(a) 0.5 % below Monge (mostly the previous-step shear
   // stabilisation, mu = 2 gamma: 1.0 % at mu = 1, 0.45 % at mu = 0.12), footprint within
   // 0.1 %.
-  namespace fs = std::filesystem;
   const double a = 11, R = 100, kB = 30, phi = 5;
-  const LoadedCase lc = load_case(
-      (fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "piezo_footprint.toml").string(),
-      {"mesh.outer=100.0", "mesh.edge_length=3.0", "mesh.edge_length_outer=16.0",
-       "boundary.0.angle_deg=5.0", "continuation.parameter=\"constraints.tension\"",
-       "continuation.values=[0.1, 0.05]"});
-  RunSettings rs;
-  rs.out_dir = fs::temp_directory_path() / "memshell_piezo_footprint_test";
-  fs::remove_all(rs.out_dir);
-  fs::create_directories(rs.out_dir);
-  rs.quiet = true;
-  const RunResult r = run_case(lc, rs, Log());
+  const RunResult r = run_piezo({"mesh.outer=100.0", "mesh.edge_length=3.0", "mesh.edge_length_outer=16.0",
+                                  "boundary.0.angle_deg=5.0", "continuation.parameter=\"constraints.tension\"",
+                                  "continuation.values=[0.1, 0.05]"},
+                                 "small_slope");
   ASSERT_TRUE(r.converged);
   ASSERT_EQ(r.summary.steps.size(), 2u);
   double previous_footprint = 0.0;
@@ -212,30 +216,13 @@ TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
 }
 
 TEST(PiezoFootprintCase, SlopeRampReachesSeventyDegrees) {
-  namespace fs = std::filesystem;
-  // The paper's dome angle. Before session 3 the ramp stalled past 10-12 degrees: idle ghost
-  // dofs made K singular, the secant predictor pushed in-plane drift into the rim penalty,
-  // and the default rim penalty was too stiff for a steep rim (docs/cases/piezo_footprint.md,
-  // section 5). Coarse mesh (2325 dofs, ~9 s CPU), gamma = 1 pN/nm, three 25-degree steps.
-  const LoadedCase lc = load_case(
-      (fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "piezo_footprint.toml").string(),
-      {"constraints.tension=1.0", "mesh.outer=30.0", "mesh.edge_length=2.5",
-       "mesh.edge_length_outer=6.0", "boundary.0.penalty=100.0",
-       "continuation.values=[20.0, 45.0, 70.0]", "output.formats=[]"});
-  RunSettings rs;
-  rs.out_dir = fs::temp_directory_path() / "memshell_piezo_seventy_test";
-  fs::remove_all(rs.out_dir);
-  fs::create_directories(rs.out_dir);
-  rs.quiet = true;
-  const RunResult r = run_case(lc, rs, Log());
+  const RunResult r = run_piezo({"constraints.tension=1.0", "mesh.outer=30.0", "mesh.edge_length=2.5",
+                                  "mesh.edge_length_outer=6.0", "boundary.0.penalty=100.0",
+                                  "continuation.values=[20.0, 45.0, 70.0]", "output.formats=[]"},
+                                 "seventy");
   ASSERT_TRUE(r.converged) << r.summary.reason;
   ASSERT_EQ(r.summary.steps.size(), 3u);
-  auto m = [](const output::StepRecord& st, const std::string& name) {
-    for (const auto& [n, v] : st.measures)
-      if (n == name) return v;
-    ADD_FAILURE() << "no measure " << name;
-    return 0.0;
-  };
+  const auto m = [](const output::StepRecord& st, const std::string& n) { return test::measure(st, n); };
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& st = r.summary.steps[i];
     EXPECT_LE(st.newton_iterations, 40) << "step " << i;  // measured 12, 12, 27
