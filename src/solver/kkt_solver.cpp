@@ -20,18 +20,20 @@ double max_abs_diagonal(const assembly::SparsePattern& p, const Eigen::VectorXd&
 }
 
 struct Schur {
-  Eigen::MatrixXd y;   // K^{-1} [r_x, C]
+  Eigen::MatrixXd y;   // K^{-1} [r_x, C]  (q right-hand-side columns, then the m of C)
   Eigen::MatrixXd s;   // C^T K^{-1} C (m x m)
   int negative = 0;    // neg(S)
   bool singular = false;
 };
 
-Schur schur(const SparseCholesky& f, const Eigen::MatrixXd& c, const Eigen::VectorXd& r_x,
+/// r_x: n x q right-hand sides (one column for the Newton step).
+Schur schur(const SparseCholesky& f, const Eigen::MatrixXd& c, const Eigen::MatrixXd& r_x,
             double tol) {
-  const int n = static_cast<int>(r_x.size());
+  const int n = static_cast<int>(r_x.rows());
+  const int q = static_cast<int>(r_x.cols());
   const int m = static_cast<int>(c.cols());
-  Eigen::MatrixXd rhs(n, m + 1);
-  rhs.col(0) = r_x;
+  Eigen::MatrixXd rhs(n, m + q);
+  rhs.leftCols(q) = r_x;
   rhs.rightCols(m) = c;
   Schur out;
   out.y = f.solve(rhs);
@@ -133,6 +135,47 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     sol.failure = saw_singular || !options.inertia_control ? "singular" : "indefinite";
   sol.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sol;
+}
+
+KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
+                                   const Eigen::MatrixXd& r_x, const Eigen::MatrixXd& r_c,
+                                   double singular_tolerance) {
+  const auto t0 = std::chrono::steady_clock::now();
+  KktColumns out;
+  const int m = static_cast<int>(c.cols());
+  const int q = static_cast<int>(r_x.cols());
+  // Supernodal LL^T where K is positive definite (then neg(K) = neg(S) = 0), else LDL^T.
+  SparseCholesky* f = &llt_;
+  FactorStatus st = llt_.factorize(k_values, 0.0);
+  int negative_k = 0;
+  if (st != FactorStatus::ok) {
+    f = &ldlt();
+    st = f->factorize(k_values, 0.0);
+    negative_k = f->inertia().negative;
+  }
+  if (st != FactorStatus::ok) {
+    out.failure = st == FactorStatus::failed ? "factorisation failed (non-finite Hessian or CHOLMOD error)"
+                                             : "singular";
+  } else {
+    const Schur sc = schur(*f, c, r_x, singular_tolerance);
+    if (sc.singular) {
+      out.failure = "singular";
+    } else {
+      out.ok = true;
+      out.reduced_negative = negative_k - sc.negative;
+      if (m == 0) {
+        out.dx = -sc.y.leftCols(q);
+        out.dlambda.resize(0, q);
+      } else {
+        // S dl = r_c - C^T K^{-1} r_x;  dx = -K^{-1} r_x - K^{-1} C dl  (column by column)
+        const Eigen::MatrixXd rhs = r_c - c.transpose() * sc.y.leftCols(q);
+        out.dlambda = sc.s.ldlt().solve(rhs);
+        out.dx = -sc.y.leftCols(q) - sc.y.rightCols(m) * out.dlambda;
+      }
+    }
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
 }
 
 ConstrainedInertia KktSolver::constrained_inertia(const Eigen::VectorXd& k_values,

@@ -69,6 +69,20 @@ struct KktSolution {
   std::string failure;
 };
 
+/// Several right-hand sides of one bordered system, solved with one factorisation (the
+/// bordered Newton of pseudo-arc-length continuation: the residual and dF/dp, arc_length.h).
+struct KktColumns {
+  bool ok = false;
+  /// n x q free-dof and m x q multiplier solutions, column j for right-hand side j.
+  Eigen::MatrixXd dx, dlambda;
+  /// neg(Z^T K Z) of the factorised system (K and S nonsingular when ok).
+  int reduced_negative = 0;
+  /// Wall time of the factorisation and solves (s).
+  double seconds = 0.0;
+  /// Why it failed: "singular" (K or S numerically singular) or a CHOLMOD failure.
+  std::string failure;
+};
+
 struct ConstrainedInertia {
   /// neg(Z^T K Z), or -1 if it could not be determined (K or S singular).
   int negative = -1;
@@ -90,6 +104,18 @@ class KktSolver {
   KktSolution solve(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
                     const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c,
                     const KktOptions& options);
+
+  /// Root finding (no shift, no inertia control) for q right-hand sides at once:
+  ///     [K C; C^T 0] [dx_j; dl_j] = -[r_x_j; r_c_j],   j = 0 .. q-1,
+  /// with one factorisation of K (LL^T, or LDL^T if K is not positive definite) and one
+  /// dense Schur complement. Fails ("singular") where K or S is numerically singular.
+  /// @param[in] k_values  nnz values of K (pattern order)
+  /// @param[in] c         n x m constraint gradients (m may be 0)
+  /// @param[in] r_x       n x q free-dof right-hand sides (pN, or pN per parameter unit)
+  /// @param[in] r_c       m x q constraint right-hand sides
+  KktColumns solve_columns(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
+                           const Eigen::MatrixXd& r_x, const Eigen::MatrixXd& r_c,
+                           double singular_tolerance = 1e-12);
 
   /// Inertia of the constrained Hessian at tau = 0 (for converged states).
   ConstrainedInertia constrained_inertia(const Eigen::VectorXd& k_values,

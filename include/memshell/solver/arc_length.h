@@ -1,0 +1,198 @@
+#pragma once
+// Pseudo-arc-length continuation in one scalar parameter p (issue 7, "Continuation"; Keller
+// 1977, "Numerical solution of bifurcation and nonlinear eigenvalue problems"; the bordering
+// algorithm of Keller 1983 / Allgower & Georg 2003, sec. 10.3): follow the equilibrium path
+// F(u, lambda; p) = 0 through limit points, where p turns back and load stepping in p
+// fails or jumps to another branch.
+//
+// Unknowns y = (u, lambda, p): the free dofs u (nm), the multipliers lambda and p. Residual
+// F = [dE/du + C lambda ; G - G0] as in NewtonSolver, at the problem that set_parameter(p)
+// makes (the same callback as ramp_parameter). The path is parametrised by the *scaled*
+// arc length s (parameter units):
+//     ds^2 = |du|^2 / theta^2 + dp^2,        theta (nm per parameter unit),
+// so that a step of s moves p by about s where u hardly moves and u by about theta s where
+// p hardly moves (at a limit point). lambda is left out of the metric (other units). Each
+// step from the converged point (u_k, p_k) with unit tangent t = (t_u, t_p) (in that
+// metric) predicts y_k + ds t and corrects with Newton on the extended system
+//     F(u, lambda; p) = 0,
+//     N(u, p) = t_u^T (u - u_k) / theta^2 + t_p (p - p_k) - ds = 0
+// (Keller's pseudo-arc-length equation; times theta^2 it is t_u^T (u - u_k) + theta^2 t_p
+// (p - p_k) - theta^2 ds). Its Jacobian is J = [K C; C^T 0] bordered by the column F_p =
+// dF/dp and the row (t_u^T / theta^2, 0, t_p). Bordering: with one factorisation of J and
+// two right-hand sides (KktSolver::solve_columns)
+//     J a = -F,   J b = -F_p,   dp = -(N + t_u^T a_u / theta^2) / (t_u^T b_u / theta^2 + t_p),
+//     dy = a + dp b.
+// The bordered system is regular at a limit point (J singular, F_p not in its range) even
+// though J is; bordering needs J itself nonsingular, which holds at every computed point
+// except an exact hit of the limit point (measure zero; a hit is reported as "singular" and
+// the step is cut back, which moves the next point off it). The denominator vanishing means
+// the extended system is singular (a bifurcation point, or a tangent orthogonal to the
+// path): failure reason "bordered system singular".
+//
+// dF/dp: central difference (F(p + h) - F(p - h)) / 2h of the residual at fixed u,
+// h = parameter_step (default 1e-6 max(|start|, |end|, |end - start|)). The scene's
+// parameters (loads, tension, H0, kB, targets, prescribed values) enter F linearly, so the
+// difference is exact up to rounding, eps |F| / h ~ 1e-10 of |F_p|; for a nonlinear
+// dependence its error is h^2 |F_ppp| / 6. Either way only the Jacobian is approximate: the
+// corrector converges to the exact solution (F itself is exact), an error e in F_p only
+// makes the convergence linear with rate ~e (e <~ 1e-8 here: quadratic in practice).
+//
+// No inertia control: the corrector is root finding (after a limit point the path is
+// unstable, the reduced Hessian has a negative eigenvalue). Newton steps are damped only
+// by backtracking on ||F|| (halving, down to 1/64); no sufficient decrease means the step
+// failed. The predictor lies on the hyperplane N = 0 and N is linear in (u, p), so every
+// (damped) Newton step keeps N = 0 to rounding.
+//
+// Tangent: at the start, the bordered tangent solve J b = -F_p (t ~ (b_u, 1), oriented
+// towards end); later the secant through the last two converged points (oriented by
+// construction: it is the step just taken). theta: options.scale, or |du/dp|_2 = |b_u| at
+// the start (so that the first step splits its length equally between u and p), 1 nm if that
+// is zero. A limit point lies between two points whose tangents have t_p of opposite signs.
+//
+// Adaptive ds: grown by `growth` after a step that needed <= easy_iterations corrector
+// iterations, cut by `cutback` after a failed one (retried from the last converged point);
+// below min_step the run stops (completed = false) with the last converged point in
+// `state`. When the predictor would pass p = end, the last point is solved at exactly
+// p = end (the bordered row becomes dp = 0: Newton at fixed p from the point predicted along
+// the tangent); if that fails the step is cut back like any failure.
+//
+// Relaxation passes (e.g. the previous-step stabilisation, which moves the equilibrium
+// slightly when its reference is reset): after a point converges, relax(state) is called and
+// the point is corrected again on the *same* hyperplane N = 0, up to relax_passes times,
+// stopping early once a pass starts in equilibrium to sqrt(tolerance) (as the load-control
+// relaxation in run_case). Keeping the arc-length equation, not p, fixed in these re-solves
+// keeps them well posed at a limit point, where a solve at fixed p is singular.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "memshell/assembly/state.h"
+#include "memshell/core/log.h"
+#include "memshell/solver/load_stepping.h"
+#include "memshell/solver/newton.h"
+
+namespace memshell::solver {
+
+struct ArcLengthOptions {
+  /// The path starts at p = start (solved there first) and ends at p = end.
+  double start = 0.0;
+  double end = 1.0;
+  /// First scaled arc-length step ds (parameter units; see the header comment).
+  double initial_step = 0.1;
+  double min_step = 1e-6;
+  /// Largest ds; 0 = |end - start|.
+  double max_step = 0.0;
+  double growth = 1.5;
+  double cutback = 0.5;
+  int easy_iterations = 4;
+  /// Converged points after the start before the run stops (completed = false).
+  int max_steps = 1000;
+  /// theta (nm per parameter unit); 0 = |du/dp| at the start.
+  double scale = 0.0;
+  /// h of the central difference for dF/dp (parameter units); 0 = the default above.
+  double parameter_step = 0.0;
+  /// Re-corrections on the same hyperplane after relax() (0 = none).
+  int relax_passes = 0;
+};
+
+/// One converged point of the path.
+struct ArcLengthPoint {
+  double parameter = 0.0;
+  /// Scaled arc length from the start (parameter units) and the step that reached it.
+  double arc_length = 0.0;
+  double step = 0.0;
+  /// dp/ds of the secant (or start tangent) that arrives here, in [-1, 1]; a sign change
+  /// between two points is a limit point.
+  double tangent_parameter = 0.0;
+  /// Energies, residual, iterations (corrector iterations of all passes), inertia at the
+  /// point (status converged). For the start point: NewtonSolver's result.
+  NewtonResult newton;
+  int cutbacks = 0;
+  /// Relaxation passes run, and false if they stopped at relax_passes still moving.
+  int passes = 0;
+  bool relaxed = true;
+  /// The end point, solved at exactly p = end.
+  bool at_end = false;
+};
+
+struct ArcLengthResult {
+  bool completed = false;
+  /// Why it stopped when !completed (a corrector failure, max_steps, or min_step).
+  std::string message;
+  double parameter = 0.0;
+  std::vector<ArcLengthPoint> points;
+  /// Number of sign changes of dp/ds along the path (limit points passed).
+  int limit_points = 0;
+  int total_iterations = 0;
+  int failed_attempts = 0;
+  double scale = 0.0;  ///< theta used (nm per parameter unit)
+};
+
+/// Called before each relaxation pass (e.g. re-reference the stabilisation to state.x).
+using ArcRelax = std::function<void(assembly::State& state)>;
+/// Called after each converged point (output, re-referencing for the next step).
+using OnArcPoint = std::function<void(const ArcLengthPoint& point, assembly::State& state)>;
+
+class ArcLengthCorrector;
+
+/// The continuation one point at a time (a run loop that writes each point as a step):
+///     ArcLengthContinuation arc(newton, options, set_parameter, relax, log);
+///     arc.start(state, point);             // p = start
+///     while (!arc.finished()) arc.next(state, point);   // false: gave up, see message()
+/// Between calls the caller may change the problem in ways that keep the equilibrium (e.g.
+/// re-reference the stabilisation to the converged state, as after a load step).
+class ArcLengthContinuation {
+ public:
+  /// newton (and the callbacks) must outlive this object; tolerances, iteration limits and
+  /// the residual scale are newton.options().
+  ArcLengthContinuation(NewtonSolver& newton, ArcLengthOptions options,
+                        SetParameter set_parameter, ArcRelax relax = {}, Log log = {});
+  ~ArcLengthContinuation();
+  ArcLengthContinuation(const ArcLengthContinuation&) = delete;
+  ArcLengthContinuation& operator=(const ArcLengthContinuation&) = delete;
+
+  /// Solve at p = start with newton (inertia control as configured) and set up the start
+  /// tangent. @param[in,out] state  initial guess in, the start point out
+  /// @return false if no equilibrium was found at the start (message())
+  bool start(assembly::State& state, ArcLengthPoint& point);
+  /// The next converged point, after cut-backs if needed.
+  /// @param[in,out] state  the last converged point in (as returned, possibly re-referenced),
+  ///                       the new point out; unchanged on failure
+  /// @return false when the run gives up (step below min_step or max_steps): message()
+  bool next(assembly::State& state, ArcLengthPoint& point);
+  /// True once the point at exactly p = end is reached.
+  bool finished() const { return finished_; }
+  const std::string& message() const { return message_; }
+  double parameter() const { return p_k_; }
+  /// theta used (nm per parameter unit); set by start().
+  double scale() const { return theta_; }
+  int limit_points() const { return limit_points_; }
+  int failed_attempts() const { return failed_attempts_; }
+  int points() const { return count_; }
+
+ private:
+  NewtonSolver& newton_;
+  ArcLengthOptions o_;
+  SetParameter set_;
+  ArcRelax relax_;
+  Log log_;
+  std::unique_ptr<ArcLengthCorrector> corrector_;
+  Eigen::VectorXd u_k_, tu_, tl_;  // last point's free dofs, tangent (u and multipliers)
+  double p_k_ = 0.0, tp_ = 0.0, theta_ = 1.0, ds_ = 0.0, s_total_ = 0.0;
+  int count_ = 0, limit_points_ = 0, failed_attempts_ = 0;
+  bool finished_ = false;
+  std::string message_;
+};
+
+/// Follow the path from p = start to p = end in one call (ArcLengthContinuation in a loop).
+/// @param[in,out] state  initial guess in; last converged point out (p = result.parameter,
+///                       the problem left set to that parameter)
+ArcLengthResult continue_arc_length(NewtonSolver& newton, assembly::State& state,
+                                    const ArcLengthOptions& options,
+                                    const SetParameter& set_parameter,
+                                    const OnArcPoint& on_point = {},
+                                    const ArcRelax& relax = {}, const Log& log = {});
+
+}  // namespace memshell::solver

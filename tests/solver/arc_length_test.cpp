@@ -1,0 +1,207 @@
+// Pseudo-arc-length continuation (arc_length.h) on the snap-through of a shallow two-bar
+// truss (von Mises truss), whose equilibrium path is known in closed form: the load P turns
+// back twice (two limit points), load control jumps across, arc length follows the path.
+// Also: the multi-right-hand-side KKT solve against single solves, and the failure below
+// the minimum step keeping the last converged point.
+
+#include "memshell/solver/arc_length.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "assembly/toy_terms.h"
+#include "memshell/solver/load_stepping.h"
+#include "test_matrices.h"
+
+namespace memshell::solver {
+namespace {
+
+using assembly::Assembler;
+using assembly::FixedDof;
+using assembly::State;
+using discretisation::ControlId;
+
+// Supports A = (-1, 0, 0), B = (1, 0, 0) fixed; apex C = (0, 0, h) free in x and z (y held).
+// Bars A-C and C-B are springs of stiffness k with rest length L0 = sqrt(1 + h^2) (the toy
+// SpringTerm on the triangle A, C, B with prestretch 1; its third edge A-B joins fixed points
+// and adds nothing). A dead load P pushes C down (LoadTerm lumps f/3 per control point).
+// On the symmetric path x_C = 0, z_C = w, the bar length is l = sqrt(1 + w^2) and vertical
+// equilibrium 2 k (l - L0) w / l + P = 0 gives the exact path
+//     P(w) = 2 k (L0 / sqrt(1 + w^2) - 1) w,
+// with limit points where dP/dw = 2 k (L0 / (1 + w^2)^{3/2} - 1) = 0: w* = +-sqrt(L0^{2/3} - 1),
+// P(w*) = +-2 k (L0^{2/3} - 1) w*. Between them E_ww = -dP/dw < 0: one negative eigenvalue.
+// E_xx = 2 k (1 + (1 - L0/l) w^2) / l^2 > 0 on the whole path (no bifurcation).
+struct Truss {
+  static constexpr double k = 1.0, h = 0.5;
+  const double L0 = std::sqrt(1.0 + h * h);
+  Eigen::MatrixX3d x0 = Eigen::MatrixX3d::Zero(3, 3);
+  toy::SpringTerm bars{k, 1.0};
+  toy::LoadTerm load{Eigen::Vector3d::Zero()};
+  toy::NanBelowTerm barrier;
+  std::unique_ptr<Assembler> assembler;
+  explicit Truss(double z_min = -1e9) : barrier(z_min) {
+    x0 << -1.0, 0.0, 0.0, 0.0, 0.0, h, 1.0, 0.0, 0.0;
+    std::vector<FixedDof> fixed;
+    for (int v : {0, 2})
+      for (int c = 0; c < 3; ++c) fixed.push_back({ControlId(v), c, x0(v, c)});
+    fixed.push_back({ControlId(1), 1, 0.0});
+    assembler = std::make_unique<Assembler>(
+        3, std::vector<discretisation::ElementBasis>{toy::linear_triangle(0, 1, 2, 0)},
+        std::vector<discretisation::ElementBasis>{},
+        std::vector<assembly::TermBinding>{{&bars, std::nullopt}, {&load, std::nullopt},
+                                           {&barrier, std::nullopt}},
+        fixed);
+  }
+  SetParameter setter() {
+    return [this](double p, State&) { load.set_force(Eigen::Vector3d(0.0, 0.0, -3.0 * p)); };
+  }
+  double path_load(double w) const { return 2.0 * k * (L0 / std::sqrt(1.0 + w * w) - 1.0) * w; }
+  double w_star() const { return std::sqrt(std::pow(L0, 2.0 / 3.0) - 1.0); }
+  double p_max() const { return path_load(w_star()); }
+  /// The apex height w < -h where P(w) = p > 0 (P decreases monotonically in w there).
+  double w_after_snap(double p) const {
+    double lo = -10.0, hi = -h;  // P(lo) > p > P(hi) = 0
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (path_load(mid) > p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+};
+
+TEST(ArcLength, TrussSnapThroughFollowsTheExactPathThroughBothLimitPoints) {
+  Truss t;
+  NewtonSolver newton(*t.assembler);
+  State s = t.assembler->make_state(t.x0);
+  ArcLengthOptions o;
+  o.start = 0.0;
+  o.end = 2.0 * t.p_max();  // beyond the first limit point: only reachable by snapping
+  o.initial_step = 0.1 * t.p_max();
+  o.max_step = 0.2 * t.p_max();
+  std::vector<double> p, w, x;
+  std::vector<int> negative;
+  const ArcLengthResult r = continue_arc_length(
+      newton, s, o, t.setter(), [&](const ArcLengthPoint& pt, State& st) {
+        p.push_back(pt.parameter);
+        w.push_back(st.x(1, 2));
+        x.push_back(st.x(1, 0));
+        negative.push_back(pt.newton.inertia.negative);
+      });
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(r.limit_points, 2);
+  EXPECT_EQ(r.failed_attempts, 0);
+  // Ends at exactly p = end on the snapped branch (w < -h), at the independently bisected w.
+  EXPECT_EQ(p.back(), o.end);
+  EXPECT_NEAR(w.back(), t.w_after_snap(o.end), 1e-9);
+  EXPECT_NEAR(s.x(1, 2), w.back(), 0.0);
+  // Every point lies on the exact path, symmetric.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_NEAR(p[i], t.path_load(w[i]), 1e-9 * t.p_max()) << "point " << i;
+    EXPECT_NEAR(x[i], 0.0, 1e-9) << "point " << i;
+  }
+  // The parameter turns around: up to (nearly) P_max, down to (nearly) -P_max, up to the end.
+  const double p_top = *std::max_element(p.begin(), p.begin() + p.size() / 2);
+  const double p_bottom = *std::min_element(p.begin(), p.end());
+  EXPECT_GT(p_top, 0.97 * t.p_max());
+  EXPECT_LE(p_top, t.p_max() * (1.0 + 1e-12));
+  EXPECT_LT(p_bottom, -0.97 * t.p_max());
+  EXPECT_GE(p_bottom, -t.p_max() * (1.0 + 1e-12));
+  // w decreases monotonically along the path (it is the path's natural parameter here).
+  for (std::size_t i = 1; i < w.size(); ++i) EXPECT_LT(w[i], w[i - 1]) << "point " << i;
+  // Inertia: one negative eigenvalue exactly between the limit points (|w| < w*).
+  int unstable = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (std::abs(std::abs(w[i]) - t.w_star()) < 1e-6) continue;
+    EXPECT_EQ(negative[i], std::abs(w[i]) < t.w_star() ? 1 : 0) << "point " << i << " w " << w[i];
+    unstable += std::abs(w[i]) < t.w_star();
+  }
+  EXPECT_GE(unstable, 3);
+}
+
+TEST(ArcLength, LoadControlJumpsAcrossTheLimitPointWhereArcLengthFollowsIt) {
+  // Load stepping (inertia-controlled Newton) to the same end: it cannot follow the falling
+  // part of the path, so it reaches the snapped branch (w < -h) from w > 0 in one step.
+  Truss t;
+  NewtonSolver newton(*t.assembler);
+  State s = t.assembler->make_state(t.x0);
+  LoadSteppingOptions o;
+  o.end = 2.0 * t.p_max();
+  o.initial_step = 0.1 * t.p_max();
+  o.max_step = 0.2 * t.p_max();
+  std::vector<double> w;
+  const LoadSteppingResult r =
+      ramp_parameter(newton, s, o, t.setter(), [&](const LoadStep&, State& st) { w.push_back(st.x(1, 2)); });
+  ASSERT_TRUE(r.completed) << r.message;
+  int jumps = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) jumps += w[i - 1] > 0.0 && w[i] < -t.h;
+  EXPECT_EQ(jumps, 1);
+  // No state on the unstable part |w| < w* (that is what arc length adds).
+  for (double wi : w) EXPECT_GT(std::abs(wi), t.w_star() * (1.0 - 1e-6)) << wi;
+  EXPECT_NEAR(w.back(), t.w_after_snap(o.end), 1e-8);
+}
+
+TEST(ArcLength, BelowTheMinimumStepTheLastConvergedPointIsKept) {
+  // The energy is NaN below z = -0.01 (toy barrier): the path cannot be followed past it.
+  Truss t(-0.01);
+  NewtonSolver newton(*t.assembler);
+  State s = t.assembler->make_state(t.x0);
+  ArcLengthOptions o;
+  o.end = 2.0 * t.p_max();
+  o.initial_step = 0.1 * t.p_max();
+  o.max_step = 0.2 * t.p_max();
+  o.min_step = 1e-3 * t.p_max();
+  double last_p = 0.0;
+  const ArcLengthResult r = continue_arc_length(newton, s, o, t.setter(),
+                                                [&](const ArcLengthPoint& pt, State&) { last_p = pt.parameter; });
+  EXPECT_FALSE(r.completed);
+  EXPECT_NE(r.message.find("below the minimum"), std::string::npos) << r.message;
+  EXPECT_GT(r.failed_attempts, 0);
+  EXPECT_EQ(r.limit_points, 1);
+  // The state is the last converged point: finite, on the path, above the barrier, at p.
+  ASSERT_TRUE(s.x.allFinite());
+  EXPECT_GE(s.x(1, 2), -0.01);
+  EXPECT_EQ(r.parameter, last_p);
+  EXPECT_NEAR(last_p, t.path_load(s.x(1, 2)), 1e-9 * t.p_max());
+}
+
+TEST(ArcLength, MultiColumnKktSolveMatchesSingleSolves) {
+  // Indefinite K with one constraint: solve_columns (one factorisation, 2 right-hand sides)
+  // against KktSolver::solve without inertia control, column by column.
+  const int n = 8;
+  const Eigen::MatrixXd k = testing::shifted_laplacian(n, 0.5);  // one negative eigenvalue
+  assembly::SparsePattern pattern;
+  Eigen::VectorXd values;
+  testing::to_sparse(k, pattern, values);
+  Eigen::MatrixXd c = Eigen::MatrixXd::Ones(n, 1);
+  Eigen::MatrixXd rx(n, 2), rc(1, 2);
+  for (int i = 0; i < n; ++i) rx.row(i) << std::sin(1.0 + i), std::cos(2.0 * i);
+  rc << 0.3, -0.7;
+  KktSolver kkt(pattern);
+  const KktColumns cols = kkt.solve_columns(values, c, rx, rc);
+  ASSERT_TRUE(cols.ok) << cols.failure;
+  KktOptions plain;
+  plain.inertia_control = false;
+  for (int j = 0; j < 2; ++j) {
+    const KktSolution one = kkt.solve(values, c, rx.col(j), rc.col(j), plain);
+    ASSERT_TRUE(one.ok) << one.failure;
+    EXPECT_LT((cols.dx.col(j) - one.dx).norm(), 1e-12 * one.dx.norm());
+    EXPECT_NEAR(cols.dlambda(0, j), one.dlambda[0], 1e-12 * std::abs(one.dlambda[0]));
+    // And the dense KKT system itself.
+    Eigen::MatrixXd kkt_dense = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    kkt_dense.topLeftCorner(n, n) = k;
+    kkt_dense.topRightCorner(n, 1) = c;
+    kkt_dense.bottomLeftCorner(1, n) = c.transpose();
+    Eigen::VectorXd rhs(n + 1);
+    rhs << -rx.col(j), -rc.col(j);
+    const Eigen::VectorXd exact = kkt_dense.fullPivLu().solve(rhs);
+    EXPECT_LT((cols.dx.col(j) - exact.head(n)).norm(), 1e-10 * exact.norm());
+  }
+  EXPECT_EQ(cols.reduced_negative, kkt.constrained_inertia(values, c).negative);
+}
+
+}  // namespace
+}  // namespace memshell::solver
