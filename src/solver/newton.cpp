@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "memshell/core/error.h"
+
 namespace memshell::solver {
 
 const char* to_string(NewtonStatus s) {
@@ -63,8 +65,68 @@ NewtonSolver::Residual NewtonSolver::residual(const assembly::State& s,
     r.r_x += s.multipliers[k] * v.constraint_gradients.col(k);
     r.r_c[k] = v.constraint_values[k] - assembler_.constraint_target(k);
   }
-  r.norm = std::sqrt(r.r_x.squaredNorm() + r.r_c.squaredNorm());
+  r.full_norm = std::sqrt(r.r_x.squaredNorm() + r.r_c.squaredNorm());
+  r.norm = r.full_norm;
+  if (subspace_.basis) {
+    subspace_.basis->reduce(r.r_x, r.r_s);
+    r.norm = std::sqrt(r.r_s.squaredNorm() + r.r_c.squaredNorm());
+  }
   return r;
+}
+
+void NewtonSolver::reduce_system() {
+  subspace_.basis->reduce_hessian(values_.hessian, reduced_hessian_);
+  subspace_.basis->reduce(values_.constraint_gradients, reduced_constraints_);
+}
+
+void NewtonSolver::set_subspace(SubspaceUpdate update) {
+  subspace_ = std::move(update);
+  reduced_kkt_.reset();
+  if (subspace_.basis) {
+    MEMSHELL_ASSERT(subspace_.basis->full_size() == assembler_.free_dof_count(),
+                    "the subspace basis belongs to another assembler");
+    reduced_kkt_ = std::make_unique<KktSolver>(subspace_.basis->pattern());
+  }
+}
+
+NewtonResult NewtonSolver::solve(assembly::State& state) {
+  if (!subspace_.basis) return solve_pass(state);
+  const assembly::State start = state;
+  std::vector<NewtonIteration> history;
+  int iterations = 0;
+  for (int pass = 1;; ++pass) {
+    assembly::State at = state;
+    assembler_.apply_fixed(at.x);
+    subspace_.refresh(at, *subspace_.basis);
+    NewtonResult r = solve_pass(state);
+    const double start_residual = r.history.empty() ? 0.0 : r.history.front().relative_residual;
+    iterations += r.iterations;
+    history.insert(history.end(), r.history.begin(), r.history.end());
+    r.iterations = iterations;
+    r.history = history;
+    r.passes = pass;
+    if (!r.converged()) {
+      r.message = "normal pass " + std::to_string(pass) + ": " + r.message;
+      state = start;
+      return r;
+    }
+    // Done when this pass started in equilibrium to sqrt(tolerance) (header comment): the
+    // normals of the next pass would differ from this one's by O(that residual), and the
+    // energy, stationary, by its square.
+    const bool done = r.history.back().iteration == 0 ||
+                      start_residual <= std::sqrt(options_.tolerance);
+    if (done || pass == subspace_.max_passes) {
+      if (!done) {
+        r.message += "; the normal passes were still moving after " + std::to_string(pass) +
+                     " passes (start residual " + sci(start_residual) + ")";
+        log_.warning("newton: " + r.message);
+      } else {
+        r.message = "converged in " + std::to_string(iterations) + " iterations over " +
+                    std::to_string(pass) + " normal passes";
+      }
+      return r;
+    }
+  }
 }
 
 double NewtonSolver::residual_norm(const assembly::State& s) {
@@ -73,10 +135,10 @@ double NewtonSolver::residual_norm(const assembly::State& s) {
   if (t.multipliers.size() != assembler_.constraint_count())
     t.multipliers = Eigen::VectorXd::Zero(assembler_.constraint_count());
   assembler_.assemble(t, assembly::AssemblyRequest{true, false}, trial_);
-  return residual(t, trial_).norm;
+  return residual(t, trial_).full_norm;
 }
 
-NewtonResult NewtonSolver::solve(assembly::State& state) {
+NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
   const NewtonOptions& o = options_;
   const int m = assembler_.constraint_count();
   NewtonResult result;
@@ -128,7 +190,19 @@ NewtonResult NewtonSolver::solve(assembly::State& state) {
         (small_step && r.norm <= std::sqrt(o.tolerance) * ref)) {
       result.status = NewtonStatus::converged;
       result.message = "converged in " + std::to_string(it) + " iterations";
-      if (o.compute_inertia) result.inertia = kkt_.constrained_inertia(values_.hessian, values_.constraint_gradients);
+      if (o.compute_inertia) {
+        if (subspace_.basis) {
+          // The stability of the reduced problem: the tangential directions are not modes
+          // of the shape (docs/solver.md "Normal-only updates on closed surfaces").
+          reduce_system();
+          result.inertia =
+              reduced_kkt_->constrained_inertia(reduced_hessian_, reduced_constraints_);
+        } else {
+          result.inertia =
+              kkt_.constrained_inertia(values_.hessian, values_.constraint_gradients);
+        }
+      }
+      result.full_residual = r.full_norm;
       result.last_iterate = current;
       state = current;
       return result;
@@ -142,8 +216,18 @@ NewtonResult NewtonSolver::solve(assembly::State& state) {
                   "no convergence in " + std::to_string(o.max_iterations) +
                       " iterations (relative residual " + sci(r.norm / ref) + ")");
 
-    // Newton step.
-    KktSolution step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, o.linear);
+    // Newton step (in the subspace: solve for ds, then du = N ds).
+    KktSolution step;
+    if (subspace_.basis) {
+      reduce_system();
+      step = reduced_kkt_->solve(reduced_hessian_, reduced_constraints_, r.r_s, r.r_c, o.linear);
+      if (step.ok) {
+        const Eigen::VectorXd ds = std::move(step.dx);
+        subspace_.basis->expand(ds, step.dx);
+      }
+    } else {
+      step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, o.linear);
+    }
     if (!step.ok)
       return fail(NewtonStatus::singular, "linear system " + step.failure + " at iteration " +
                                               std::to_string(it));

@@ -37,14 +37,25 @@
 //
 // Logging (memshell::Log, info level) one line per iteration: iteration, residual,
 // relative residual, energy, step length alpha, step norm, shift, linear-solve time.
+//
+// Subspace passes (set_subspace; docs/solver.md "Normal-only updates on closed surfaces"):
+// solve() then runs Newton in u = u0 + N s, N a ReducedBasis refreshed at the start of
+// every pass (e.g. the unit normals of that state) and frozen within the pass, so the
+// reduced problem has the exact Hessian N^T K N and converges quadratically. Residual
+// tested: ||[N^T F_x ; F_c]||. Passes repeat from the converged state until a pass starts
+// with relative residual <= sqrt(tolerance) (or needs no iteration), the rule of the
+// stabilisation passes (run_case.cpp); at most SubspaceUpdate::max_passes, after which the
+// last converged pass is returned with a note in NewtonResult::message.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "memshell/assembly/assembler.h"
 #include "memshell/core/log.h"
 #include "memshell/solver/kkt_solver.h"
+#include "memshell/solver/reduced_basis.h"
 
 namespace memshell::solver {
 
@@ -118,7 +129,21 @@ struct NewtonResult {
   Eigen::VectorXd constraint_values;
   /// The last finite iterate (equals the returned state when converged).
   assembly::State last_iterate;
+  /// Subspace passes run (0 without set_subspace).
+  int passes = 0;
+  /// Subspace passes: ||F|| over all free dofs at the returned state (pN), i.e. with the
+  /// component outside the subspace (tangential) that the passes do not drive to zero.
+  double full_residual = 0.0;
   bool converged() const { return status == NewtonStatus::converged; }
+};
+
+/// Newton restricted to a subspace re-chosen per pass (header comment).
+struct SubspaceUpdate {
+  std::shared_ptr<ReducedBasis> basis;
+  /// Sets the directions of basis at the state where a pass starts (x with fixed values).
+  std::function<void(const assembly::State&, ReducedBasis&)> refresh;
+  /// Passes per solve at most.
+  int max_passes = 50;
 };
 
 class NewtonSolver {
@@ -131,8 +156,9 @@ class NewtonSolver {
   /// @param[in,out] state  converged state on success; unchanged on failure
   NewtonResult solve(assembly::State& state);
 
-  /// ||F|| (pN; the norm the solver tests) at state s with fixed values applied, e.g. to
-  /// compare two starting points. Non-finite if the state is.
+  /// ||F|| (pN; the norm the solver tests without a subspace: all free dofs) at state s
+  /// with fixed values applied, e.g. to compare two starting points. Non-finite if the
+  /// state is.
   double residual_norm(const assembly::State& s);
 
   const NewtonOptions& options() const { return options_; }
@@ -140,13 +166,23 @@ class NewtonSolver {
   /// Progress hook: called with every history row as it is made.
   void set_observer(NewtonObserver observer) { observer_ = std::move(observer); }
   const assembly::Assembler& assembler() const { return assembler_; }
+  /// Newton in subspace passes from now on (basis built on this assembler, once per mesh;
+  /// its reduced pattern is analysed here). An empty basis switches back to full updates.
+  void set_subspace(SubspaceUpdate update);
+  bool has_subspace() const { return subspace_.basis != nullptr; }
 
  private:
   struct Residual {
     Eigen::VectorXd r_x, r_c;
-    double norm = 0.0;
+    Eigen::VectorXd r_s;  ///< N^T r_x (subspace passes only)
+    double norm = 0.0;    ///< the tested norm (reduced with a subspace)
+    double full_norm = 0.0;
   };
   Residual residual(const assembly::State& s, const assembly::SystemValues& v) const;
+  /// One Newton solve (in the current subspace if there is one).
+  NewtonResult solve_pass(assembly::State& state);
+  /// N^T K N and N^T C of values_ into reduced_hessian_ / reduced_constraints_.
+  void reduce_system();
 
   const assembly::Assembler& assembler_;
   NewtonOptions options_;
@@ -154,6 +190,10 @@ class NewtonSolver {
   NewtonObserver observer_;
   KktSolver kkt_;
   assembly::SystemValues values_, trial_;
+  SubspaceUpdate subspace_;
+  std::unique_ptr<KktSolver> reduced_kkt_;
+  Eigen::VectorXd reduced_hessian_;
+  Eigen::MatrixXd reduced_constraints_;
 };
 
 }  // namespace memshell::solver
