@@ -535,6 +535,27 @@ SectionSchema solver_schema() {
                "(minimisation: steps descend); false = plain Newton root finding, which also "
                "converges to unstable equilibria (to follow a symmetric branch past a "
                "bifurcation, docs/stability.md)"},
+      {.name = "update",
+       .kinds = kind_string,
+       .default_value = "\"full\"",
+       .help = "`full`: Newton on every free dof; `normal` (closed surfaces, not with "
+               "`constraints.area = \"local\"`): each control point moves along its unit normal, "
+               "normals frozen per solve and re-computed over passes until a pass starts in "
+               "equilibrium to √tolerance (replaces the stabilisation passes; μ may be 0). "
+               "docs/solver.md \"Normal-only updates on closed surfaces\"",
+       .allowed = {"full", "normal"}},
+      {.name = "normals",
+       .kinds = kind_string,
+       .default_value = "\"limit\"",
+       .help = "With `update = \"normal\"`: `limit`: limit-surface normal at the vertex (limit "
+               "masks); `control`: area-weighted normal of the control mesh",
+       .allowed = {"limit", "control"}},
+      {.name = "normal_passes",
+       .kinds = kind_integer,
+       .default_value = "50",
+       .help = "With `update = \"normal\"`: normal passes per Newton solve at most",
+       .min = 1.0,
+       .max = 1000.0},
   };
   return s;
 }
@@ -1009,6 +1030,11 @@ SolverSettings parse_solver(const Section& s) {
   k.eigenvalues = static_cast<int>(s.integer("eigenvalues"));
   k.locate_critical = s.boolean("locate_critical");
   k.inertia_control = s.boolean("inertia_control");
+  k.update = s.string("update") == "normal" ? SolverSettings::Update::normal
+                                             : SolverSettings::Update::full;
+  k.normals = s.string("normals") == "control" ? SolverSettings::Normals::control
+                                                : SolverSettings::Normals::limit;
+  k.normal_passes = static_cast<int>(s.integer("normal_passes"));
   return k;
 }
 

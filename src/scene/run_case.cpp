@@ -35,6 +35,7 @@
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/checkpoint.h"
 #include "memshell/scene/measures.h"
+#include "memshell/scene/normal_subspace.h"
 #include "memshell/scene/scene.h"
 #include "memshell/scene/step_stability.h"
 #include "memshell/scene/validate_case_mesh.h"
@@ -241,6 +242,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         },
         LogLevel::debug);
     solver::NewtonSolver newton(scene.assembler(), nopt, newton_log);
+    if (c.solver.update == SolverSettings::Update::normal)
+      newton.set_subspace(make_normal_update(
+          scene,
+          c.solver.normals == SolverSettings::Normals::control ? NormalSource::control
+                                                               : NormalSource::limit,
+          c.solver.normal_passes, c.file, c.line("solver.update"), newton_log));
     assembly::State state = scene.initial_state();
     std::size_t first_step = 0;
     if (resume) {

@@ -143,6 +143,16 @@ struct SolverSettings {
   /// Newton's inertia control (minimisation); false = plain root finding, which follows
   /// unstable branches (e.g. a symmetric state past its bifurcation).
   bool inertia_control = true;
+  /// Newton update: full (every free dof) or normal (closed surfaces: each control point
+  /// along its unit normal, re-chosen per pass; docs/solver.md "Normal-only updates on
+  /// closed surfaces").
+  enum class Update { full, normal };
+  Update update = Update::full;
+  /// update = normal: the normals, limit-surface (limit masks) or area-weighted control mesh.
+  enum class Normals { limit, control };
+  Normals normals = Normals::limit;
+  /// update = normal: passes per solve at most.
+  int normal_passes = 50;
 };
 
 /// [output]
