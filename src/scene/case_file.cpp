@@ -478,7 +478,62 @@ SectionSchema continuation_schema() {
        .min = 0.0,
        .min_exclusive = true},
   };
-  s.notes = "With `parameter`, give `values` or `start` + `stop` (+ `steps`).";
+  s.notes = "With `parameter`, give `values` or `start` + `stop` (+ `steps`). "
+            "`method = \"arc_length\"` needs `parameter` with `start` + `stop` (the path may "
+            "turn back in between; `steps` sets the default first step |stop − start|/steps) "
+            "and takes its step control from `[continuation.arc_length]`; `adaptive` and "
+            "`branch_switch` do not apply to it.";
+  s.keys.push_back({.name = "arc_length",
+                    .kinds = kind_table,
+                    .help = "method = arc_length: step control of the pseudo-arc-length "
+                            "continuation"});
+  return s;
+}
+
+SectionSchema arc_length_schema() {
+  SectionSchema s{.path = "continuation.arc_length",
+                  .help =
+                      "Pseudo-arc-length continuation (docs/solver.md \"Pseudo-arc-length "
+                      "continuation\"): steps are lengths of the path in the scaled metric "
+                      "ds² = |du|²/θ² + dp², in the units of the ramped parameter, so that a "
+                      "step moves the parameter by about its length where the shape changes "
+                      "little and the control points by about θ times it at a limit point. The "
+                      "step grows by 1.5 after a step that took at most 4 corrector "
+                      "iterations and is halved after a failed one."};
+  s.keys = {
+      {.name = "initial_step",
+       .kinds = kind_real,
+       .unit = "parameter units",
+       .help = "First step; default |stop − start| / steps",
+       .min = 0.0,
+       .min_exclusive = true},
+      {.name = "min_step",
+       .kinds = kind_real,
+       .unit = "parameter units",
+       .help = "The run stops (exit 3, last converged point kept) when a failing step is cut "
+               "below this; default initial_step / 2^max_cutbacks",
+       .min = 0.0,
+       .min_exclusive = true},
+      {.name = "max_step",
+       .kinds = kind_real,
+       .unit = "parameter units",
+       .help = "Largest step; default |stop − start|",
+       .min = 0.0,
+       .min_exclusive = true},
+      {.name = "max_steps",
+       .kinds = kind_integer,
+       .default_value = "200",
+       .help = "Converged points after the start: the run ends there (status converged, "
+               "the reason says that `stop` was not reached) if `stop` is not reached before",
+       .min = 1.0},
+      {.name = "scale",
+       .kinds = kind_real,
+       .unit = "nm per parameter unit",
+       .help = "θ of the metric; default |du/dp| (2-norm over the free dofs) at the start",
+       .min = 0.0,
+       .min_exclusive = true},
+  };
+  s.notes = "min_step ≤ initial_step ≤ max_step.";
   return s;
 }
 
@@ -960,6 +1015,35 @@ std::vector<Load> parse_loads(const std::vector<Section>& entries, Case& c) {
   return out;
 }
 
+/// [continuation.arc_length] and the rules of method = "arc_length" (continuation notes).
+Continuation::ArcLength parse_arc_length(const Section& s, const Continuation& k, int steps) {
+  s.forbid("values", "does not apply to method = \"arc_length\" (the path decides the parameter "
+                     "values); give 'start' and 'stop'");
+  s.forbid("adaptive", "does not apply to method = \"arc_length\" (always adaptive; see "
+                       "[continuation.arc_length])");
+  s.forbid("branch_switch", "is not supported with method = \"arc_length\"");
+  const double span = std::abs(k.values.back() - k.values.front());
+  if (!(span > 0.0)) s.fail("stop", "method = \"arc_length\" needs stop != start");
+  const SectionSchema schema = arc_length_schema();
+  const Section a = s.table("arc_length", schema);
+  Continuation::ArcLength out;
+  out.initial_step = a.has("initial_step") ? a.real("initial_step") : span / steps;
+  out.min_step = a.has("min_step") ? a.real("min_step")
+                                   : out.initial_step * std::pow(0.5, k.max_cutbacks);
+  out.max_step = a.has("max_step") ? a.real("max_step") : span;
+  out.max_steps = static_cast<int>(a.integer("max_steps"));
+  out.scale = a.has("scale") ? a.real("scale") : 0.0;
+  const std::string at = a.has("initial_step") ? "initial_step" : "min_step";
+  if (out.min_step > out.initial_step)
+    a.fail(at, "min_step (" + std::to_string(out.min_step) + ") must not exceed initial_step (" +
+                   std::to_string(out.initial_step) + ")");
+  if (out.initial_step > out.max_step)
+    a.fail(a.has("max_step") ? "max_step" : "initial_step",
+           "initial_step (" + std::to_string(out.initial_step) + ") must not exceed max_step (" +
+               std::to_string(out.max_step) + ")");
+  return out;
+}
+
 Continuation parse_continuation(const Section& s, const toml::table& table, const Case& c) {
   Continuation k;
   k.adaptive = s.boolean("adaptive");
@@ -969,7 +1053,12 @@ Continuation parse_continuation(const Section& s, const toml::table& table, cons
   k.branch_switch = s.boolean("branch_switch");
   k.branch_amplitude = s.real("branch_amplitude");
   const int steps = static_cast<int>(s.integer("steps"));
+  if (k.method != Continuation::Method::arc_length && s.has("arc_length"))
+    s.fail("arc_length", "applies only to method = \"arc_length\"");
   if (!s.has("parameter")) {
+    if (k.method == Continuation::Method::arc_length)
+      s.fail("method", "\"arc_length\" needs 'parameter' (the dotted key of the number to "
+                       "continue in) with 'start' and 'stop'");
     for (const char* key : {"values", "start", "stop"})
       s.forbid(key, "needs 'parameter' (the dotted key of the number to ramp)");
     // Load factor t = i/steps; the unloaded state t = 0 is the initial configuration.
@@ -1013,6 +1102,8 @@ Continuation parse_continuation(const Section& s, const toml::table& table, cons
     throw InputError("'parameter' needs 'values' or 'start' + 'stop' (+ 'steps')", s.file(),
                      s.key_path("parameter"), s.line("parameter"));
   }
+  if (k.method == Continuation::Method::arc_length)
+    k.arc_length = parse_arc_length(s, k, steps);
   return k;
 }
 
@@ -1110,8 +1201,8 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
 std::vector<SectionSchema> case_schema() {
   return {top_schema(),      case_section_schema(),  mesh_schema(),        material_schema(),
           h0_field_schema(), stabilisation_schema(), constraints_schema(), boundary_schema(),
-          load_schema(),     continuation_schema(),  solver_schema(),      output_schema(),
-          measure_schema()};
+          load_schema(),     continuation_schema(),  arc_length_schema(),  solver_schema(),
+          output_schema(),   measure_schema()};
 }
 
 Case parse_case(const toml::table& table, const std::string& file) {

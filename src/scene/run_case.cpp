@@ -39,8 +39,10 @@
 #include "memshell/scene/scene.h"
 #include "memshell/scene/step_stability.h"
 #include "memshell/scene/validate_case_mesh.h"
+#include "memshell/solver/arc_length.h"
 #include "memshell/solver/load_stepping.h"
 #include "memshell/solver/newton.h"
+#include "memshell/scene/overrides.h"
 
 namespace memshell::scene {
 
@@ -136,6 +138,40 @@ std::string first_difference(const toml::table& a, const toml::table& b, const s
   return d.empty() ? check(b, a) : d;
 }
 
+// Largest difference between two parameter sets of the same case structure, relative to the
+// largest magnitude of each kind of number (the linearity check of arc-length continuation).
+double parameter_mismatch(const SceneParameters& a, const SceneParameters& b) {
+  double worst = 0.0;
+  auto check = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    double size = 0.0, diff = 0.0;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+      size = std::max({size, std::abs(x[i]), std::abs(y[i])});
+      diff = std::max(diff, std::abs(x[i] - y[i]));
+    }
+    if (x.size() != y.size()) diff = std::numeric_limits<double>::infinity();
+    if (diff > 0.0) worst = std::max(worst, size > 0.0 ? diff / size : diff);
+  };
+  check({a.kB, a.tension, a.pressure, a.area_target, a.volume_target},
+        {b.kB, b.tension, b.pressure, b.area_target, b.volume_target});
+  check(a.H0, b.H0);
+  check(a.load_values, b.load_values);
+  check(a.slope_angles, b.slope_angles);
+  return worst;
+}
+
+// The case with the continuation parameter set to p (loads with a `ramp` at t = (p - start) /
+// (stop - start)), for method = arc_length where p is not one of the listed values.
+Case case_at_parameter(const LoadedCase& loaded, double p) {
+  const Continuation& k = loaded.model.continuation;
+  toml::table table = loaded.table;
+  set_key_path(table, k.parameter, toml::value<double>(p), loaded.file);
+  Case c = parse_case(table, loaded.file);
+  c.continuation = k;
+  const double t = (p - k.values.front()) / (k.values.back() - k.values.front());
+  for (auto& l : c.loads) l.value = load_magnitude(l, t);
+  return c;
+}
+
 }  // namespace
 
 output::RunSummary initial_summary(const LoadedCase& loaded) {
@@ -194,9 +230,19 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     log.warning(c.file +
                 ": material.H0_field.coordinate = geodesic/area is approximated by the "
                 "Euclidean distance from the centre in this version");
-  if (c.continuation.method == Continuation::Method::arc_length)
-    throw InputError("continuation.method = \"arc_length\" is not supported yet; use \"load\"",
-                     c.file, "continuation.method", c.line("continuation.method"));
+  // Pseudo-arc-length continuation (solver/arc_length.h; docs/solver.md): one path from the
+  // first to the last parameter value, each converged point a step of the outputs.
+  const bool arc_length = c.continuation.method == Continuation::Method::arc_length;
+  if (arc_length) {
+    if (!settings.resume.empty())
+      throw InputError("--resume is not supported with continuation.method = \"arc_length\" "
+                       "(the checkpoint does not hold the path's tangent and step)",
+                       c.file, "continuation.method", c.line("continuation.method"));
+    if (c.constraints.area == Constraints::Area::local)
+      throw InputError("constraints.area = \"local\" (Uzawa updates between steps) is not "
+                       "supported with continuation.method = \"arc_length\"",
+                       c.file, "continuation.method", c.line("continuation.method"));
+  }
   const std::vector<Measure> measures = supported_measures(c, log);
 
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
@@ -242,6 +288,26 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         },
         LogLevel::debug);
     solver::NewtonSolver newton(scene.assembler(), nopt, newton_log);
+    // Arc length: the scene's numbers at parameter p, interpolated between the start and stop
+    // cases. Exact when they depend linearly on the parameter (loads, tension, kB, pressure,
+    // H0 values, constraint targets), checked here at the midpoint: a nonlinear one (e.g. a
+    // coat radius) would make the continued path differ from the case's problem in between.
+    const SceneParameters arc_from = scene.parameters(step_cases.front());
+    const SceneParameters arc_to = scene.parameters(step_cases.back());
+    const double arc_p0 = c.continuation.values.front(), arc_p1 = c.continuation.values.back();
+    const auto arc_parameters = [&](double p) {
+      return interpolate(arc_from, arc_to, (p - arc_p0) / (arc_p1 - arc_p0));
+    };
+    if (arc_length) {
+      const double mismatch = parameter_mismatch(
+          scene.parameters(case_at_parameter(loaded, 0.5 * (arc_p0 + arc_p1))), arc_parameters(0.5 * (arc_p0 + arc_p1)));
+      if (mismatch > 1e-9)
+        throw InputError("continuation.method = \"arc_length\" needs a parameter that enters the "
+                         "problem linearly; '" + c.continuation.parameter +
+                             fmt("' does not (the midpoint case differs from the interpolation "
+                                 "by %.3g relative)", mismatch),
+                         c.file, "continuation.parameter", c.line("continuation.parameter"));
+    }
     if (c.solver.update == SolverSettings::Update::normal)
       newton.set_subspace(make_normal_update(
           scene,
@@ -302,15 +368,18 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     lso.solve_at_start = false;
     lso.extrapolate = true;
 
-    const auto writes_vtp = [&](std::size_t i) {
-      return i + 1 == n_steps || i % static_cast<std::size_t>(std::max(1, c.output.every)) == 0;
+    // Steps of the run: the case's values, or at most max_steps + 1 points of the arc.
+    const std::size_t total_steps =
+        arc_length ? static_cast<std::size_t>(c.continuation.arc_length.max_steps) + 1 : n_steps;
+    const auto writes_vtp = [&](std::size_t i, bool last) {
+      return last || i % static_cast<std::size_t>(std::max(1, c.output.every)) == 0;
     };
     if (resume) {
       // Continue exactly where the uninterrupted run would be after step first_step - 1:
       // its state, ramp origin and stabilisation reference (the converged x).
       state = resume->state;
       for (std::size_t k = 0; k < first_step; ++k)
-        if (writes_vtp(k)) {
+        if (writes_vtp(k, k + 1 == n_steps)) {
           char name[64];
           std::snprintf(name, sizeof name, "steps/step_%04d.vtp", static_cast<int>(k));
           pvd.emplace_back(c.continuation.values[k], name);
@@ -333,14 +402,14 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     // solved so far in this run.
     const auto t_run = Clock::now();
     RunProgress progress;
-    progress.steps = n_steps;
+    progress.steps = total_steps;
     auto report = [&](bool step_done) {
       if (!settings.progress) return;
       progress.step_done = step_done;
       progress.elapsed_s = seconds_since(t_run);
       const std::size_t done = progress.step - first_step - (step_done ? 0 : 1);
       progress.eta_s = done > 0 ? progress.elapsed_s / static_cast<double>(done) *
-                                      static_cast<double>(n_steps - progress.step + (step_done ? 0 : 1))
+                                      static_cast<double>(total_steps - progress.step + (step_done ? 0 : 1))
                                 : -1.0;
       settings.progress(progress);
     };
@@ -355,47 +424,99 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     std::vector<std::string> unrelaxed;  // steps whose stabilisation passes did not finish
     double eigen_seconds = 0.0;
     bool warned_inactive = false;
-    for (std::size_t i = first_step; i < n_steps; ++i) {
-      const auto ts = Clock::now();
-      const assembly::State step_start = state;  // re-solves inside the step start here
-      progress.step = i + 1;
-      progress.parameter = c.continuation.values[i];
-      const SceneParameters target = scene.parameters(step_cases[i]);
-      int iterations = 0;
-      solver::NewtonResult last;
-      const solver::LoadSteppingResult lr = solver::ramp_parameter(
-          newton, state, lso,
-          [&](double p, assembly::State&) { scene.apply(interpolate(previous, target, p)); },
-          [&](const solver::LoadStep& st, assembly::State& s) {
-            iterations += st.newton.iterations;
-            last = st.newton;
+    // Arc length: the path object (one point per step) and, for the limit-point estimate, the
+    // (arc length, parameter) of the last points. The previous-step stabilisation's passes
+    // run inside the arc-length step, on its hyperplane (arc_length.h: well posed at a limit
+    // point, where a re-solve at fixed parameter is singular); relax_passes as for load steps.
+    std::optional<solver::ArcLengthContinuation> arc;
+    std::vector<std::pair<double, double>> arc_history;
+    double arc_previous_tangent = 0.0;
+    if (arc_length) {
+      const auto& k = c.continuation.arc_length;
+      solver::ArcLengthOptions ao;
+      ao.start = arc_p0;
+      ao.end = arc_p1;
+      ao.initial_step = k.initial_step;
+      ao.min_step = k.min_step;
+      ao.max_step = k.max_step;
+      ao.max_steps = k.max_steps;
+      ao.scale = k.scale;
+      const bool relax = scene.stabilisation_follows_steps() && scene.stabilisation_modulus() > 0.0;
+      const int asked = c.material.stabilisation ? c.material.stabilisation->passes : 0;
+      ao.relax_passes = relax ? (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1 : 0;
+      arc.emplace(
+          newton, ao, [&](double p, assembly::State&) { scene.apply(arc_parameters(p)); },
+          [&](assembly::State& s) {
             scene.set_reference_configuration(s.x);
             if (scene.rereferences_state()) assembly::Assembler::rereference(s);
           },
           newton_log);
-      if (!lr.completed) {
-        summary.status = "failed";
-        summary.reason = "step " + std::to_string(i) + " (parameter " +
-                         fmt("%g", c.continuation.values[i]) + ") did not converge: " + lr.message;
-        write_outputs();
-        log.warning(summary.reason);
-        throw ConvergenceError(summary.reason + " (" + std::to_string(summary.steps.size()) +
-                                   " converged steps kept in " + settings.out_dir.string() + ")",
-                               static_cast<int>(i), last.relative_residual);
+    }
+    for (std::size_t i = first_step; arc_length || i < n_steps; ++i) {
+      const auto ts = Clock::now();
+      const assembly::State step_start = state;  // re-solves inside the step start here
+      progress.step = i + 1;
+      progress.parameter = arc_length ? arc->parameter() : c.continuation.values[i];
+      SceneParameters target = arc_length ? SceneParameters{} : scene.parameters(step_cases[i]);
+      int iterations = 0;
+      solver::NewtonResult last;
+      double step_parameter = arc_length ? 0.0 : c.continuation.values[i];
+      solver::ArcLengthPoint arc_point;
+      if (arc_length) {
+        if (!(i == 0 ? arc->start(state, arc_point) : arc->next(state, arc_point))) {
+          summary.status = "failed";
+          summary.reason = "arc-length continuation stopped after " + std::to_string(i) +
+                           " points: " + arc->message();
+          write_outputs();
+          log.warning(summary.reason);
+          throw ConvergenceError(summary.reason + " (" + std::to_string(summary.steps.size()) +
+                                     " converged steps kept in " + settings.out_dir.string() + ")",
+                                 static_cast<int>(i), last.relative_residual);
+        }
+        step_parameter = arc_point.parameter;
+        target = arc_parameters(step_parameter);
+        last = arc_point.newton;
+        iterations = arc_point.newton.iterations;
+        arc_history.emplace_back(arc_point.arc_length, step_parameter);
+        if (!arc_point.relaxed)
+          unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
+                              "still moving after the last of the arc-length passes");
+      } else {
+        const solver::LoadSteppingResult lr = solver::ramp_parameter(
+            newton, state, lso,
+            [&](double p, assembly::State&) { scene.apply(interpolate(previous, target, p)); },
+            [&](const solver::LoadStep& st, assembly::State& s) {
+              iterations += st.newton.iterations;
+              last = st.newton;
+              scene.set_reference_configuration(s.x);
+              if (scene.rereferences_state()) assembly::Assembler::rereference(s);
+            },
+            newton_log);
+        if (!lr.completed) {
+          summary.status = "failed";
+          summary.reason = "step " + std::to_string(i) + " (parameter " +
+                           fmt("%g", c.continuation.values[i]) + ") did not converge: " + lr.message;
+          write_outputs();
+          log.warning(summary.reason);
+          throw ConvergenceError(summary.reason + " (" + std::to_string(summary.steps.size()) +
+                                     " converged steps kept in " + settings.out_dir.string() + ")",
+                                 static_cast<int>(i), last.relative_residual);
+        }
+        scene.apply_case(step_cases[i]);
       }
-      scene.apply_case(step_cases[i]);
       // Relaxation after the step: passes of the previous-step stabilisation (re-solve
       // against the re-referenced shear metric) and, with area = "local", Uzawa updates
       // lambda <- lambda + K_a (J - 1) of the multiplier field, each followed by one Newton
       // re-solve, until both are done (scene.h; docs/solver.md "Local area
       // incompressibility").
-      int passes = 0, uzawa = 0;
+      int passes = arc_length ? arc_point.passes : 0, uzawa = 0;
       const int asked = c.material.stabilisation ? c.material.stabilisation->passes : 0;
       const int max_passes =
           (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1;
       const bool relax_stabilisation =
           scene.stabilisation_follows_steps() && scene.stabilisation_modulus() > 0.0;
-      bool stab_pending = relax_stabilisation && max_passes > 0;
+      // (arc length: the passes ran inside the arc-length step)
+      bool stab_pending = relax_stabilisation && max_passes > 0 && !arc_length;
       double area_error = scene.local_area_error(state);
       bool area_pending = scene.has_local_area() && area_error > c.constraints.area_tolerance;
       while (stab_pending || area_pending) {
@@ -470,7 +591,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       std::optional<output::CriticalPointRecord> critical;
       if (c.solver.stability) {
         const auto te = Clock::now();
-        stability = analyse_state(scene.assembler(), state, c.continuation.values[i],
+        stability = analyse_state(scene.assembler(), state, step_parameter,
                                   last.inertia.known() ? last.inertia.negative : -1,
                                   c.solver.eigenvalues);
         eigen_seconds = seconds_since(te);
@@ -484,7 +605,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         if (c.solver.eigenvalues > 0 && !stability->pairs.ok)
           log.warning("step " + std::to_string(i) +
                       ": smallest eigenpairs not computed: " + stability->pairs.failure);
-        if (previous_stability && i > 0 &&
+        // (arc length: limit points come from the path's turning below, not from re-solves
+        // at fixed parameter, which are singular there)
+        if (!arc_length && previous_stability && i > 0 &&
             solver::crosses_critical(previous_stability->sample, stability->sample)) {
           const int j = std::max(0, std::min(previous_stability->sample.negative,
                                              stability->sample.negative));
@@ -518,7 +641,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
               last = bs.newton;
               scene.set_reference_configuration(state.x);
               if (scene.rereferences_state()) assembly::Assembler::rereference(state);
-              stability = analyse_state(scene.assembler(), state, c.continuation.values[i],
+              stability = analyse_state(scene.assembler(), state, step_parameter,
                                         last.inertia.known() ? last.inertia.negative : -1,
                                         c.solver.eigenvalues);
               log.info("branch switch at step " + std::to_string(i) + fmt(": along %+.0f x mode 0", bs.sign) +
@@ -532,13 +655,54 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         }
       }
 
+      // Arc length: a limit point where dp/ds changes sign between the secants arriving at
+      // the last two points. Parameter: the vertex of the parabola p(s) through the last
+      // three points; cosine |q^T F_p| / (|q| |F_p|) with q the smallest eigenmode here and F_p
+      // = dF/dp (central difference of the residual): far from 0 at a limit point
+      // (docs/stability.md). The negative eigenvalue count changes there too (step records).
+      if (arc_length && i >= 2 && arc_point.tangent_parameter * arc_previous_tangent < 0.0) {
+        const auto [s0, p0] = arc_history[i - 2];
+        const auto [s1, p1] = arc_history[i - 1];
+        const auto [s2, p2] = arc_history[i];
+        double p_turn = p1;
+        const double d1 = (p1 - p0) / (s1 - s0), a2 = ((p2 - p1) / (s2 - s1) - d1) / (s2 - s0);
+        if (a2 != 0.0 && std::isfinite(a2)) {
+          const double sv = 0.5 * (s0 + s1) - d1 / (2.0 * a2);
+          if (sv >= s0 && sv <= s2) p_turn = p0 + d1 * (sv - s0) + a2 * (sv - s0) * (sv - s1);
+        }
+        output::CriticalPointRecord cr;
+        cr.step = static_cast<int>(summary.steps.size());
+        cr.parameter = p_turn;
+        cr.type = "limit_point";
+        cr.located = false;
+        if (stability && stability->pairs.ok && stability->pairs.vectors.cols() > 0) {
+          const double h = 1e-6 * std::max({std::abs(arc_p0), std::abs(arc_p1), std::abs(arc_p1 - arc_p0)});
+          scene.apply(arc_parameters(step_parameter + h));
+          const Eigen::VectorXd plus = extended_residual(scene.assembler(), state);
+          scene.apply(arc_parameters(step_parameter - h));
+          const Eigen::VectorXd minus = extended_residual(scene.assembler(), state);
+          scene.apply(arc_parameters(step_parameter));
+          const Eigen::VectorXd q = stability->pairs.vectors.col(0);
+          const Eigen::VectorXd fp = (plus - minus).head(q.size()) / (2.0 * h);
+          const double den = q.norm() * fp.norm();
+          cr.cosine = den > 0.0 ? std::abs(q.dot(fp)) / den : 0.0;
+          cr.eigenvalue = stability->pairs.values[0];
+        }
+        critical = cr;
+        log.info("limit point between steps " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                 fmt(": parameter %.8g (parabola through the last three points), dp/ds %+.3g -> "
+                     "%+.3g, cosine %.3f",
+                     p_turn, arc_previous_tangent, arc_point.tangent_parameter, cr.cosine));
+      }
+      if (arc_length) arc_previous_tangent = arc_point.tangent_parameter;
+
       // --- Record the step ---
       const auto& surf = scene.surface_at(state.x);
       const auto& e = last.energy;
       using EC = physics::EnergyCategory;
       output::StepRecord rec;
       rec.step = static_cast<int>(summary.steps.size());
-      rec.parameter = c.continuation.values[i];
+      rec.parameter = step_parameter;
       rec.energy.bending = e.category(EC::bending);
       rec.energy.gaussian = e.category(EC::gaussian);
       rec.energy.tension = e.category(EC::tension);
@@ -558,6 +722,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       }
       if (critical) summary.critical_points.push_back(*critical);
       rec.measures = compute_measures(scene, state, measures);
+      // Arc length: the scaled path length s (parameter units) and dp/ds of the arriving
+      // secant (a sign change = a limit point).
+      if (arc_length) {
+        rec.measures.emplace_back("arc_length", arc_point.arc_length);
+        rec.measures.emplace_back("arc_dp_ds", arc_point.tangent_parameter);
+      }
       // Multipliers: L = E + lambda_A (A - A0) + lambda_V (V - V0); lambda_A is the tension,
       // the pressure (inside minus outside, work -p V) is -lambda_V.
       if (scene.area_constraint() >= 0)
@@ -574,8 +744,8 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       }
       summary.steps.push_back(rec);
 
-      const bool last_step = i + 1 == n_steps;
-      if (writes_vtp(i)) {
+      const bool last_step = arc_length ? arc->done() : i + 1 == n_steps;
+      if (writes_vtp(i, last_step)) {
         const discretisation::LimitMesh lm = surf.limit_mesh(splits);
         std::vector<output::VtkField> fields;
         if (wants_field(c.output, "displacement")) {
@@ -622,7 +792,8 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         char name[64];
         std::snprintf(name, sizeof name, "steps/step_%04d.vtp", rec.step);
         output::write_vtp(settings.out_dir / name, lm.mesh, fields);
-        pvd.emplace_back(rec.parameter, name);
+        // (arc length: the path length as the time of the series; the parameter turns back)
+        pvd.emplace_back(arc_length ? arc_point.arc_length : rec.parameter, name);
         output::write_pvd(settings.out_dir / "result.pvd", pvd);
         if (last_step)
           for (const auto& format : c.output.formats)
@@ -635,6 +806,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         // Converged, but say where the stabilisation bias was not fully relaxed (a note, not
         // a failure: every step is an equilibrium of the stabilised problem).
         summary.reason = unrelaxed.empty() ? std::string() : unrelaxed.front();
+        // Arc length ended by max_steps before `stop`: converged points, say so.
+        if (arc_length && !arc->finished())
+          summary.reason = arc->message() + (summary.reason.empty() ? "" : "; " + summary.reason);
         if (unrelaxed.size() > 1)
           summary.reason += " (and " + std::to_string(unrelaxed.size() - 1) + " more such notes)";
       }
@@ -643,7 +817,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                        Checkpoint{case_text, i + 1, state, summary.steps,
                                   summary.critical_points});
       log.info(fmt("step %.0f/%.0f  parameter = %.6g  E_bending = %.8g pN nm", double(i + 1),
-                   double(n_steps), rec.parameter, rec.energy.bending) +
+                   double(total_steps), rec.parameter, rec.energy.bending) +
                fmt("  total = %.8g  residual = %.2e  newton = %.0f", rec.energy.total, rec.residual,
                    iterations) +
                (passes > 0 ? fmt("  (%.0f stabilisation passes)", passes) : std::string()) +
@@ -674,6 +848,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         result.converged = false;
         return result;
       }
+      if (last_step) break;  // (arc length: the loop has no step count of its own)
     }
   } catch (const ConvergenceError&) {
     throw;

@@ -42,6 +42,7 @@ struct Correction {
   Eigen::VectorXd constraint_values;
   ConstrainedInertia inertia;
   int reduced_negative = -1;  // neg(Z^T K Z) of the last factorisation
+  double linear_residual = 0.0;  // relative residual of the last bordered solve
 };
 
 }  // namespace
@@ -155,6 +156,7 @@ class ArcLengthCorrector {
                                                 std::to_string(it) +
                                                 " (on a limit or bifurcation point)");
       c.reduced_negative = sol.reduced_negative;
+      c.linear_residual = sol.relative_residual;
       // Bordering: dy = a + dp b with a = -J^{-1} F, b = -J^{-1} F_p (header comment).
       const Eigen::VectorXd u = a_.gather_free(s.x);
       const auto a_u = sol.dx.col(0), b_u = sol.dx.col(1);
@@ -201,7 +203,9 @@ class ArcLengthCorrector {
       if (!accepted)
         return fail(NewtonStatus::line_search_failed,
                     "no decrease of the residual at corrector iteration " + std::to_string(it) +
-                        " (step length down to 1/64)");
+                        fmt(" (step length down to 1/64; relative residual %.3g, linear solve "
+                            "residual %.2g, reduced Hessian negative eigenvalues %.0f)",
+                            norm / ref, c.linear_residual, c.reduced_negative));
       s = std::move(trial);
       p = p_trial;
       if (!assemble(s))
@@ -313,13 +317,7 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
   const int max_iterations = newton_.options().max_iterations;
   const double sqrt_tol = std::sqrt(newton_.options().tolerance);
   const double theta2 = theta_ * theta_;
-  if (finished_) return false;
-  if (count_ >= o_.max_steps) {
-    message_ = "stopped after max_steps = " + std::to_string(o_.max_steps) +
-               fmt(" arc-length steps at p = %.8g (end %g not reached)", p_k_, o_.end);
-    log_.warning("arc length: " + message_);
-    return false;
-  }
+  if (done()) return false;
   int cutbacks = 0;
   std::string last_failure;
   while (true) {
@@ -428,8 +426,12 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
       finished_ = true;
       message_ = "reached p = " + fmt("%g", p) + " in " + std::to_string(count_) +
                  " arc-length steps (" + std::to_string(limit_points_) + " limit points)";
-    } else if (corrector_iterations <= o_.easy_iterations) {
-      ds_ = std::min(ds_ * o_.growth, max_step);
+    } else {
+      if (corrector_iterations <= o_.easy_iterations) ds_ = std::min(ds_ * o_.growth, max_step);
+      if (count_ >= o_.max_steps)
+        message_ = "stopped after max_steps = " + std::to_string(o_.max_steps) +
+                   fmt(" arc-length steps at p = %.8g (end %g not reached; %.0f limit points)", p_k_,
+                       o_.end, limit_points_);
     }
     return true;
   }
@@ -449,7 +451,7 @@ ArcLengthResult continue_arc_length(NewtonSolver& newton, assembly::State& state
     result.parameter = point.parameter;
     if (on_point) on_point(point, state);
     result.points.push_back(std::move(point));
-    if (arc.finished()) break;
+    if (arc.done()) break;
     ok = arc.next(state, point);
   }
   result.completed = arc.finished();

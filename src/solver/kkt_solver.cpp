@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 
@@ -17,6 +18,19 @@ double max_abs_diagonal(const assembly::SparsePattern& p, const Eigen::VectorXd&
     if (end > p.column_starts[j] && p.row_indices[end - 1] == j) d = std::max(d, std::abs(v[end - 1]));
   }
   return d;
+}
+
+/// y = K x for K stored as its upper triangle (pattern order), x with any number of columns.
+Eigen::MatrixXd multiply_upper(const assembly::SparsePattern& p, const Eigen::VectorXd& v,
+                               const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(x.rows(), x.cols());
+  for (int j = 0; j < p.size; ++j)
+    for (int e = p.column_starts[j]; e < p.column_starts[j + 1]; ++e) {
+      const int i = p.row_indices[e];
+      y.row(i) += v[e] * x.row(j);
+      if (i != j) y.row(j) += v[e] * x.row(i);
+    }
+  return y;
 }
 
 struct Schur {
@@ -163,15 +177,51 @@ KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen
     } else {
       out.ok = true;
       out.reduced_negative = negative_k - sc.negative;
-      if (m == 0) {
-        out.dx = -sc.y.leftCols(q);
-        out.dlambda.resize(0, q);
-      } else {
-        // S dl = r_c - C^T K^{-1} r_x;  dx = -K^{-1} r_x - K^{-1} C dl  (column by column)
-        const Eigen::MatrixXd rhs = r_c - c.transpose() * sc.y.leftCols(q);
-        out.dlambda = sc.s.ldlt().solve(rhs);
-        out.dx = -sc.y.leftCols(q) - sc.y.rightCols(m) * out.dlambda;
+      const auto s_ldlt = sc.s.ldlt();
+      // S dl = r_c - C^T K^{-1} r_x;  dx = -K^{-1} r_x - K^{-1} C dl  (column by column)
+      auto apply = [&](const Eigen::MatrixXd& ky, const Eigen::MatrixXd& rc, Eigen::MatrixXd& dx,
+                       Eigen::MatrixXd& dl) {
+        if (m == 0) {
+          dx = -ky;
+          dl.resize(0, ky.cols());
+          return;
+        }
+        dl = s_ldlt.solve(rc - c.transpose() * ky);
+        dx = -ky - sc.y.rightCols(m) * dl;
+      };
+      apply(sc.y.leftCols(q), r_c, out.dx, out.dlambda);
+      // Iterative refinement (two rounds at most): the LDL^T of an indefinite K has no
+      // pivoting, so near a singular point its solves can lose digits; the residual of the
+      // bordered system is cheap (one product with K) and one more solve repairs them.
+      auto residual = [&](Eigen::MatrixXd& ex, Eigen::MatrixXd& ec) {
+        ex = r_x + multiply_upper(pattern_, k_values, out.dx);
+        if (m > 0) {
+          ex += c * out.dlambda;
+          ec = r_c + c.transpose() * out.dx;
+        } else {
+          ec.resize(0, q);
+        }
+        return std::sqrt(ex.squaredNorm() + ec.squaredNorm());
+      };
+      const double scale_r = std::max(std::sqrt(r_x.squaredNorm() + r_c.squaredNorm()),
+                                      std::numeric_limits<double>::min());
+      Eigen::MatrixXd ex, ec;
+      double res = residual(ex, ec);
+      for (int round = 0; round < 2 && res > 1e-14 * scale_r; ++round) {
+        Eigen::MatrixXd cx, cl;
+        apply(f->solve(ex), ec, cx, cl);
+        const Eigen::MatrixXd dx0 = out.dx, dl0 = out.dlambda;
+        out.dx += cx;
+        if (m > 0) out.dlambda += cl;
+        const double refined = residual(ex, ec);
+        if (!(refined < res)) {  // no gain: keep the better solution
+          out.dx = dx0;
+          out.dlambda = dl0;
+          break;
+        }
+        res = refined;
       }
+      out.relative_residual = res / scale_r;
     }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

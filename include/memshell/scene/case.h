@@ -126,6 +126,15 @@ struct Continuation {
   /// control (docs/stability.md); amplitude = branch_amplitude * mean edge length.
   bool branch_switch = false;
   double branch_amplitude = 0.1;
+  /// method = arc_length: [continuation.arc_length] (solver/arc_length.h). Steps are scaled
+  /// arc lengths in parameter units; the path runs from values.front() to values.back().
+  struct ArcLength {
+    double initial_step = 0.0;  ///< first step (parameter units)
+    double min_step = 0.0;      ///< give up below this step
+    double max_step = 0.0;      ///< largest step; 0 = |stop - start|
+    int max_steps = 200;        ///< converged points before the run stops
+    double scale = 0.0;         ///< theta (nm per parameter unit); 0 = |du/dp| at the start
+  } arc_length;
 };
 
 /// [solver]

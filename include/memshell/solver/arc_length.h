@@ -87,7 +87,7 @@ struct ArcLengthOptions {
   double growth = 1.5;
   double cutback = 0.5;
   int easy_iterations = 4;
-  /// Converged points after the start before the run stops (completed = false).
+  /// Converged points after the start before the run stops (done(); completed = false).
   int max_steps = 1000;
   /// theta (nm per parameter unit); 0 = |du/dp| at the start.
   double scale = 0.0;
@@ -160,10 +160,13 @@ class ArcLengthContinuation {
   /// The next converged point, after cut-backs if needed.
   /// @param[in,out] state  the last converged point in (as returned, possibly re-referenced),
   ///                       the new point out; unchanged on failure
-  /// @return false when the run gives up (step below min_step or max_steps): message()
+  /// @return false when the run gives up (step below min_step) or is done(): message()
   bool next(assembly::State& state, ArcLengthPoint& point);
   /// True once the point at exactly p = end is reached.
   bool finished() const { return finished_; }
+  /// True when no further point will be computed: finished, or max_steps points after the
+  /// start (a normal end of the path segment asked for; message() says which).
+  bool done() const { return finished_ || count_ >= o_.max_steps; }
   const std::string& message() const { return message_; }
   double parameter() const { return p_k_; }
   /// theta used (nm per parameter unit); set by start().

@@ -77,6 +77,8 @@ struct KktColumns {
   Eigen::MatrixXd dx, dlambda;
   /// neg(Z^T K Z) of the factorised system (K and S nonsingular when ok).
   int reduced_negative = 0;
+  /// ||J y + r|| / ||r|| of the returned solutions after iterative refinement.
+  double relative_residual = 0.0;
   /// Wall time of the factorisation and solves (s).
   double seconds = 0.0;
   /// Why it failed: "singular" (K or S numerically singular) or a CHOLMOD failure.
@@ -108,7 +110,8 @@ class KktSolver {
   /// Root finding (no shift, no inertia control) for q right-hand sides at once:
   ///     [K C; C^T 0] [dx_j; dl_j] = -[r_x_j; r_c_j],   j = 0 .. q-1,
   /// with one factorisation of K (LL^T, or LDL^T if K is not positive definite) and one
-  /// dense Schur complement. Fails ("singular") where K or S is numerically singular.
+  /// dense Schur complement, then up to two rounds of iterative refinement (the LDL^T has no
+  /// pivoting). Fails ("singular") where K or S is numerically singular.
   /// @param[in] k_values  nnz values of K (pattern order)
   /// @param[in] c         n x m constraint gradients (m may be 0)
   /// @param[in] r_x       n x q free-dof right-hand sides (pN, or pN per parameter unit)
