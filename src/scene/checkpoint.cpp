@@ -16,7 +16,7 @@ namespace memshell::scene {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'S', 'H', 'C', 'K', 'P', 'T', '\0'};
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 constexpr std::uint32_t kOldestVersion = 1;
 
 class Writer {
@@ -141,6 +141,8 @@ std::string checkpoint_bytes(const Checkpoint& c) {
     w.pod(p.cosine);
     w.pod(static_cast<std::uint8_t>(p.located));
   }
+  w.u64(c.local_area_multipliers.size());
+  w.doubles(c.local_area_multipliers.data(), c.local_area_multipliers.size());
   return std::move(w.bytes());
 }
 
@@ -204,6 +206,11 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
       p.located = r.pod<std::uint8_t>("critical point") != 0;
       c.critical_points.push_back(std::move(p));
     }
+  }
+  if (version >= 3) {
+    c.local_area_multipliers.resize(r.u64("local area multipliers"));
+    r.doubles(c.local_area_multipliers.data(), c.local_area_multipliers.size(),
+              "local area multipliers");
   }
   if (!r.at_end()) r.fail("trailing bytes");
   return c;

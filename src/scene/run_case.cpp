@@ -318,10 +318,20 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     std::size_t first_step = 0;
     if (resume) {
       const auto controls = static_cast<Eigen::Index>(scene.surface().control_count());
+      const std::size_t local_area_points = scene.local_multiplier_values().size();
       if (resume->state.x.rows() != controls ||
-          resume->state.multipliers.size() != scene.assembler().constraint_count())
+          resume->state.multipliers.size() != scene.assembler().constraint_count() ||
+          (!resume->local_area_multipliers.empty() &&
+           resume->local_area_multipliers.size() != local_area_points))
         throw InputError("checkpoint state does not fit the scene of this case",
                          (settings.resume / kCheckpointFile).string(), "--resume");
+      // Local area: continue with the converged multiplier field (a version-2 checkpoint
+      // has none: the field restarts at 0 and the next step's updates rebuild it).
+      if (!resume->local_area_multipliers.empty())
+        scene.set_local_multiplier_values(resume->local_area_multipliers);
+      else if (local_area_points > 0)
+        log.warning("the checkpoint holds no local area multipliers (older format): they "
+                    "restart at 0");
       first_step = resume->next_step;
       summary.steps = resume->records;
       summary.critical_points = resume->critical_points;
@@ -735,11 +745,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       if (scene.volume_constraint() >= 0)
         rec.measures.emplace_back("pressure_multiplier",
                                   -state.multipliers[scene.volume_constraint()]);
-      // Local area: max |J - 1| and the mean multiplier lambda, the membrane tension (pN/nm).
+      // Local area: max |J - 1|, the mean multiplier lambda (the membrane tension, pN/nm)
+      // and its variation over the surface.
       if (scene.has_local_area()) {
         rec.measures.emplace_back("local_area_error", area_error);
         rec.measures.emplace_back("local_area_tension", scene.mean_local_multiplier());
         rec.measures.emplace_back("local_area_tension_spread", scene.local_multiplier_spread());
+        rec.measures.emplace_back("local_area_tension_rms", scene.local_multiplier_rms_deviation());
         rec.measures.emplace_back("local_area_updates", static_cast<double>(uzawa));
       }
       summary.steps.push_back(rec);
@@ -815,7 +827,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       write_outputs();
       write_checkpoint(settings.out_dir / kCheckpointFile,
                        Checkpoint{case_text, i + 1, state, summary.steps,
-                                  summary.critical_points});
+                                  summary.critical_points, scene.local_multiplier_values()});
       log.info(fmt("step %.0f/%.0f  parameter = %.6g  E_bending = %.8g pN nm", double(i + 1),
                    double(total_steps), rec.parameter, rec.energy.bending) +
                fmt("  total = %.8g  residual = %.2e  newton = %.0f", rec.energy.total, rec.residual,

@@ -601,6 +601,21 @@ double Scene::local_multiplier_spread() const {
   return hi - lo;
 }
 
+double Scene::local_multiplier_rms_deviation() const {
+  if (!local_area_) return 0.0;
+  const auto& lambda = local_area_->multipliers();
+  const double mean = mean_local_multiplier();
+  double sum = 0.0, area = 0.0;
+  std::size_t k = 0;
+  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
+    for (int q = 0; q < qp_counts_[e]; ++q, ++k) {
+      const double d = lambda(static_cast<int>(e), q) - mean;
+      sum += qp_area_[k] * d * d;
+      area += qp_area_[k];
+    }
+  return area > 0.0 ? std::sqrt(sum / area) : 0.0;
+}
+
 const physics::QuadratureField& Scene::local_multipliers() const {
   if (!local_area_) throw Error("the scene has no local area term");
   return local_area_->multipliers();
@@ -608,7 +623,33 @@ const physics::QuadratureField& Scene::local_multipliers() const {
 
 void Scene::set_local_multipliers(const physics::QuadratureField& lambda) {
   if (!local_area_) throw Error("the scene has no local area term");
+  bool fits = lambda.element_count() == static_cast<int>(qp_counts_.size());
+  for (std::size_t e = 0; fits && e < qp_counts_.size(); ++e)
+    fits = lambda.point_count(static_cast<int>(e)) == qp_counts_[e];
+  if (!fits)
+    throw Error("local area multipliers: the field does not fit the surface's " +
+                std::to_string(qp_counts_.size()) + " elements and their quadrature points");
   local_area_->multipliers() = lambda;
+}
+
+std::vector<double> Scene::local_multiplier_values() const {
+  std::vector<double> v;
+  if (!local_area_) return v;
+  v.reserve(qp_area_.size());
+  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
+    for (int q = 0; q < qp_counts_[e]; ++q)
+      v.push_back(local_area_->multipliers()(static_cast<int>(e), q));
+  return v;
+}
+
+void Scene::set_local_multiplier_values(const std::vector<double>& values) {
+  if (!local_area_) throw Error("the scene has no local area term");
+  if (values.size() != qp_area_.size())
+    throw Error("local area multipliers: " + std::to_string(values.size()) + " values for " +
+                std::to_string(qp_area_.size()) + " quadrature points");
+  std::size_t k = 0;
+  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
+    for (int q = 0; q < qp_counts_[e]; ++q) local_area_->multipliers().at(static_cast<int>(e), q) = values[k++];
 }
 
 }  // namespace memshell::scene

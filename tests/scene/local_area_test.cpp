@@ -13,6 +13,7 @@
 #include "memshell/physics/quadrature_field.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/case_mesh.h"
+#include "memshell/scene/checkpoint.h"
 #include "memshell/scene/run_case.h"
 #include "memshell/scene/scene.h"
 #include "memshell/solver/newton.h"
@@ -159,6 +160,64 @@ TEST(LocalArea, ClampedDiskCannotDrawAreaInAndBarelyDeflects) {
   EXPECT_LT(measure(b, "local_area_error"), 1e-4);
   EXPECT_GT(measure(b, "local_area_tension"), 5.0 * 0.01);
   EXPECT_NE(local.summary.reason.find("Uzawa"), std::string::npos) << local.summary.reason;
+}
+
+// The multiplier field is part of the checkpoint (version 3): a resumed run continues with
+// the converged field instead of restarting it at 0.
+TEST(LocalArea, CheckpointRoundTripKeepsTheMultipliers) {
+  Checkpoint c;
+  c.case_text = "[case]\nname = \"x\"\n";
+  c.state.x = Eigen::MatrixX3d::Random(4, 3);
+  c.state.X = c.state.x;
+  c.local_area_multipliers = {0.05, -1.25, 3.5e-7};
+  const Checkpoint r = parse_checkpoint(checkpoint_bytes(c), "x.bin");
+  EXPECT_EQ(r.local_area_multipliers, c.local_area_multipliers);
+  std::string cut = checkpoint_bytes(c);
+  cut.resize(cut.size() - sizeof(double));
+  EXPECT_THROW(parse_checkpoint(cut, "cut.bin"), InputError);
+}
+
+TEST(LocalArea, ResumedRunContinuesWithTheConvergedMultipliers) {
+  // Two H0 steps on the level-2 sphere; interrupted after the first and resumed.
+  std::string text = kSphereH0;
+  text.replace(text.find("H0 = 0.05"), 9, "H0 = 0.04");
+  text += "[continuation]\nparameter = \"material.H0\"\nstart = 0.04\nstop = 0.05\nsteps = 1\n";
+  const LoadedCase lc = load_case_from_string(text, "sphere_resume.toml");
+  RunSettings full;
+  full.out_dir = fresh_dir("resume_full");
+  full.threads = 1;
+  const RunResult ref = run_case(lc, full, Log());
+  ASSERT_TRUE(ref.converged);
+  ASSERT_EQ(ref.summary.steps.size(), 2u);
+
+  RunSettings part = full;
+  part.out_dir = fresh_dir("resume_part");
+  part.max_steps = 1;
+  EXPECT_FALSE(run_case(lc, part, Log()).converged);
+  const Checkpoint cp = read_checkpoint(part.out_dir / kCheckpointFile);
+  ASSERT_EQ(cp.next_step, 1u);
+  // The stored field is the converged one of step 1 (its mean is the step's tension).
+  ASSERT_FALSE(cp.local_area_multipliers.empty());
+  {
+    Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+    scene.set_local_multiplier_values(cp.local_area_multipliers);
+    EXPECT_NEAR(scene.mean_local_multiplier(),
+                measure(ref.summary.steps[0], "local_area_tension"), 1e-12);
+  }
+
+  RunSettings again = part;
+  again.max_steps = 0;
+  again.resume = part.out_dir;
+  const RunResult resumed = run_case(lc, again, Log());
+  ASSERT_TRUE(resumed.converged);
+  ASSERT_EQ(resumed.summary.steps.size(), 2u);
+  const auto& a = resumed.summary.steps[1];
+  const auto& b = ref.summary.steps[1];
+  // Same Uzawa updates from the same field: same step to round-off (a restart at lambda = 0
+  // needs more updates and ends at another point of the tolerance band).
+  EXPECT_EQ(measure(a, "local_area_updates"), measure(b, "local_area_updates"));
+  EXPECT_NEAR(measure(a, "local_area_tension"), measure(b, "local_area_tension"), 1e-10);
+  EXPECT_NEAR(a.energy.total, b.energy.total, 1e-9 * std::abs(b.energy.total));
 }
 
 TEST(LocalArea, KeysBelongToLocalArea) {

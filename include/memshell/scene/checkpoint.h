@@ -3,7 +3,7 @@
 // DIR/checkpoint.bin after every converged continuation step (atomically, output/atomic_file.h),
 // and a resumed run continues at the next step from exactly that state.
 //
-// Format (version 2; native byte order, doubles as IEEE 754 binary64; u64/i32 fixed width):
+// Format (version 3; native byte order, doubles as IEEE 754 binary64; u64/i32 fixed width):
 //   8 bytes magic "MSHCKPT\0", u32 version,
 //   string case_text            (u64 length + bytes: the overridden case table as TOML text;
 //                                a resume with a different case is refused),
@@ -17,8 +17,11 @@
 //                               u64 n_measures x (string name, f64 value)
 //                               (opt = u8 flag, then the value if the flag is 1),
 //   u64 n_critical, per point:  i32 step, f64 parameter, string type, f64 eigenvalue,
-//                               i32 index, f64 cosine, u8 located.
-// Version 1 (no smallest_eigenvalues, no critical points) is still read.
+//                               i32 index, f64 cosine, u8 located,
+//   vector local_area_multipliers (u64 n, n doubles: the local-area multiplier field at the
+//                               surface quadrature points, flat; n = 0 without local area).
+// Versions 1 (no smallest_eigenvalues, no critical points) and 2 (no local-area
+// multipliers: a resumed local-area run restarts lambda at 0) are still read.
 // The stabilisation reference needs no field of its own: with the "previous_step" reference
 // it is the converged x (run_case re-references after every step), with "initial" the start.
 // Every size is checked against the remaining bytes on read.
@@ -39,14 +42,17 @@ struct Checkpoint {
   assembly::State state;                   ///< state after the last converged step
   std::vector<output::StepRecord> records; ///< the steps written so far (summary.json)
   std::vector<output::CriticalPointRecord> critical_points;  ///< found so far
+  /// constraints.area = "local": the multiplier field (pN/nm) at the surface quadrature
+  /// points, flat (Scene::local_multiplier_values); empty otherwise.
+  std::vector<double> local_area_multipliers;
 };
 
 /// The file name inside a run directory.
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
-/// Serialise to the version-2 byte format above.
+/// Serialise to the version-3 byte format above.
 std::string checkpoint_bytes(const Checkpoint& c);
-/// Parse the version-2 (or version-1) byte format. @param[in] file  names the source in errors
+/// Parse the version-3 (or 2, 1) byte format. @param[in] file  names the source in errors
 /// @throws InputError naming file if the magic, version or any size is wrong (truncated/corrupt)
 Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file);
 

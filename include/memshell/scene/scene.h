@@ -185,9 +185,19 @@ class Scene {
   double mean_local_multiplier() const;
   /// Spread max - min of the multiplier field (pN/nm).
   double local_multiplier_spread() const;
-  /// The multiplier field (for rollback of a failed re-solve, and tests).
+  /// Root-mean-square deviation of the multiplier field from its mean (pN/nm),
+  /// sqrt(sum w dA (lambda - mean)^2 / A0) (0 without local area): unlike the spread, not
+  /// set by a single point.
+  double local_multiplier_rms_deviation() const;
+  /// The multiplier field (for rollback of a failed re-solve, checkpoints and tests);
+  /// set_local_multipliers throws memshell::Error if the field does not fit the surface's
+  /// quadrature points.
   const physics::QuadratureField& local_multipliers() const;
   void set_local_multipliers(const physics::QuadratureField& lambda);
+  /// The same as flat values, element after element (checkpoint.h); empty without local
+  /// area. set_local_multiplier_values throws memshell::Error on a size mismatch.
+  std::vector<double> local_multiplier_values() const;
+  void set_local_multiplier_values(const std::vector<double>& values);
 
   /// H0 (1/nm) of the last applied case's field (or constant) at a reference point (output).
   double H0_at(const Eigen::Vector3d& reference_point) const;
