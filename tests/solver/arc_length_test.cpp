@@ -73,15 +73,24 @@ struct Truss {
   }
 };
 
+/// Options of a ramp from 0 to 2 P_max (beyond the first limit point: reachable only by
+/// snapping), first step 0.1 P_max, largest 0.2 P_max: for ArcLengthOptions and
+/// LoadSteppingOptions alike.
+template <class Options>
+Options ramp_to_twice_the_maximum(const Truss& t) {
+  Options o;
+  o.start = 0.0;
+  o.end = 2.0 * t.p_max();
+  o.initial_step = 0.1 * t.p_max();
+  o.max_step = 0.2 * t.p_max();
+  return o;
+}
+
 TEST(ArcLength, TrussSnapThroughFollowsTheExactPathThroughBothLimitPoints) {
   Truss t;
   NewtonSolver newton(*t.assembler);
   State s = t.assembler->make_state(t.x0);
-  ArcLengthOptions o;
-  o.start = 0.0;
-  o.end = 2.0 * t.p_max();  // beyond the first limit point: only reachable by snapping
-  o.initial_step = 0.1 * t.p_max();
-  o.max_step = 0.2 * t.p_max();
+  const auto o = ramp_to_twice_the_maximum<ArcLengthOptions>(t);
   std::vector<double> p, w, x;
   std::vector<int> negative;
   const ArcLengthResult r = continue_arc_length(
@@ -128,10 +137,7 @@ TEST(ArcLength, LoadControlJumpsAcrossTheLimitPointWhereArcLengthFollowsIt) {
   Truss t;
   NewtonSolver newton(*t.assembler);
   State s = t.assembler->make_state(t.x0);
-  LoadSteppingOptions o;
-  o.end = 2.0 * t.p_max();
-  o.initial_step = 0.1 * t.p_max();
-  o.max_step = 0.2 * t.p_max();
+  const auto o = ramp_to_twice_the_maximum<LoadSteppingOptions>(t);
   std::vector<double> w;
   const LoadSteppingResult r =
       ramp_parameter(newton, s, o, t.setter(), [&](const LoadStep&, State& st) { w.push_back(st.x(1, 2)); });
@@ -149,10 +155,7 @@ TEST(ArcLength, BelowTheMinimumStepTheLastConvergedPointIsKept) {
   Truss t(-0.01);
   NewtonSolver newton(*t.assembler);
   State s = t.assembler->make_state(t.x0);
-  ArcLengthOptions o;
-  o.end = 2.0 * t.p_max();
-  o.initial_step = 0.1 * t.p_max();
-  o.max_step = 0.2 * t.p_max();
+  auto o = ramp_to_twice_the_maximum<ArcLengthOptions>(t);
   o.min_step = 1e-3 * t.p_max();
   double last_p = 0.0;
   const ArcLengthResult r = continue_arc_length(newton, s, o, t.setter(),
