@@ -117,13 +117,26 @@ TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceMeanTension) {
   EXPECT_GT(spread, 0.0);
 }
 
-// The stability criterion of issue 4 (no oscillating multiplier): fails today, see above.
+// The stability criterion of issue 4 (no oscillating multiplier): fails today. Measured with
+// the pointwise constraint (docs/solver.md "Local area incompressibility", with the variants
+// tried): level 2 rms deviation 2.13 pN/nm (spread 13.2) against the mean 0.05, bending
+// energy 66.89 pN nm against 62.88 with a global area constraint (the surface is
+// over-constrained: J = 1 at 6 points per element); level 3 rms 4.41, energy 64.19 / 62.84.
+// Criteria: a uniform field to 10 % rms of the mean (the level-2 Loop sphere is not round:
+// its discrete equilibrium may vary the tension a little) and no stiffening beyond 1 % of the
+// global-area energy (which is 0.08 % above 4 pi kB (1 - H0 R)^2 here).
 TEST(LocalArea, DISABLED_MultiplierFieldOnTheSphereIsUniform) {
   const std::string text = kSphereH0;
   const RunResult r = run(text, "sphere_h0_uniform");
   ASSERT_TRUE(r.converged);
   const auto& f = r.summary.steps.back();
-  EXPECT_LT(measure(f, "local_area_tension_spread"), 1e-3 * measure(f, "local_area_tension"));
+  EXPECT_LT(measure(f, "local_area_tension_rms"), 0.1 * measure(f, "local_area_tension"));
+  std::string global = text;
+  global.replace(global.find("area = \"local\""), 14, "area = \"global\"");
+  const RunResult g = run(global, "sphere_h0_global");
+  ASSERT_TRUE(g.converged);
+  EXPECT_NEAR(f.energy.bending, g.summary.steps.back().energy.bending,
+              0.01 * g.summary.steps.back().energy.bending);
 }
 
 // Clamped disk (R = 60 nm, h = 15 nm, gamma = 0.01 pN/nm) pushed at its centre by 1 pN.
