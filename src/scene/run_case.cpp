@@ -314,6 +314,11 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           c.solver.normals == SolverSettings::Normals::control ? NormalSource::control
                                                                : NormalSource::limit,
           c.solver.normal_passes, c.file, c.line("solver.update"), newton_log));
+    if (c.solver.update == SolverSettings::Update::normal && c.solver.stability)
+      log.warning(c.file + ": solver.update = \"normal\" with solver.stability: "
+                  "negative_eigenvalues is the inertia of the normal (reduced) problem, but the "
+                  "smallest eigenvalues are the full Hessian's at a state balanced only in the "
+                  "normal directions (they may be negative); set solver.stability = false");
     assembly::State state = scene.initial_state();
     std::size_t first_step = 0;
     if (resume) {
