@@ -226,10 +226,6 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
   const std::size_t n_steps = c.continuation.values.size();
   std::vector<Case> step_cases;
   for (std::size_t i = 0; i < n_steps; ++i) step_cases.push_back(case_at_step(loaded, i));
-  if (c.material.H0_field && c.material.H0_field->coordinate != H0Field::Coordinate::radius)
-    log.warning(c.file +
-                ": material.H0_field.coordinate = geodesic/area is approximated by the "
-                "Euclidean distance from the centre in this version");
   // Pseudo-arc-length continuation (solver/arc_length.h; docs/solver.md): one path from the
   // first to the last parameter value, each converged point a step of the outputs.
   const bool arc_length = c.continuation.method == Continuation::Method::arc_length;
@@ -351,12 +347,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     const std::size_t n_display = ref_mesh.mesh.vertex_count();
     // H0 over the reference display points for the step being written (the field may be
     // ramped: coat radius, H0 inside), so evaluated per written step, not once.
-    const auto H0_display = [&] {
-      std::vector<double> v;
-      for (std::size_t i = 0; i < n_display; ++i)
-        v.push_back(scene.H0_at(ref_mesh.mesh.positions[ref_mesh.mesh.vertex(i)]));
-      return v;
-    };
+    const auto H0_display = [&] { return scene.H0_at(ref_mesh.mesh.positions.raw()); };
     fs::create_directories(settings.out_dir / "steps");
     std::vector<std::pair<double, std::string>> pvd;
 

@@ -24,6 +24,7 @@
 #include "memshell/physics/surface_force.h"
 #include "memshell/physics/tension.h"
 #include "memshell/physics/volume.h"
+#include "memshell/scene/coat_coordinate.h"
 #include "memshell/scene/region_selector.h"
 #include "memshell/scene/select_controls.h"
 
@@ -131,6 +132,16 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     }
   }
   qp_area_ = qp_area;
+  // The coat's coordinate at the reference quadrature points, once (coat_coordinate.h);
+  // geodesic and area coordinates measure on the reference limit surface's display mesh
+  // (2 x 2 sub-triangles per face: the polyhedral geodesic error is O(h^2 / 4)).
+  if (c.material.H0_field) {
+    const mesh::TriangleMesh display =
+        c.material.H0_field->coordinate == H0Field::Coordinate::radius
+            ? mesh::TriangleMesh{}
+            : surface_->limit_mesh(2).mesh;
+    coat_ = std::make_unique<CoatCoordinate>(*c.material.H0_field, display, qp_ref_);
+  }
   // Input face of every surface element.
   std::vector<mesh::FaceId> element_face(elements.size());
   for (std::size_t i = 0; i < elements.size(); ++i)
@@ -446,25 +457,22 @@ assembly::State Scene::initial_state() const {
   return s;
 }
 
-namespace {
-// H0(s) = out + (in - out) ½ (1 - tanh((s - radius)/width)) (case.h). Coordinate "radius":
-// the Euclidean distance from the centre in the reference configuration; "geodesic" and
-// "area" are approximated by it (run_case warns).
-double field_H0(const Material& m, const Eigen::Vector3d& p) {
-  if (!m.H0_field) return m.H0;
-  const H0Field& f = *m.H0_field;
-  const double s = (p - f.center).norm();
-  const double step = f.width > 0.0 ? 0.5 * (1.0 - std::tanh((s - f.radius) / f.width))
-                                    : (s <= f.radius ? 1.0 : 0.0);
-  return f.value_outside + (f.value_inside - f.value_outside) * step;
+std::vector<double> Scene::H0_at(const std::vector<Eigen::Vector3d>& points) const {
+  const Material& m = current_case_.material;
+  if (!m.H0_field) return std::vector<double>(points.size(), m.H0);
+  std::vector<double> s = coat_->at(points);
+  for (double& v : s) v = coat_profile(*m.H0_field, v);
+  return s;
 }
-}  // namespace
-
-double Scene::H0_at(const Eigen::Vector3d& p) const { return field_H0(current_case_.material, p); }
 
 std::vector<double> Scene::H0_values(const Case& c) const {
-  std::vector<double> v(qp_ref_.size());
-  for (std::size_t i = 0; i < qp_ref_.size(); ++i) v[i] = field_H0(c.material, qp_ref_[i]);
+  if (!c.material.H0_field) return std::vector<double>(qp_ref_.size(), c.material.H0);
+  if (!coat_ || !coat_->matches(*c.material.H0_field))
+    throw InputError("material.H0_field: the coat's centre and coordinate must be the same in "
+                         "every step (its radius, width and values may change)",
+                     c.file, "material.H0_field.center");
+  std::vector<double> v = coat_->at_quadrature_points();
+  for (double& x : v) x = coat_profile(*c.material.H0_field, x);
   return v;
 }
 

@@ -12,7 +12,10 @@
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/discretisation/surface_point.h"
 #include "memshell/mesh/generators.h"
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/case_mesh.h"
 #include "memshell/scene/coat_coordinate.h"
+#include "memshell/scene/scene.h"
 
 namespace memshell::scene {
 namespace {
@@ -129,6 +132,32 @@ TEST(CoatCoordinate, ProfileIsTheTanhStepOfTheCase) {
   f.width = 0.0;
   EXPECT_EQ(coat_profile(f, 9.999), 0.02);
   EXPECT_EQ(coat_profile(f, 10.001), 0.0);
+}
+
+TEST(CoatCoordinate, SceneEvaluatesTheCoatInTheCaseCoordinate) {
+  // A sharp coat (width 0.001 nm) at the pole of a sphere of radius 10 nm, in the three
+  // coordinates: at theta = 0.85 the point is 8.5 nm away along the surface and 8.25 nm in
+  // a straight line, and the area coordinate 2 R sin(theta/2) is the chord length, 8.25 nm.
+  const double R = 10.0, theta = 0.85;
+  const std::vector<Eigen::Vector3d> probe{
+      Eigen::Vector3d(R * std::sin(theta), 0.0, R * std::cos(theta))};
+  auto H0_at_probe = [&](const char* coordinate, double radius) {
+    const std::string text = std::string("[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 3\n") +
+                             "[material]\nkB = 20.0\n[material.H0_field]\ntype = \"disk_tanh\"\n"
+                             "center = [0.0, 0.0, 10.0]\nradius = " + std::to_string(radius) +
+                             "\nwidth = 0.001\nvalue_inside = 0.1\nvalue_outside = 0.0\ncoordinate = \"" +
+                             coordinate + "\"\n[output]\nformats = []\n";
+    const LoadedCase lc = load_case_from_string(text, "coat.toml");
+    Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+    scene.apply_case(lc.model);
+    return scene.H0_at(probe)[0];
+  };
+  // Coat "radius" 8.3: the probe is outside in the geodesic coordinate, inside in the
+  // other two; radius 8.6: inside in all three.
+  EXPECT_NEAR(H0_at_probe("geodesic", 8.3), 0.0, 1e-12);
+  EXPECT_NEAR(H0_at_probe("area", 8.3), 0.1, 1e-12);
+  EXPECT_NEAR(H0_at_probe("radius", 8.3), 0.1, 1e-12);
+  EXPECT_NEAR(H0_at_probe("geodesic", 8.6), 0.1, 1e-12);
 }
 
 }  // namespace

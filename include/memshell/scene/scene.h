@@ -87,6 +87,8 @@ class QuadratureField;
 
 namespace memshell::scene {
 
+class CoatCoordinate;
+
 /// The numbers of a case that may change along a continuation, in a form that can be
 /// interpolated between two steps (load-step cut-back between case values).
 struct SceneParameters {
@@ -199,8 +201,9 @@ class Scene {
   std::vector<double> local_multiplier_values() const;
   void set_local_multiplier_values(const std::vector<double>& values);
 
-  /// H0 (1/nm) of the last applied case's field (or constant) at a reference point (output).
-  double H0_at(const Eigen::Vector3d& reference_point) const;
+  /// H0 (1/nm) of the last applied case's field (or constant) at reference points (output:
+  /// display vertices), with the field's coordinate (coat_coordinate.h).
+  std::vector<double> H0_at(const std::vector<Eigen::Vector3d>& reference_points) const;
   bool has_H0() const { return has_H0_; }
 
  private:
@@ -241,6 +244,7 @@ class Scene {
   std::vector<Eigen::Vector3d> qp_ref_;  // reference quadrature points, flat
   std::vector<int> qp_counts_;           // per surface element
   std::vector<double> qp_area_;          // w dA of the reference, flat
+  std::unique_ptr<CoatCoordinate> coat_;  // s of the H0 field at the qps (if it has a field)
   Eigen::MatrixX3d ref_limit_, ref_normals_;
   double h_ = 1.0;
   double mu_ = 0.0;
