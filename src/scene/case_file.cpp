@@ -556,10 +556,6 @@ SectionSchema solver_schema() {
        .kinds = kind_boolean,
        .default_value = "true",
        .help = "Backtracking line search on the energy"},
-      {.name = "trust_region",
-       .kinds = kind_boolean,
-       .default_value = "false",
-       .help = "Trust-region globalisation instead of the line search"},
       {.name = "threads",
        .kinds = kind_integer,
        .default_value = "0",
@@ -1112,10 +1108,6 @@ SolverSettings parse_solver(const Section& s) {
   k.tolerance = s.real("tolerance");
   k.max_iterations = static_cast<int>(s.integer("max_iterations"));
   k.line_search = s.boolean("line_search");
-  k.trust_region = s.boolean("trust_region");
-  if (k.trust_region && k.line_search && s.has("line_search"))
-    s.fail("trust_region", "choose one globalisation: line_search or trust_region");
-  if (k.trust_region) k.line_search = false;
   k.threads = static_cast<int>(s.integer("threads"));
   k.stability = s.boolean("stability");
   k.eigenvalues = static_cast<int>(s.integer("eigenvalues"));

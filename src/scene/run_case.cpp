@@ -272,8 +272,6 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     // Without it a start in exact equilibrium with no forces at all (a flat, tensionless
     // disk at zero load) has only round-off as its reference and can never converge.
     nopt.residual_scale = std::abs(c.material.kB) / scene.edge_length();
-    if (c.solver.trust_region)
-      log.warning(c.file + ": solver.trust_region is not implemented; using the line search");
     // Newton's per-iteration lines go to the debug level: one progress line per step.
     const Log newton_log(
         [&log](LogLevel level, const std::string& msg) {
