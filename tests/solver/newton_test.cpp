@@ -11,33 +11,20 @@
 #include <gtest/gtest.h>
 
 #include "assembly/toy_terms.h"
+#include "solver/spring_net.h"
 
 namespace memshell::solver {
 namespace {
 
 using assembly::Assembler;
 using assembly::FixedDof;
-using assembly::GlobalConstraint;
 using assembly::State;
 using assembly::TermBinding;
 using discretisation::ControlId;
 
-/// Pre-tensioned spring net (rest length 0.7 x reference) on the unit square, rim
-/// clamped, under a dead load normal to it: smooth, nonlinear (geometric stiffening).
-struct Net {
-  toy::Grid grid = toy::make_grid(8, 8);
-  toy::SpringTerm springs{1.0, 0.7};
-  toy::LoadTerm load{Eigen::Vector3d(0.0, 0.0, -0.02)};
-  std::unique_ptr<Assembler> assembler;
-  explicit Net(std::vector<TermBinding> extra = {}) {
-    std::vector<TermBinding> terms{{&springs, std::nullopt}, {&load, std::nullopt}};
-    terms.insert(terms.end(), extra.begin(), extra.end());
-    std::vector<FixedDof> fixed;
-    for (int v : grid.boundary_vertices)
-      for (int k = 0; k < 3; ++k) fixed.push_back({ControlId(v), k, grid.x(v, k)});
-    assembler = std::make_unique<Assembler>(static_cast<int>(grid.x.rows()), grid.triangles,
-                                            std::vector<discretisation::ElementBasis>{}, terms, fixed);
-  }
+/// The shared spring net (spring_net.h) on an 8 x 8 grid.
+struct Net : test::SpringNet {
+  explicit Net(std::vector<TermBinding> extra = {}) : SpringNet(8, std::move(extra)) {}
 };
 
 /// Regular hexagon of six equilateral triangles, circumradius 1, centre at the origin.

@@ -14,36 +14,18 @@
 #include <gtest/gtest.h>
 
 #include "assembly/toy_terms.h"
+#include "solver/spring_net.h"
 #include "memshell/solver/newton.h"
 
 namespace memshell::solver {
 namespace {
 
-using assembly::Assembler;
-using assembly::FixedDof;
 using assembly::State;
-using assembly::TermBinding;
-using discretisation::ControlId;
 
-/// Pre-tensioned spring net (rest length 0.7) on the unit square under a dead load normal
-/// to it; the rim is clamped, and optionally the in-plane components of every vertex too.
-struct Net {
-  toy::Grid grid = toy::make_grid(6, 6);
-  toy::SpringTerm springs{1.0, 0.7};
-  toy::LoadTerm load{Eigen::Vector3d(0.0, 0.0, -0.02)};
-  std::unique_ptr<Assembler> assembler;
-  explicit Net(bool fix_in_plane) {
-    std::vector<TermBinding> terms{{&springs, std::nullopt}, {&load, std::nullopt}};
-    std::vector<FixedDof> fixed;
-    std::vector<char> rim(grid.x.rows(), 0);
-    for (int v : grid.boundary_vertices) rim[v] = 1;
-    for (int v = 0; v < grid.x.rows(); ++v)
-      for (int k = 0; k < 3; ++k)
-        if (rim[v] || (fix_in_plane && k < 2)) fixed.push_back({ControlId(v), k, grid.x(v, k)});
-    assembler = std::make_unique<Assembler>(static_cast<int>(grid.x.rows()), grid.triangles,
-                                            std::vector<discretisation::ElementBasis>{}, terms,
-                                            fixed);
-  }
+/// The shared spring net (spring_net.h) on a 6 x 6 grid; optionally with the in-plane
+/// components of every vertex held too.
+struct Net : test::SpringNet {
+  explicit Net(bool fix_in_plane) : SpringNet(6, {}, fix_in_plane) {}
 };
 
 /// Dense n_free x n_columns matrix of the basis (columns of N = expand of unit vectors).
