@@ -117,6 +117,36 @@ const char* kFailingDisk =
     "[solver]\nmax_iterations = 1\ntolerance = 1e-10\n"
     "[[measure]]\ntype = \"displacement\"\nname = \"tip\"\npoint = [0.0, 0.0, 0.0]\n";
 
+TEST(RunCli, ImportedStlWithARimConditionAndARampedLoad) {
+  // Issue 5's newcomer path: an STL reconstruction (here a disk converted by `memshell mesh
+  // convert`; STL has no shared vertices, the reader welds them), a clamped rim chosen by
+  // loop index, a point force ramped in three steps, and a series for ParaView.
+  const fs::path dir = fresh_dir("stl");
+  const std::string convert = std::string("\"") + MEMSHELL_EXE + "\" mesh convert \"" +
+                              MEMSHELL_SOURCE_DIR + "/meshes/disk.obj\" -o \"" +
+                              (dir / "patch.stl").string() + "\" > /dev/null 2>&1";
+  ASSERT_EQ(std::system(convert.c_str()), 0);
+  const fs::path c = write_case(
+      dir, "[mesh]\nfile = \"patch.stl\"\n[material]\nkB = 40.0\n[constraints]\ntension = 0.01\n"
+           "[[boundary]]\nloop = 0\ncondition = \"clamped\"\n"
+           "[[load]]\ntype = \"point_force\"\npoint = [0.0, 0.0, 0.0]\nramp = [0.0, 0.5]\n"
+           "[continuation]\nsteps = 3\n[[measure]]\ntype = \"displacement\"\nname = \"tip\"\n"
+           "point = [0.0, 0.0, 0.0]\ncomponent = \"z\"\n");
+  ASSERT_EQ(run(c, dir / "out"), 0) << read(dir / "out.log");
+  const std::string pvd = read(dir / "out" / "result.pvd");
+  for (const char* step : {"steps/step_0000.vtp", "steps/step_0001.vtp", "steps/step_0002.vtp"}) {
+    EXPECT_NE(pvd.find(step), std::string::npos) << step;
+    EXPECT_TRUE(fs::exists(dir / "out" / step)) << step;
+  }
+  const auto summary = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  ASSERT_EQ(summary["steps"].size(), 3u);
+  // The tip rises with the force and linearly for these small loads (to a few per cent).
+  const double t1 = summary["steps"][0]["measures"]["tip"], t3 = summary["steps"][2]["measures"]["tip"];
+  EXPECT_GT(t1, 0.0);
+  EXPECT_NEAR(t3 / t1, 3.0, 0.15);
+  expect_no_nan(dir / "out");
+}
+
 TEST(RunCli, NewtonFailureExitsThreeAndKeepsConvergedSteps) {
   const fs::path dir = fresh_dir("failing");
   const fs::path out = dir / "out";
