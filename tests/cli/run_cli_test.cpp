@@ -147,6 +147,32 @@ TEST(RunCli, ImportedStlWithARimConditionAndARampedLoad) {
   expect_no_nan(dir / "out");
 }
 
+TEST(RunCli, StiffCasesConvergeAndScalingALengthKeepsTheDimensionlessAnswer) {
+  // Fast variants of tools/stress (docs/stability.md section 8) on cases/demo.toml: the
+  // tension at kB/(gamma L^2) = 1e-4 and 1e4, and the whole case scaled by a length factor 10
+  // (lengths x 10, gamma / 100, force / 10), whose tip over radius must not change.
+  const fs::path dir = fresh_dir("stress");
+  const fs::path demo = fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "demo.toml";
+  auto tip_over_R = [&](const std::string& name, const std::string& sets, double R) {
+    EXPECT_EQ(run(demo, dir / name, sets + " --threads 1"), 0) << read(dir / (name + ".log"));
+    const auto s = nlohmann::json::parse(read(dir / name / "summary.json"));
+    EXPECT_EQ(s["status"], "converged");
+    return static_cast<double>(s["steps"].back()["measures"]["tip"]) / R;
+  };
+  const double base = tip_over_R("base", "", 80.0);
+  const double scaled = tip_over_R(
+      "scaled", "--set mesh.radius=800 --set mesh.edge_length=200 --set constraints.tension=1e-4 "
+                "--set material.stabilisation.mu=5e-4 --set continuation.stop=0.2", 800.0);
+  EXPECT_NEAR(scaled, base, 1e-8 * base);
+  const double stiff = tip_over_R("tense", "--set constraints.tension=62.5 --set material.stabilisation.mu=125", 80.0);
+  const double soft = tip_over_R("slack", "--set constraints.tension=6.25e-7", 80.0);
+  // Tension-dominated w ~ f ln(R/a) / (2 pi gamma) (1.6e-4 R) against the bending limit.
+  EXPECT_GT(stiff, 1e-4);
+  EXPECT_LT(stiff, 3e-4);
+  EXPECT_GT(soft, 0.1);
+  expect_no_nan(dir);
+}
+
 TEST(RunCli, NewtonFailureExitsThreeAndKeepsConvergedSteps) {
   const fs::path dir = fresh_dir("failing");
   const fs::path out = dir / "out";
