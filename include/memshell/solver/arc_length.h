@@ -75,18 +75,9 @@
 
 namespace memshell::solver {
 
-struct ArcLengthOptions {
-  /// The path starts at p = start (solved there first) and ends at p = end.
-  double start = 0.0;
-  double end = 1.0;
-  /// First scaled arc-length step ds (parameter units; see the header comment).
-  double initial_step = 0.1;
-  double min_step = 1e-6;
-  /// Largest ds; 0 = |end - start|.
-  double max_step = 0.0;
-  double growth = 1.5;
-  double cutback = 0.5;
-  int easy_iterations = 4;
+/// StepControl (load_stepping.h) with steps of the scaled arc length ds (parameter units; see
+/// the header comment); the path starts at p = start (solved there first) and ends at p = end.
+struct ArcLengthOptions : StepControl {
   /// Converged points after the start before the run stops (done(); completed = false).
   int max_steps = 1000;
   /// theta (nm per parameter unit); 0 = |du/dp| at the start.

@@ -31,17 +31,24 @@
 
 namespace memshell::solver {
 
-struct LoadSteppingOptions {
+/// The adaptive step control shared by load stepping (a step is |dp|) and pseudo-arc-length
+/// continuation (a step is the scaled arc length ds, arc_length.h): grow by `growth` after a
+/// step that took at most easy_iterations Newton iterations, cut by `cutback` after a failed
+/// one, stop below min_step.
+struct StepControl {
   double start = 0.0;
   double end = 1.0;
-  /// First increment |dp| (parameter units); the sign follows end - start.
+  /// First step (parameter units); the sign follows end - start.
   double initial_step = 0.1;
   double min_step = 1e-6;
-  /// Largest |dp|; 0 = |end - start|.
+  /// Largest step; 0 = |end - start|.
   double max_step = 0.0;
   double growth = 1.5;
   double cutback = 0.5;
   int easy_iterations = 4;
+};
+
+struct LoadSteppingOptions : StepControl {
   int max_steps = 10000;
   bool extrapolate = true;
   /// Solve at p = start first (equilibrate the initial state) and report it as a step.
