@@ -556,6 +556,13 @@ SectionSchema solver_schema() {
        .kinds = kind_boolean,
        .default_value = "true",
        .help = "Backtracking line search on the energy"},
+      {.name = "trust_region",
+       .kinds = kind_boolean,
+       .default_value = "false",
+       .help = "Levenberg-Marquardt trust region on the same merit function instead of the "
+               "line search: the step of K + tau I, tau adapted by the ratio of actual to "
+               "predicted decrease (docs/solver.md \"Trust region\"); for hard starts where "
+               "backtracking stalls"},
       {.name = "threads",
        .kinds = kind_integer,
        .default_value = "0",
@@ -1108,6 +1115,10 @@ SolverSettings parse_solver(const Section& s) {
   k.tolerance = s.real("tolerance");
   k.max_iterations = static_cast<int>(s.integer("max_iterations"));
   k.line_search = s.boolean("line_search");
+  k.trust_region = s.boolean("trust_region");
+  if (k.trust_region && s.has("line_search") && !k.line_search)
+    s.fail("trust_region", "the trust region is a globalisation: it cannot be combined with "
+                           "line_search = false (plain Newton steps)");
   k.threads = static_cast<int>(s.integer("threads"));
   k.stability = s.boolean("stability");
   k.eigenvalues = static_cast<int>(s.integer("eigenvalues"));

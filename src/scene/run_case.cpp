@@ -266,6 +266,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     nopt.tolerance = c.solver.tolerance;
     nopt.max_iterations = c.solver.max_iterations;
     nopt.line_search = c.solver.line_search;
+    nopt.trust_region = c.solver.trust_region;
     nopt.compute_inertia = c.solver.stability;
     nopt.linear.inertia_control = c.solver.inertia_control;
     // Load scale for the relative residual: the bending force of one element, kB / h (pN).

@@ -102,11 +102,14 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     last_shift_ = tau;
   };
 
-  // tau = 0 first, then a geometric sequence starting near the last successful shift.
-  double tau = 0.0;
+  // tau = the minimum shift (0 by default) first, then a geometric sequence starting near
+  // the last successful shift.
+  const double tau_floor = options.minimum_shift * scale;
+  double tau = tau_floor;
   const int attempts = options.inertia_control ? options.max_shift_attempts : 0;
   for (int attempt = 0; attempt <= attempts; ++attempt) {
-    if (attempt == 1) tau = std::max(tau_min, last_shift_ / 3.0);
+    if (attempt == 1)
+      tau = std::max({tau_min, last_shift_ / 3.0, tau_floor * options.shift_growth});
     else if (attempt > 1) tau *= options.shift_growth;
     ++sol.factorizations;
     const FactorStatus st = llt_.factorize(k_values, tau);

@@ -170,6 +170,11 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
 
   NewtonIteration row;
   double penalty = 0.0;  // rho of the augmented-Lagrangian merit (constraints only)
+  // Trust region (options.trust_region): the regularisation of K, relative to max |K_ii|
+  // (KktOptions::minimum_shift); 0 = the Newton step. A rejected step leaves the state as it
+  // is and the next iteration solves with a larger shift.
+  double tr_shift = 0.0, tr_nu = 4.0;
+  bool rejected = false;
   for (int it = 0;; ++it) {
     row.iteration = it;
     row.residual = r.norm;
@@ -185,7 +190,8 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     result.constraint_values = values_.constraint_values;
 
     const bool small_step =
-        it > 0 && row.step_norm <= o.step_tolerance * std::max(1.0, current.x.lpNorm<Eigen::Infinity>());
+        it > 0 && !rejected &&
+        row.step_norm <= o.step_tolerance * std::max(1.0, current.x.lpNorm<Eigen::Infinity>());
     if (r.norm <= o.tolerance * ref || r.norm <= o.absolute_tolerance ||
         (small_step && r.norm <= std::sqrt(o.tolerance) * ref)) {
       result.status = NewtonStatus::converged;
@@ -218,15 +224,17 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
 
     // Newton step (in the subspace: solve for ds, then du = N ds).
     KktSolution step;
+    KktOptions linear = o.linear;
+    if (o.trust_region) linear.minimum_shift = tr_shift;
     if (subspace_.basis) {
       reduce_system();
-      step = reduced_kkt_->solve(reduced_hessian_, reduced_constraints_, r.r_s, r.r_c, o.linear);
+      step = reduced_kkt_->solve(reduced_hessian_, reduced_constraints_, r.r_s, r.r_c, linear);
       if (step.ok) {
         const Eigen::VectorXd ds = std::move(step.dx);
         subspace_.basis->expand(ds, step.dx);
       }
     } else {
-      step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, o.linear);
+      step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, linear);
     }
     if (!step.ok)
       return fail(NewtonStatus::singular, "linear system " + step.failure + " at iteration " +
@@ -275,7 +283,69 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
       return finite_values(trial_, false) &&
              residual(t, trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm;
     };
-    while (true) {
+    rejected = false;
+    if (o.trust_region) {
+      // Levenberg-Marquardt trust region (Nocedal & Wright 2006, sec. 4.3; More 1978): the
+      // step d of (K + tau I) d = -r is the minimiser of the quadratic model in a ball whose
+      // radius shrinks as tau grows. Its predicted decrease of the merit is
+      //     pred = -D - 1/2 d^T K d = 1/2 (-D + tau |d|^2),
+      // D the merit's slope along d (for the energy D = g^T d; with constraints the same
+      // holds for the augmented Lagrangian, using C^T d = -c), since d^T K d = -D - tau |d|^2
+      // on the Newton system. rho = actual / predicted decrease: accept if rho > 1e-4,
+      // widen the region (tau / 4) if rho > 3/4, shrink it (tau x 4) if rho < 1/4.
+      ++trials;
+      trial.x = current.x;
+      assembler_.add_to_free(step.dx, scale, trial.x);
+      trial.multipliers = current.multipliers + scale * step.dlambda;
+      const bool descent = energy_merit || (lagrangian_merit && phi_slope < 0.0);
+      double rho = -1.0;
+      if (descent) {
+        assembler_.assemble_energy(trial, trial_);
+        const double f0 = energy_merit ? e0 : phi0;
+        const double d0 = energy_merit ? slope : phi_slope;
+        const double f = energy_merit ? trial_.energy.total : merit(trial, trial_);
+        if (std::isfinite(f) && trial_.constraint_values.allFinite()) {
+          any_finite = true;
+          const double pred = 0.5 * (-d0 + step.shift * scale * scale * step.dx.squaredNorm());
+          if (pred <= o.energy_resolution * (1.0 + std::abs(f0)))
+            rho = residual_decreases(trial) ? 1.0 : -1.0;  // E no longer resolves the step
+          else
+            rho = (f0 - f) / pred;
+        }
+      } else {  // root finding (no inertia control): the residual must fall
+        assembler_.assemble(trial, assembly::AssemblyRequest{true, false}, trial_);
+        if (finite_values(trial_, false)) {
+          any_finite = true;
+          rho = residual(trial, trial_).norm < r.norm ? 1.0 : -1.0;
+        }
+      }
+      // Shrink: tau from 1e-3 max |K_ii| (Marquardt's start), then by nu = 4, 8, 16, ...
+      // over consecutive poor steps (Nielsen 1999). Widen: tau / 4, and never above the
+      // relative residual, so that tau_k = O(|F_k|) and the end is quadratic again
+      // (Yamashita & Fukushima 2001); below 1e-12 it is the Newton step.
+      if (rho < 0.25) {
+        tr_shift = std::max(tr_nu * tr_shift, 1e-3);
+        tr_nu *= 2.0;
+      } else {
+        tr_nu = 4.0;
+        if (rho > 0.75) tr_shift = std::min(tr_shift / 4.0, r.norm / ref);
+        if (tr_shift < 1e-12) tr_shift = 0.0;
+      }
+      if (rho <= 1e-4) {
+        if (tr_shift > o.trust_region_max_shift)
+          return fail(NewtonStatus::line_search_failed,
+                      "trust region collapsed at iteration " + std::to_string(it) + " (shift " +
+                          sci(step.shift) + " pN/nm, no decrease of the merit function)");
+        rejected = true;
+        row = NewtonIteration{};
+        row.shift = step.shift;
+        row.linear_seconds = step.seconds;
+        row.line_search_trials = trials;
+        continue;
+      }
+      accepted = true;
+    }
+    while (!o.trust_region) {
       ++trials;
       trial.x = current.x;
       assembler_.add_to_free(step.dx, alpha, trial.x);

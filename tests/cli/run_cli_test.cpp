@@ -173,6 +173,22 @@ TEST(RunCli, StiffCasesConvergeAndScalingALengthKeepsTheDimensionlessAnswer) {
   expect_no_nan(dir);
 }
 
+TEST(RunCli, TrustRegionGivesTheLineSearchAnswer) {
+  // solver.trust_region on cases/demo.toml: the same converged tip as the line search (each
+  // step is the same stabilised equilibrium); combined with line_search = false it is refused.
+  const fs::path dir = fresh_dir("trust_region");
+  const fs::path demo = fs::path(MEMSHELL_SOURCE_DIR) / "cases" / "demo.toml";
+  auto tip = [&](const std::string& name, const std::string& sets) {
+    EXPECT_EQ(run(demo, dir / name, sets + " --threads 1"), 0) << read(dir / (name + ".log"));
+    const auto s = nlohmann::json::parse(read(dir / name / "summary.json"));
+    return static_cast<double>(s["steps"].back()["measures"]["tip"]);
+  };
+  const double ls = tip("line_search", ""), tr = tip("trust_region", "--set solver.trust_region=true");
+  EXPECT_NEAR(tr, ls, 1e-6 * std::abs(ls));
+  EXPECT_EQ(run(demo, dir / "both", "--set solver.trust_region=true --set solver.line_search=false"), 2);
+  EXPECT_NE(read(dir / "both.log").find("solver.trust_region"), std::string::npos) << read(dir / "both.log");
+}
+
 TEST(RunCli, NewtonFailureExitsThreeAndKeepsConvergedSteps) {
   const fs::path dir = fresh_dir("failing");
   const fs::path out = dir / "out";

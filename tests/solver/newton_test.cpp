@@ -107,6 +107,65 @@ TEST(Newton, AreaConstraintMultiplierMatchesAnalyticValue) {
   }
 }
 
+TEST(Newton, TrustRegionReachesTheLineSearchSolutionAndRejectsOvershoots) {
+  // The Levenberg-Marquardt trust region (NewtonOptions::trust_region) on the spring net:
+  // the same equilibrium as the line search, quadratic at the end (tau back to 0), the
+  // energy never rising; with a 50x load the first full Newton steps overshoot, so some are
+  // rejected (rows with step length 0) before it converges.
+  for (const double load : {-0.02, -1.0}) {
+    Net ls_net, tr_net;
+    ls_net.load = toy::LoadTerm{Eigen::Vector3d(0.0, 0.0, load)};
+    tr_net.load = toy::LoadTerm{Eigen::Vector3d(0.0, 0.0, load)};
+    NewtonOptions tr_options;
+    tr_options.trust_region = true;
+    tr_options.max_iterations = 200;
+    NewtonSolver ls(*ls_net.assembler, NewtonOptions{.max_iterations = 200});
+    NewtonSolver tr(*tr_net.assembler, tr_options);
+    State a = ls_net.assembler->make_state(ls_net.grid.x), b = tr_net.assembler->make_state(tr_net.grid.x);
+    const NewtonResult rl = ls.solve(a), rt = tr.solve(b);
+    ASSERT_TRUE(rl.converged()) << rl.message;
+    ASSERT_TRUE(rt.converged()) << rt.message;
+    int rejected = 0;
+    for (const auto& it : rt.history) {
+      std::printf("  load %g  it %d  rel %.3e  E %.12e  alpha %g  shift %.2e\n", load, it.iteration,
+                  it.relative_residual, it.energy, it.step_length, it.shift);
+      if (it.iteration > 0 && it.step_length == 0.0) ++rejected;
+    }
+    std::printf("  load %g: line search %d iterations, trust region %d (%d rejected)\n", load,
+                rl.iterations, rt.iterations, rejected);
+    EXPECT_LT((a.x - b.x).lpNorm<Eigen::Infinity>(), 1e-8);
+    for (std::size_t k = 1; k < rt.history.size(); ++k)
+      EXPECT_LE(rt.history[k].energy, rt.history[k - 1].energy + 1e-12);
+    const auto& h = rt.history;
+    ASSERT_GE(h.size(), 3u);
+    const double r1 = h[h.size() - 2].relative_residual, r2 = h.back().relative_residual;
+    if (r1 < 1e-3 && r2 > 1e-15) EXPECT_LT(r2 / (r1 * r1), 50.0);  // quadratic at the end
+    EXPECT_DOUBLE_EQ(h.back().step_length, 1.0);
+    if (load < -0.5) EXPECT_GE(rejected, 1);
+  }
+}
+
+TEST(Newton, TrustRegionWithAConstraintGivesTheAnalyticMultiplier) {
+  // The constrained hexagon of AreaConstraintMultiplierMatchesAnalyticValue with the trust
+  // region (augmented-Lagrangian merit): the same multiplier.
+  Hexagon hex;
+  toy::AnchorTerm anchor(1.0);
+  toy::AreaTerm area;
+  std::vector<FixedDof> fixed;
+  for (int v = 0; v < 7; ++v) fixed.push_back({ControlId(v), 2, 0.0});
+  const double s_factor = 1.2, target = s_factor * s_factor * Hexagon::area();
+  Assembler a(7, hex.triangles, {}, {{&anchor, std::nullopt}}, fixed,
+              {{"area", &area, target, std::nullopt}});
+  NewtonOptions o;
+  o.trust_region = true;
+  NewtonSolver newton(a, o);
+  State st = a.make_state(hex.x);
+  const NewtonResult r = newton.solve(st);
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(st.multipliers[0], -2.0 * (s_factor - 1.0) / (s_factor * Hexagon::area()), 1e-12);
+  EXPECT_LE(r.iterations, 12);
+}
+
 TEST(Newton, ReportsNegativeEigenvaluesAtAConstrainedSaddle) {
   // Target area s^2 A_X with s = 6: the multiplier is a negative tension
   // lambda = -2k(s-1)/(s A_X). Out of plane, the free centre has anchor stiffness 2k and

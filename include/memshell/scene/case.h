@@ -142,6 +142,7 @@ struct SolverSettings {
   double tolerance = 1e-10;  ///< relative residual
   int max_iterations = 50;
   bool line_search = true;
+  bool trust_region = false;  ///< Levenberg-Marquardt trust region instead (newton.h)
   int threads = 0;        ///< 0 = all cores
   bool stability = true;  ///< inertia / smallest eigenvalues at converged steps
   /// Smallest eigenpairs of the constrained Hessian per step (with stability; 0 = inertia only).

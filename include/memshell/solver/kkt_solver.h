@@ -50,6 +50,9 @@ struct KktOptions {
   int max_shift_attempts = 40;
   /// A Schur complement eigenvalue with |s| <= tolerance * max|s| counts as zero.
   double singular_tolerance = 1e-12;
+  /// The smallest shift tried, relative to max(1e-12, max_i |K_ii|) like initial_shift: the
+  /// trust-region Newton's regularisation (newton.h); 0 = start at tau = 0.
+  double minimum_shift = 0.0;
 };
 
 struct KktSolution {

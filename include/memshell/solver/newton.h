@@ -30,6 +30,11 @@
 //  - root finding without inertia control: the residual norm ||F|| (decrease by a factor
 //    1 - c alpha).
 // Non-finite trial states are backtracked like any rejected trial.
+// Or (options.trust_region) a Levenberg-Marquardt trust region on the same merit functions:
+// the step of (K + tau I) d = -r is kept if the merit falls by more than 1e-4 of the
+// quadratic model's prediction 1/2 (-D + tau |d|^2) (D the merit's slope along d); tau
+// grows 4x after a poor or rejected step and shrinks 4x after a good one, back to the exact
+// Newton step (tau = 0), so the convergence near the solution stays quadratic.
 //
 // Failure: a NewtonStatus reason and message; the state passed in is then restored (it is
 // the last converged state of a continuation), and the last finite iterate is kept in
@@ -92,6 +97,12 @@ struct NewtonOptions {
   double min_step_length = 1e-10;
   /// Cap on ||du||_inf per iteration (nm); 0 = none.
   double max_step_norm = 0.0;
+  /// Trust-region globalisation instead of the line search (Levenberg-Marquardt: the step
+  /// of K + tau I with tau adapted by the ratio of actual to predicted merit decrease;
+  /// newton.cpp). A rejected step counts as an iteration and leaves the state unchanged.
+  bool trust_region = false;
+  /// Give up (line_search_failed) when tau exceeds this times max |K_ii|.
+  double trust_region_max_shift = 1e6;
   KktOptions linear;
   /// Compute the constrained-Hessian inertia at the converged state (one LDL^T at most).
   bool compute_inertia = true;
