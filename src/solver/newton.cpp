@@ -283,6 +283,18 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
       return finite_values(trial_, false) &&
              residual(t, trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm;
     };
+    // The merit at a trial state (energy-only assembly into trial_); NaN where it is not
+    // finite. Used only where the step descends the merit (energy or augmented Lagrangian).
+    const bool descent = energy_merit || (lagrangian_merit && phi_slope < 0.0);
+    const double f0 = energy_merit ? e0 : phi0;
+    const double d0 = energy_merit ? slope : phi_slope;
+    auto merit_at = [&](const assembly::State& t) {
+      assembler_.assemble_energy(t, trial_);
+      const double f = energy_merit ? trial_.energy.total : merit(t, trial_);
+      return std::isfinite(f) && trial_.constraint_values.allFinite()
+                 ? f
+                 : std::numeric_limits<double>::quiet_NaN();
+    };
     rejected = false;
     if (o.trust_region) {
       // Levenberg-Marquardt trust region (Nocedal & Wright 2006, sec. 4.3; More 1978): the
@@ -297,14 +309,10 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
       trial.x = current.x;
       assembler_.add_to_free(step.dx, scale, trial.x);
       trial.multipliers = current.multipliers + scale * step.dlambda;
-      const bool descent = energy_merit || (lagrangian_merit && phi_slope < 0.0);
       double rho = -1.0;
       if (descent) {
-        assembler_.assemble_energy(trial, trial_);
-        const double f0 = energy_merit ? e0 : phi0;
-        const double d0 = energy_merit ? slope : phi_slope;
-        const double f = energy_merit ? trial_.energy.total : merit(trial, trial_);
-        if (std::isfinite(f) && trial_.constraint_values.allFinite()) {
+        const double f = merit_at(trial);
+        if (std::isfinite(f)) {
           any_finite = true;
           const double pred = 0.5 * (-d0 + step.shift * scale * scale * step.dx.squaredNorm());
           if (pred <= o.energy_resolution * (1.0 + std::abs(f0)))
@@ -354,12 +362,9 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
         accepted = trial.x.allFinite();
         break;
       }
-      if (energy_merit || (lagrangian_merit && phi_slope < 0.0)) {
-        assembler_.assemble_energy(trial, trial_);
-        const double f0 = energy_merit ? e0 : phi0;
-        const double d0 = energy_merit ? slope : phi_slope;
-        const double f = energy_merit ? trial_.energy.total : merit(trial, trial_);
-        if (std::isfinite(f) && trial_.constraint_values.allFinite()) {
+      if (descent) {
+        const double f = merit_at(trial);
+        if (std::isfinite(f)) {
           any_finite = true;
           const double noise = 10.0 * std::numeric_limits<double>::epsilon() * std::abs(f0);
           if (f <= f0 + o.armijo * (alpha / scale) * d0 + noise) {
