@@ -18,6 +18,7 @@ namespace {
 
 using assembly::Assembler;
 using assembly::FixedDof;
+using assembly::GlobalConstraint;
 using assembly::State;
 using assembly::TermBinding;
 using discretisation::ControlId;
@@ -37,6 +38,22 @@ struct Hexagon {
     for (int i = 0; i < 6; ++i) triangles.push_back(toy::linear_triangle(0, 1 + i, 1 + (i + 1) % 6, i));
   }
   static double area() { return 1.5 * std::sqrt(3.0); }
+};
+
+/// The hexagon held in its plane (z fixed at every vertex) with unit anchor springs and the
+/// constraint area = target: an in-plane problem with a known multiplier.
+struct AnchoredHexagon {
+  Hexagon hex;
+  toy::AnchorTerm anchor{1.0};
+  toy::AreaTerm area;
+  std::unique_ptr<Assembler> assembler;
+  explicit AnchoredHexagon(double target) {
+    std::vector<FixedDof> fixed;
+    for (int v = 0; v < 7; ++v) fixed.push_back({ControlId(v), 2, 0.0});
+    assembler = std::make_unique<Assembler>(7, hex.triangles, std::vector<discretisation::ElementBasis>{},
+                                            std::vector<TermBinding>{{&anchor, std::nullopt}}, fixed,
+                                            std::vector<GlobalConstraint>{{"area", &area, target, std::nullopt}});
+  }
 };
 
 bool finite_state(const State& s) { return s.x.allFinite() && s.X.allFinite() && s.multipliers.allFinite(); }
@@ -82,15 +99,11 @@ TEST(Newton, AreaConstraintMultiplierMatchesAnalyticValue) {
   // 6 beta R^2 = 2 s A_X. Stationarity (2k/3)(s - 1) X_a + lambda beta X_a = 0 gives
   //   lambda = -2 k (s - 1) R^2 / (s A_X).
   for (double s_factor : {0.8, 1.2}) {
-    Hexagon hex;
-    const double k = 1.0;
-    toy::AnchorTerm anchor(k);
-    toy::AreaTerm area;
-    std::vector<FixedDof> fixed;
-    for (int v = 0; v < 7; ++v) fixed.push_back({ControlId(v), 2, 0.0});  // in-plane problem
+    const double k = 1.0;  // AnchoredHexagon's anchor stiffness
     const double target = s_factor * s_factor * Hexagon::area();
-    Assembler a(7, hex.triangles, {}, {{&anchor, std::nullopt}}, fixed,
-                {{"area", &area, target, std::nullopt}});
+    AnchoredHexagon problem(target);
+    const Hexagon& hex = problem.hex;
+    Assembler& a = *problem.assembler;
     NewtonSolver newton(a);
     State st = a.make_state(hex.x);
     const NewtonResult r = newton.solve(st);
@@ -148,14 +161,10 @@ TEST(Newton, TrustRegionReachesTheLineSearchSolutionAndRejectsOvershoots) {
 TEST(Newton, TrustRegionWithAConstraintGivesTheAnalyticMultiplier) {
   // The constrained hexagon of AreaConstraintMultiplierMatchesAnalyticValue with the trust
   // region (augmented-Lagrangian merit): the same multiplier.
-  Hexagon hex;
-  toy::AnchorTerm anchor(1.0);
-  toy::AreaTerm area;
-  std::vector<FixedDof> fixed;
-  for (int v = 0; v < 7; ++v) fixed.push_back({ControlId(v), 2, 0.0});
-  const double s_factor = 1.2, target = s_factor * s_factor * Hexagon::area();
-  Assembler a(7, hex.triangles, {}, {{&anchor, std::nullopt}}, fixed,
-              {{"area", &area, target, std::nullopt}});
+  const double s_factor = 1.2;
+  AnchoredHexagon problem(s_factor * s_factor * Hexagon::area());
+  const Hexagon& hex = problem.hex;
+  Assembler& a = *problem.assembler;
   NewtonOptions o;
   o.trust_region = true;
   NewtonSolver newton(a, o);
@@ -225,12 +234,9 @@ TEST(Newton, DependentConstraintsFailAsSingularAndKeepTheState) {
 
 TEST(Newton, ImpossibleConstraintFailsWithoutNaN) {
   // A negative target area cannot be reached (area >= 0).
-  Hexagon hex;
-  toy::AnchorTerm anchor(1.0);
-  toy::AreaTerm area;
-  std::vector<FixedDof> fixed;
-  for (int v = 0; v < 7; ++v) fixed.push_back({ControlId(v), 2, 0.0});
-  Assembler a(7, hex.triangles, {}, {{&anchor, std::nullopt}}, fixed, {{"area", &area, -1.0, std::nullopt}});
+  AnchoredHexagon problem(-1.0);
+  const Hexagon& hex = problem.hex;
+  Assembler& a = *problem.assembler;
   NewtonOptions o;
   o.max_iterations = 40;
   NewtonSolver newton(a, o);
