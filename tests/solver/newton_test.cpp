@@ -132,7 +132,9 @@ TEST(Newton, TrustRegionReachesTheLineSearchSolutionAndRejectsOvershoots) {
     NewtonOptions tr_options;
     tr_options.trust_region = true;
     tr_options.max_iterations = 200;
-    NewtonSolver ls(*ls_net.assembler, NewtonOptions{.max_iterations = 200});
+    NewtonOptions ls_options;
+    ls_options.max_iterations = 200;
+    NewtonSolver ls(*ls_net.assembler, ls_options);
     NewtonSolver tr(*tr_net.assembler, tr_options);
     State a = ls_net.assembler->make_state(ls_net.grid.x), b = tr_net.assembler->make_state(tr_net.grid.x);
     const NewtonResult rl = ls.solve(a), rt = tr.solve(b);
@@ -152,9 +154,13 @@ TEST(Newton, TrustRegionReachesTheLineSearchSolutionAndRejectsOvershoots) {
     const auto& h = rt.history;
     ASSERT_GE(h.size(), 3u);
     const double r1 = h[h.size() - 2].relative_residual, r2 = h.back().relative_residual;
-    if (r1 < 1e-3 && r2 > 1e-15) EXPECT_LT(r2 / (r1 * r1), 50.0);  // quadratic at the end
+    if (r1 < 1e-3 && r2 > 1e-15) {
+      EXPECT_LT(r2 / (r1 * r1), 50.0);  // quadratic at the end
+    }
     EXPECT_DOUBLE_EQ(h.back().step_length, 1.0);
-    if (load < -0.5) EXPECT_GE(rejected, 1);
+    if (load < -0.5) {
+      EXPECT_GE(rejected, 1);
+    }
   }
 }
 
