@@ -1,4 +1,4 @@
-// `memshell energy MESH [--kB X] [--kG X] [--H0 X] [--fit interpolate|control]
+// `memshell energy MESH [--kB X] [--kG X] [--H0 X] [--fit normal|interpolate|control|quasi]
 //                        [--quadrature N] [--json]`
 // Area, enclosed volume, int H^2 dA, int K dA and the Helfrich bending energy of the Loop
 // limit surface of a mesh file or of a generated mesh (for studies):
@@ -52,11 +52,8 @@ int energy(const EnergyOptions& o) {
   const SurfaceIntegrals r = integrate_surface(s, moduli);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ControlMesh& cm = s.control_mesh();
-  if (s.fit_amplification() > 1.0) {
-    stderr_log().warning("energy: the interpolating fit moved control points by " +
-                         std::to_string(s.fit_amplification()) +
-                         " mean edge lengths (ill-conditioned on this mesh); consider --fit control");
-  }
+  if (const std::string w = fit_quality_warning(s); !w.empty())
+    stderr_log().warning("energy: " + w);
 
   if (o.json) {
     nlohmann::json j;

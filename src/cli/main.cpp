@@ -62,9 +62,11 @@ int dispatch(int argc, char** argv) {
   energy_cmd->add_option("--H0", energy.H0, "Spontaneous mean curvature (1/nm)");
   energy_cmd
       ->add_option("--fit", energy.fit,
-                   "interpolate (limit surface through vertices), control, or quasi (one step "
-                   "towards interpolation; smoother on irregular meshes)")
-      ->check(CLI::IsMember({"interpolate", "control", "quasi"}));
+                   "normal (default: limit points moved along the normals into the vertices' "
+                   "tangent planes, rims interpolated), interpolate (limit points at the "
+                   "vertices; folds on irregular meshes), control, or quasi (one step towards "
+                   "interpolation)")
+      ->check(CLI::IsMember({"normal", "interpolate", "control", "quasi"}));
   energy_cmd->add_option("--quadrature", energy.quadrature, "Points of the triangle rule (default: recommended)");
   energy_cmd->add_flag("--json", energy.json, "Print JSON");
 

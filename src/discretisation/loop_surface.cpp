@@ -41,6 +41,7 @@ FitMode parse_fit_mode(const std::string& name) {
   if (name == "interpolate") return FitMode::interpolate;
   if (name == "control") return FitMode::control;
   if (name == "quasi") return FitMode::quasi_interpolate;
+  if (name == "normal") return FitMode::normal_interpolate;
   throw InputError("fit mode must be 'interpolate', 'control' or 'quasi', got '" + name + "'", "",
                    "--fit");
 }
@@ -53,6 +54,8 @@ const char* to_string(FitMode mode) {
       return "control";
     case FitMode::quasi_interpolate:
       return "quasi";
+    case FitMode::normal_interpolate:
+      return "normal";
   }
   return "?";
 }
@@ -103,20 +106,93 @@ LoopSurface::LoopSurface(const mesh::TriangleMesh& input, const LoopSurfaceOptio
   fit(input);
 }
 
+namespace {
+
+/// Unit normals at the input vertices from the limit tangent masks T1, T2 (n_in x n_control)
+/// applied to control points X (n_control x 3); a degenerate vertex gets the zero vector.
+Eigen::MatrixX3d normals_from_tangent_masks(const Eigen::SparseMatrix<double>& T1,
+                                            const Eigen::SparseMatrix<double>& T2,
+                                            const Eigen::MatrixX3d& X) {
+  const Eigen::MatrixX3d A = T1 * X, B = T2 * X;
+  Eigen::MatrixX3d N(A.rows(), 3);
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    const Eigen::Vector3d n = A.row(i).transpose().cross(B.row(i).transpose());
+    const double len = n.norm();
+    N.row(i) = (len > 0 ? Eigen::Vector3d(n / len) : n).transpose();
+  }
+  return N;
+}
+
+/// Solves the (unsymmetric, hence SparseLU not CHOLMOD) fit system M x = b; MeshError
+/// naming the mesh if M is singular.
+template <class Rhs>
+Rhs solve_fit_system(const Eigen::SparseMatrix<double>& M, const Rhs& b, const char* what,
+                     const std::string& source) {
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.analyzePattern(M);
+  lu.factorize(M);
+  if (lu.info() != Eigen::Success) {
+    throw MeshError(std::string(what) + " by limit masks is singular (" + lu.lastErrorMessage() +
+                        "); try --fit control",
+                    source);
+  }
+  return lu.solve(b);
+}
+
+}  // namespace
+
+Eigen::MatrixX3d LoopSurface::normal_fit_correction(const mesh::TriangleMesh& input,
+                                                    const Eigen::MatrixX3d& P) const {
+  // Unknowns: t_i (Y_i = P_i + t_i n_i) at interior vertices, the full offset Y_i - P_i at
+  // boundary vertices. Equations: n_i . (A Y - P)_i = 0 at interior vertices, (A Y - P)_i = 0
+  // at boundary vertices (the limit rim passes through the rim vertices). Written as
+  // Y = P + Q c and C (A Y - P) = 0, the square system is (C A3 Q) c = C (I - A3) P with
+  // A3 = A (x) I_3 acting on the flattened (3 n_in) positions.
+  const Eigen::SparseMatrix<double> A = L_ * control_->from_input;
+  // The net normals: those of the control fit's limit surface (Y = P).
+  const Eigen::MatrixX3d N = normals_from_tangent_masks(T1_, T2_, control_->from_input * P);
+  const mesh::Connectivity conn(input);
+  const int n = static_cast<int>(P.rows());
+  std::vector<int> first(n + 1, 0);  // first unknown of vertex i
+  std::vector<char> boundary(n, 0);
+  for (int i = 0; i < n; ++i) {
+    boundary[i] = conn.is_boundary_vertex(mesh::VertexId(i)) ? 1 : 0;
+    first[i + 1] = first[i] + (boundary[i] ? 3 : 1);
+  }
+  // Row/column basis of vertex i: the normal, or the three axes.
+  auto basis = [&](int i, int k) -> Eigen::Vector3d {
+    return boundary[i] ? Eigen::Vector3d::Unit(k) : Eigen::Vector3d(N.row(i));
+  };
+  std::vector<Eigen::Triplet<double>> tb;
+  for (int col = 0; col < A.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it) {
+      const int i = static_cast<int>(it.row()), j = static_cast<int>(it.col());
+      for (int a = 0; a < first[i + 1] - first[i]; ++a)
+        for (int b = 0; b < first[j + 1] - first[j]; ++b)
+          tb.emplace_back(first[i] + a, first[j] + b, it.value() * basis(i, a).dot(basis(j, b)));
+    }
+  }
+  Eigen::SparseMatrix<double> B(first[n], first[n]);
+  B.setFromTriplets(tb.begin(), tb.end());
+  const Eigen::MatrixX3d R = P - A * P;
+  Eigen::VectorXd rhs(first[n]);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < first[i + 1] - first[i]; ++a) rhs(first[i] + a) = basis(i, a).dot(R.row(i));
+  const Eigen::VectorXd c = solve_fit_system(B, rhs, "normal interpolation", input.source);
+  Eigen::MatrixX3d D = Eigen::MatrixX3d::Zero(n, 3);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < first[i + 1] - first[i]; ++a) D.row(i) += c(first[i] + a) * basis(i, a).transpose();
+  return D;
+}
+
 void LoopSurface::fit(const mesh::TriangleMesh& input) {
   const Eigen::MatrixX3d P = to_matrix(input.positions);
   Eigen::MatrixX3d Y = P;
   if (fit_ == FitMode::interpolate) {
     const Eigen::SparseMatrix<double> A = L_ * control_->from_input;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.analyzePattern(A);
-    lu.factorize(A);
-    if (lu.info() != Eigen::Success) {
-      throw MeshError("interpolation by limit masks is singular (" + lu.lastErrorMessage() +
-                          "); try --fit control",
-                      input.source);
-    }
-    Y = lu.solve(P);
+    Y = solve_fit_system(A, P, "interpolation", input.source);
+  } else if (fit_ == FitMode::normal_interpolate) {
+    Y = P + normal_fit_correction(input, P);
   } else if (fit_ == FitMode::quasi_interpolate) {
     // One Richardson step Y = P + (P - A P) (loop_surface.h): residual (I - A)^2 P.
     const Eigen::SparseMatrix<double> A = L_ * control_->from_input;
@@ -130,6 +206,16 @@ void LoopSurface::fit(const mesh::TriangleMesh& input) {
   }
   const double mean_edge = input.face_count() > 0 ? edge_sum / (3.0 * input.face_count()) : 1.0;
   fit_amplification_ = P.rows() > 0 ? (Y - P).rowwise().norm().maxCoeff() / mean_edge : 0.0;
+}
+
+std::string fit_quality_warning(const LoopSurface& surface) {
+  const double a = surface.fit_amplification();
+  const double limit = surface.fit_mode() == FitMode::interpolate ? 0.3 : 1.0;
+  if (!(a > limit)) return {};
+  return std::string("the ") + to_string(surface.fit_mode()) + " fit moved control points by " +
+         std::to_string(a) + " mean edge lengths (ill-conditioned on this mesh); " +
+         (surface.fit_mode() == FitMode::interpolate ? "use the default fit \"normal\""
+                                                      : "consider the fit \"control\"");
 }
 
 void LoopSurface::set_control_points(const Eigen::MatrixX3d& X) {
@@ -149,14 +235,7 @@ Eigen::MatrixX3d LoopSurface::element_points(const ElementBasis& e) const {
 Eigen::MatrixX3d LoopSurface::limit_positions() const { return L_ * X_; }
 
 Eigen::MatrixX3d LoopSurface::limit_normals() const {
-  const Eigen::MatrixX3d A = T1_ * X_, B = T2_ * X_;
-  Eigen::MatrixX3d N(A.rows(), 3);
-  for (Eigen::Index i = 0; i < A.rows(); ++i) {
-    const Eigen::Vector3d n = A.row(i).transpose().cross(B.row(i).transpose());
-    const double len = n.norm();
-    N.row(i) = (len > 0 ? Eigen::Vector3d(n / len) : n).transpose();
-  }
-  return N;
+  return normals_from_tangent_masks(T1_, T2_, X_);
 }
 
 void LoopSurface::vertex_curvatures(Eigen::VectorXd& H, Eigen::VectorXd& K) const {

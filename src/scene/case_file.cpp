@@ -166,10 +166,12 @@ SectionSchema mesh_schema() {
        .min_exclusive = true},
       {.name = "fit",
        .kinds = kind_string,
-       .default_value = "\"interpolate\"",
-       .help = "`interpolate`: fit control points so the limit surface passes through the "
-               "vertices; `control`: use the vertices as control points",
-       .allowed = {"interpolate", "control"}},
+       .default_value = "\"normal\"",
+       .help = "`normal`: move control points along the normals until each vertex's limit "
+               "point lies in its tangent plane (rims: through the vertices); "
+               "`interpolate`: limit points exactly at the vertices (folds on irregular "
+               "meshes); `control`: use the vertices as control points",
+       .allowed = {"normal", "interpolate", "control"}},
       {.name = "refine",
        .kinds = kind_integer,
        .default_value = "0",
@@ -833,7 +835,10 @@ MeshSpec parse_mesh(const Section& s, const std::string& file) {
   const Eigen::Vector3d scale = s.vector3("scale");
   if ((scale.array() <= 0.0).any()) s.fail("scale", "scale factors must be > 0");
   m.scale = scale;
-  m.fit = s.string("fit") == "control" ? MeshSpec::Fit::control : MeshSpec::Fit::interpolate;
+  const std::string fit = s.string("fit");
+  m.fit = fit == "control"       ? MeshSpec::Fit::control
+          : fit == "interpolate" ? MeshSpec::Fit::interpolate
+                                 : MeshSpec::Fit::normal;
   m.refine = static_cast<int>(s.integer("refine"));
   return m;
 }

@@ -103,8 +103,9 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
 
   // --- Discretisation -------------------------------------------------------------------
   discretisation::LoopSurfaceOptions so;
-  so.fit = c.mesh.fit == MeshSpec::Fit::control ? discretisation::FitMode::control
-                                                : discretisation::FitMode::interpolate;
+  so.fit = c.mesh.fit == MeshSpec::Fit::control       ? discretisation::FitMode::control
+           : c.mesh.fit == MeshSpec::Fit::interpolate ? discretisation::FitMode::interpolate
+                                                      : discretisation::FitMode::normal_interpolate;
   so.control.min_subdivision_steps = c.mesh.refine;
   surface_ = std::make_unique<discretisation::LoopSurface>(mesh_, so);
   X0_ = surface_->control_points();
@@ -112,11 +113,8 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
   ref_normals_ = surface_->limit_normals();
   area0_ = discretisation::surface_area(*surface_);
   volume0_ = surface_->closed() ? discretisation::enclosed_volume(*surface_) : 0.0;
-  if (surface_->fit_mode() == discretisation::FitMode::interpolate &&
-      surface_->fit_amplification() > 1.0)
-    log.warning(c.file + ": the interpolating fit moves control points by " +
-                std::to_string(surface_->fit_amplification()) +
-                " edge lengths (ill-conditioned on this mesh); consider mesh.fit = \"control\"");
+  if (const std::string w = discretisation::fit_quality_warning(*surface_); !w.empty())
+    log.warning(c.file + ": mesh.fit: " + w);
 
   // Reference quadrature points (for fields and patch weights).
   const auto& elements = surface_->elements();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -62,6 +63,25 @@ class MeshCli : public ::testing::Test {
 
   fs::path dir_;
 };
+
+TEST_F(MeshCli, EnergyOnARandomDelaunaySphereUsesTheNormalFitAndWarnsForInterpolate) {
+  // docs/convergence.md: on random Delaunay meshes the exact interpolation folds the control
+  // net (int H^2 dA error 1.6 .. 550), the default normal fit stays within 8 %.
+  const std::string spec = "random_sphere:R=1,n=1000,separation=0.5";
+  const Result d = run("energy " + spec + " --json");
+  ASSERT_EQ(d.code, 0) << d.err;
+  const auto j = nlohmann::json::parse(d.out);
+  EXPECT_EQ(j["fit"], "normal");
+  const double four_pi = 4.0 * std::acos(-1.0);
+  EXPECT_LT(std::abs(j["willmore"].get<double>() - four_pi) / four_pi, 0.08);
+  EXPECT_LT(std::abs(j["area"].get<double>() - four_pi) / four_pi, 2e-3);
+  EXPECT_EQ(d.err.find("warning"), std::string::npos) << d.err;
+  const Result i = run("energy " + spec + " --fit interpolate --json");
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_NE(i.err.find("interpolate fit moved control points"), std::string::npos) << i.err;
+  EXPECT_GT(std::abs(nlohmann::json::parse(i.out)["willmore"].get<double>() - four_pi) / four_pi, 1.0);
+  EXPECT_EQ(run("energy " + spec + " --fit nonsense").code, 2);
+}
 
 TEST_F(MeshCli, InfoJsonOnTorusSaysGenusOne) {
   const std::string path = file("torus.obj");

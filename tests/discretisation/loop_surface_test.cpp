@@ -1,5 +1,5 @@
-// LoopSurface services: interpolating fit (limit surface through the vertices, also with
-// ghosts on open meshes), limit normals and curvatures at vertices, the display mesh.
+// LoopSurface services: the fits (exact interpolation: limit points at the vertices, also
+// with ghosts on open meshes; the default normal interpolation), limit normals and curvatures at vertices, the display mesh.
 #include "memshell/discretisation/loop_surface.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "memshell/discretisation/surface_integrals.h"
+#include "memshell/mesh/connectivity.h"
 #include "memshell/mesh/generators.h"
 
 namespace memshell::discretisation {
@@ -25,7 +26,9 @@ TEST(LoopSurface, InterpolatingFitPassesThroughTheVertices) {
   mesh::TriangleMesh sphere = mesh::cube_sphere(2.0, 4);
   mesh::jitter_vertices(sphere, 0.2, 3, mesh::JitterMode::keep_radius);
   for (const mesh::TriangleMesh& m : {sphere, tube, mesh::annulus(0.5, 1.0, 0.2), mesh::icosphere(1.0, 0)}) {
-    const LoopSurface s(m);
+    LoopSurfaceOptions exact;
+    exact.fit = FitMode::interpolate;
+    const LoopSurface s(m, exact);
     EXPECT_LT(s.fit_residual(), 1e-12) << m.source;
     EXPECT_LT((s.limit_positions() - positions(m)).cwiseAbs().maxCoeff(), 1e-12) << m.source;
     EXPECT_LT(s.fit_amplification(), 1.0) << m.source;
@@ -33,6 +36,40 @@ TEST(LoopSurface, InterpolatingFitPassesThroughTheVertices) {
     control.fit = FitMode::control;
     const LoopSurface c(m, control);
     EXPECT_GT(c.fit_residual(), 1e-4) << m.source;  // the control mesh is not interpolated
+  }
+}
+
+TEST(LoopSurface, NormalFitPutsLimitPointsInTheTangentPlanesAndRimsThroughTheVertices) {
+  mesh::TriangleMesh sphere = mesh::cube_sphere(2.0, 4);
+  mesh::jitter_vertices(sphere, 0.2, 3, mesh::JitterMode::keep_radius);
+  mesh::TriangleMesh disk = mesh::disk(1.0, 0.2);
+  mesh::jitter_vertices(disk, 0.2, 5);
+  mesh::TriangleMesh bowl = mesh::annulus(0.5, 1.0, 0.2);
+  for (auto& x : bowl.positions.raw()) x.z() = 0.3 * x.squaredNorm();  // curved, with rims
+  EXPECT_EQ(LoopSurfaceOptions{}.fit, FitMode::normal_interpolate);  // the default
+  EXPECT_EQ(parse_fit_mode("normal"), FitMode::normal_interpolate);
+  EXPECT_STREQ(to_string(FitMode::normal_interpolate), "normal");
+  for (const mesh::TriangleMesh& m : {sphere, disk, bowl}) {
+    const LoopSurface s(m);
+    const Eigen::MatrixX3d P = positions(m), d = s.limit_positions() - P;
+    LoopSurfaceOptions control;
+    control.fit = FitMode::control;
+    const Eigen::MatrixX3d n = LoopSurface(m, control).limit_normals();  // the net normals
+    const mesh::Connectivity conn(m);
+    double normal_part = 0.0, rim = 0.0, tangential = 0.0;
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      if (conn.is_boundary_vertex(mesh::VertexId(static_cast<std::size_t>(i))))
+        rim = std::max(rim, d.row(i).norm());
+      else
+        normal_part = std::max(normal_part, std::abs(d.row(i).dot(n.row(i)))),
+        tangential = std::max(tangential, d.row(i).norm());
+    }
+    EXPECT_LT(normal_part, 1e-12) << m.source;
+    EXPECT_LT(rim, 1e-12) << m.source;
+    // The limit points keep the control net's tangential offset (non-zero on these
+    // irregular meshes; the flat disk: Y = P inside).
+    EXPECT_GT(tangential, 1e-4) << m.source;
+    EXPECT_NEAR(s.fit_residual(), std::max(rim, tangential), 1e-14) << m.source;
   }
 }
 

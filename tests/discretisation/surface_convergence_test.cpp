@@ -24,7 +24,7 @@ struct Errors {
 };
 
 Errors errors(const mesh::TriangleMesh& m, double area, double volume, double willmore,
-              double gaussian, FitMode fit = FitMode::interpolate) {
+              double gaussian, FitMode fit = FitMode::normal_interpolate) {
   LoopSurfaceOptions options;
   options.fit = fit;
   const LoopSurface s(m, options);
@@ -49,7 +49,7 @@ struct Orders {
 };
 
 Orders study(const std::function<mesh::TriangleMesh(int)>& make, double area, double volume,
-             double willmore, double gaussian, FitMode fit = FitMode::interpolate) {
+             double willmore, double gaussian, FitMode fit = FitMode::normal_interpolate) {
   Orders o;
   for (int l = 0; l < 3; ++l) o.e[l] = errors(make(l), area, volume, willmore, gaussian, fit);
   return o;
@@ -106,6 +106,14 @@ TEST(SurfaceConvergence, JitteredFlippedIcosphereRefined) {
   EXPECT_GT(o.order(&Errors::area, 1), 1.8);
   EXPECT_GT(o.order(&Errors::gaussian, 1), 1.5);
   EXPECT_GT(o.order(&Errors::willmore, 1), 0.8);
+  // The default normal fit moves the control values only along the normals: no fold.
+  const Orders n = study([&](int l) { return refined(coarse, l, onto_sphere); }, 4 * pi,
+                         4.0 / 3.0 * pi, 4 * pi, 4 * pi);
+  n.print("jittered+flipped normal");
+  EXPECT_GT(n.order(&Errors::area, 1), 2.0);
+  EXPECT_GT(n.order(&Errors::willmore, 1), 0.8);
+  EXPECT_LT(n.e[2].willmore, 0.85 * o.e[2].willmore);  // measured 0.166 vs 0.217
+  EXPECT_LT(n.e[2].area, 0.05 * o.e[2].area);          // 1.2e-3 vs 4.6e-2
 }
 
 TEST(SurfaceConvergence, PerturbationAtEveryLevelDoesNotConverge) {
@@ -117,8 +125,11 @@ TEST(SurfaceConvergence, PerturbationAtEveryLevelDoesNotConverge) {
     mesh::jitter_vertices(m, 0.2, 5, mesh::JitterMode::keep_radius);
     const Errors c = errors(m, 4 * pi, 0, 4 * pi, 4 * pi, FitMode::control);
     const Errors i = errors(m, 4 * pi, 0, 4 * pi, 4 * pi, FitMode::interpolate);
-    std::printf("jittered ico level %d: willmore rel. error control %.3e interpolate %.3e\n", l,
-                c.willmore / (4 * pi), i.willmore / (4 * pi));
+    const Errors n = errors(m, 4 * pi, 0, 4 * pi, 4 * pi);
+    std::printf("jittered ico level %d: willmore rel. error control %.3e interpolate %.3e "
+                "normal %.3e\n", l, c.willmore / (4 * pi), i.willmore / (4 * pi), n.willmore / (4 * pi));
+    EXPECT_LT(n.willmore / (4 * pi), 0.02);
+    EXPECT_LT(n.area / (4 * pi), 1e-3);
     EXPECT_LT(c.willmore / (4 * pi), 0.03);
     EXPECT_LT(i.willmore / (4 * pi), 0.25);
     EXPECT_LT(i.area / (4 * pi), 1e-3);
@@ -130,7 +141,7 @@ TEST(SurfaceConvergence, CliffordTorus) {
   const Orders o = study([&](int l) { return mesh::torus(R, r, 16 << l, 8 << l); },
                          4 * pi * pi * R * r, 2 * pi * pi * R * r * r, 2 * pi * pi, 0.0);
   o.print("Clifford torus");
-  // All vertices regular: quartic box splines, O(h^4) for the interpolating fit.
+  // All vertices regular: quartic box splines, O(h^4) for the normal fit (as for the exact interpolation).
   EXPECT_GT(o.order(&Errors::area, 1), 3.7);
   EXPECT_GT(o.order(&Errors::willmore, 1), 3.7);
   EXPECT_LT(o.e[2].gaussian, 1e-7);

@@ -1,11 +1,12 @@
 // "Meshes it has never seen" (issue 3, Done-when): refinement sequences of meshes that no
-// other test uses, with the default interpolating fit unless noted, and the errors of
+// other test uses, with the default (normal) fit unless noted, and the errors of
 // area, int H^2 dA and int K dA (Gauss-Bonnet) against the exact values. Orders p are
 // in h ~ 1/sqrt(vertices): p_i = 2 log(e_i / e_{i+1}) / log(V_{i+1} / V_i). The bounds
 // are the measured orders (docs/convergence.md, "Meshes never seen") minus a margin.
 //   (a) a coarse icosphere jittered once, refined by midpoint splitting + projection
 //   (b) cube spheres
 //   (c) random Delaunay spheres (random_sphere.h) at increasing point counts
+//   (c') one random Delaunay sphere refined by midpoint splitting + projection
 //   (d) a torus with random edge flips, refined by midpoint splitting + projection
 //   (e) disks and annuli: area and the length of the limit rim curves
 #include <gtest/gtest.h>
@@ -71,7 +72,7 @@ struct Study {
 };
 
 Study study(const std::string& name, const std::vector<mesh::TriangleMesh>& meshes,
-            const Exact& exact, double exact_rim = 0.0, FitMode fit = FitMode::interpolate) {
+            const Exact& exact, double exact_rim = 0.0, FitMode fit = FitMode::normal_interpolate) {
   Study st{name, {}};
   for (const auto& m : meshes) {
     LoopSurfaceOptions o;
@@ -106,29 +107,38 @@ Eigen::Vector3d onto_unit_sphere(Eigen::Vector3d x) { return x.normalized(); }
 TEST(UnseenMeshes, IcosphereJitteredOnceThenRefined) {
   mesh::TriangleMesh coarse = mesh::icosphere(1.0, 2);
   mesh::jitter_vertices(coarse, 0.2, 17, mesh::JitterMode::keep_radius);
-  const Study s =
-      study("(a) jittered-once icosphere", refinements(coarse, 4, onto_unit_sphere), unit_sphere);
-  // Measured: area p 2.8 2.5 2.4; willmore p 2.5 0.7 1.0 (total 1.4); gauss p 3.2 1.8 1.6.
-  EXPECT_GT(s.min_order(&Level::area), 2.2);
-  EXPECT_GT(s.total_order(&Level::willmore), 1.2);
+  const auto meshes = refinements(coarse, 4, onto_unit_sphere);
+  const Study s = study("(a) jittered-once icosphere", meshes, unit_sphere);
+  // Measured (normal fit): area p 2.7 2.8 2.7; willmore 1.1e-2 -> 9.2e-4, p 1.9 0.75 0.97
+  // (total 1.2); gauss p 2.1 2.0 1.95. Exact interpolation: willmore 1.3e-1 -> 7.2e-3.
+  EXPECT_GT(s.min_order(&Level::area), 2.4);
+  EXPECT_GT(s.total_order(&Level::willmore), 1.1);
   EXPECT_GT(s.order(&Level::willmore, 2), 0.85);
-  EXPECT_GT(s.min_order(&Level::gaussian), 1.5);
-  EXPECT_LT(s.levels.back().willmore, 1e-2);
+  EXPECT_GT(s.min_order(&Level::gaussian), 1.8);
+  EXPECT_LT(s.levels.back().willmore, 1.2e-3);
+  const Study i = study("(a) interpolate", meshes, unit_sphere, 0.0, FitMode::interpolate);
+  EXPECT_LT(s.levels.back().willmore, 0.2 * i.levels.back().willmore);
 }
 
 TEST(UnseenMeshes, CubeSpheres) {
   std::vector<mesh::TriangleMesh> meshes;
   for (const int n : {4, 8, 16, 32}) meshes.push_back(mesh::cube_sphere(1.0, n));
   const Study s = study("(b) cube sphere", meshes, unit_sphere);
-  // Measured: area p 3.3 2.4 2.1; willmore p 1.4 1.2 1.2; gauss p 2.0 1.8 1.7.
-  EXPECT_GT(s.min_order(&Level::area), 1.9);
-  EXPECT_GT(s.min_order(&Level::willmore), 1.0);
+  // Measured (normal fit): area p 2.8 2.9 2.7; willmore 6.8e-3 -> 4.1e-4, p 1.25 1.45 1.4;
+  // gauss p 1.6 1.9 2.0. Exact interpolation: willmore 6.0e-2 -> 4.4e-3, p 1.4 1.2 1.2.
+  EXPECT_GT(s.min_order(&Level::area), 2.5);
+  EXPECT_GT(s.min_order(&Level::willmore), 1.15);
   EXPECT_GT(s.min_order(&Level::gaussian), 1.5);
+  EXPECT_LT(s.levels.back().willmore, 5e-4);
 }
 
 TEST(UnseenMeshes, RandomDelaunaySpheres) {
   // A fresh random mesh at every size: a fixed density of extraordinary vertices and an
   // irregular parametrisation at every scale (as jitter redone per level). Measured:
+  //  normal fit:      area p 2.1 2.4 (sep 0.5), 2.1 2.2 (sep 0); willmore 0.07-0.08
+  //                   (sep 0.5) and 0.22-0.25 (sep 0) at every size: no convergence (each
+  //                   extraordinary vertex costs O(h^2) and there are O(1/h^2) of them,
+  //                   docs/convergence.md); gauss 3e-4..1e-3 (x 4 pi).
   //  control fit:     area p 2.0 2.0 (both separations); willmore 0.12 (sep 0.5) and 0.31
   //                   (sep 0) at every size; gauss 1e-3..2e-3 (x 4 pi), no order.
   //  interpolate fit: diverges (willmore 1.6, 11, 550 for sep 0.5), area p 2.6 3.0 for
@@ -144,13 +154,46 @@ TEST(UnseenMeshes, RandomDelaunaySpheres) {
       EXPECT_LT(l.willmore, separation > 0 ? 0.14 : 0.35);
       EXPECT_LT(l.gaussian, 2.5e-3);
     }
-    const Study i = study(name + " interpolate", meshes, unit_sphere);
+    const Study nf = study(name + " normal", meshes, unit_sphere);
+    EXPECT_GT(nf.min_order(&Level::area), 1.95);
+    for (const Level& l : nf.levels) {
+      EXPECT_LT(l.willmore, separation > 0 ? 0.1 : 0.27);
+      EXPECT_LT(l.willmore, 0.8 * c.levels.front().willmore);  // below the control fit
+      EXPECT_LT(l.amplification, 0.3);
+    }
+    const Study i = study(name + " interpolate", meshes, unit_sphere, 0.0, FitMode::interpolate);
     for (const Level& l : i.levels)
       EXPECT_GT(l.amplification, 1.0) << "the energy warning must fire";
     if (separation > 0) {
       EXPECT_GT(i.min_order(&Level::area), 2.3);
     }
   }
+}
+
+TEST(UnseenMeshes, RandomDelaunaySphereRefined) {
+  // One random Delaunay sphere (never seen: fresh seed), refined by midpoint splitting +
+  // projection: its extraordinary vertices stay a fixed set while h halves, as for (a).
+  // Measured, V = 250 -> 15874:
+  //  normal fit:  area 4.8e-3 -> 1.5e-5 (p 2.5 2.8 3.0); willmore 8.6e-2 -> 9.5e-3
+  //               (p 1.3 0.9 1.0); gauss 1.6e-4 -> 3.5e-5 (p -2.3 2.3 2.3)
+  //  control fit: area p 1.85 1.9 1.95; willmore 0.14 -> 1.4e-2 (p 1.4 0.9 0.96)
+  //  interpolate: willmore 27 -> 2.4e4 (diverges: the control net folds; the limit points
+  //               are forced O(h) sideways at every level), fit_amplification 0.9 -> 0.68
+  const mesh::TriangleMesh coarse = mesh::random_delaunay_sphere(1.0, 250, 37, 0.5);
+  const auto meshes = refinements(coarse, 4, onto_unit_sphere);
+  const Study s = study("(c') random sphere refined", meshes, unit_sphere);
+  EXPECT_GT(s.min_order(&Level::area), 2.3);
+  EXPECT_GT(s.total_order(&Level::willmore), 0.95);
+  EXPECT_GT(s.order(&Level::willmore, 2), 0.85);
+  EXPECT_GT(s.order(&Level::gaussian, 2), 2.0);
+  EXPECT_LT(s.levels.back().willmore, 1.1e-2);
+  const Study c =
+      study("(c') random sphere refined control", meshes, unit_sphere, 0.0, FitMode::control);
+  EXPECT_GT(c.min_order(&Level::area), 1.8);
+  EXPECT_GT(c.total_order(&Level::willmore), 0.95);
+  const Study i = study("(c') interpolate", meshes, unit_sphere, 0.0, FitMode::interpolate);
+  EXPECT_GT(i.levels.back().willmore, 100.0);  // the fold: why "interpolate" is not the default
+  for (const Level& l : i.levels) EXPECT_GT(l.amplification, 0.3) << "the fit warning must fire";
 }
 
 TEST(UnseenMeshes, TorusWithRandomFlipsRefined) {
@@ -163,8 +206,10 @@ TEST(UnseenMeshes, TorusWithRandomFlipsRefined) {
     return Eigen::Vector3d(c + r * (x - c).normalized());
   };
   const auto meshes = refinements(coarse, 4, onto_torus);
-  // Measured (interpolate): area p 1.4 2.1 2.1; willmore p 1.4 1.0 1.0; gauss p -1.0 2.1 2.0.
-  const Study i = study("(d) flipped torus interpolate", meshes, exact);
+  // Measured (normal fit): area 8.0e-4 -> 3.5e-6, p 2.4 2.6 2.8; willmore 7.8e-3 -> 7.4e-4,
+  // p 0.7 1.5 1.2; gauss p 0.0 2.0 2.0. Exact interpolation: willmore 1.0e-1 -> 1.0e-2.
+  const Study i = study("(d) flipped torus normal", meshes, exact);
+  EXPECT_LT(i.levels.back().willmore, 1e-3);
   EXPECT_GT(i.total_order(&Level::area), 1.7);
   EXPECT_GT(i.order(&Level::area, 2), 1.9);
   EXPECT_GT(i.total_order(&Level::willmore), 0.9);
@@ -218,7 +263,7 @@ TEST(UnseenMeshes, QuasiInterpolationFitRemovesMostOfTheWiggle) {
   const auto once = refinements(coarse, 3, onto_unit_sphere);
   const Study qi =
       study("quasi: jittered-once ico", once, unit_sphere, 0.0, FitMode::quasi_interpolate);
-  const Study ii = study("interp: jittered-once ico", once, unit_sphere);
+  const Study ii = study("interp: jittered-once ico", once, unit_sphere, 0.0, FitMode::interpolate);
   EXPECT_GT(qi.min_order(&Level::area), 2.3);
   EXPECT_GT(qi.total_order(&Level::willmore), 1.2);
   EXPECT_GT(qi.min_order(&Level::gaussian), 1.8);
@@ -234,7 +279,8 @@ TEST(UnseenMeshes, QuasiInterpolationFitRemovesMostOfTheWiggle) {
   for (const auto* meshes : {&per_level, &random}) {
     const Study q =
         study("quasi: irregular per level", *meshes, unit_sphere, 0.0, FitMode::quasi_interpolate);
-    const Study i = study("interp: irregular per level", *meshes, unit_sphere);
+    const Study i =
+        study("interp: irregular per level", *meshes, unit_sphere, 0.0, FitMode::interpolate);
     for (std::size_t l = 0; l < meshes->size(); ++l) {
       EXPECT_LT(q.levels[l].willmore, 0.4 * i.levels[l].willmore);
       EXPECT_LT(q.levels[l].willmore, 0.3);

@@ -83,7 +83,7 @@ TEST(CaseFile, GoodCaseParses) {
   EXPECT_EQ(c.mesh.generator, MeshSpec::Generator::disk);
   EXPECT_EQ(c.mesh.radius, 50.0);
   EXPECT_EQ(c.mesh.edge_length, 5.0);
-  EXPECT_EQ(c.mesh.fit, MeshSpec::Fit::interpolate);
+  EXPECT_EQ(c.mesh.fit, MeshSpec::Fit::normal);
   EXPECT_EQ(c.material.kB, 40.0);
   EXPECT_EQ(c.material.kG, -20.0);
   EXPECT_EQ(c.material.H0, 0.0);

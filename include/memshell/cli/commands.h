@@ -35,7 +35,7 @@ struct EnergyOptions {
   double kB = 1.0;  ///< bending modulus kB = 2 kappa (pN nm)
   double kG = 0.0;  ///< Gaussian modulus (pN nm)
   double H0 = 0.0;  ///< spontaneous mean curvature (1/nm)
-  std::string fit = "interpolate";
+  std::string fit = "normal";
   int quadrature = 0;  ///< 0 = the default rule
   bool json = false;
 };

@@ -6,7 +6,19 @@
 // a refined display mesh with H and K, and the fit of control points to given vertices.
 //
 // Fitting (FitMode):
-//  - interpolate (default): find input-vertex values Y (n_in x 3) such that the limit
+//  - normal_interpolate ("normal", the default): interpolation along the normals. Every
+//    interior input vertex's control value moves along its net normal n_i (the normal of
+//    the control net P from the limit tangent masks), Y_i = P_i + t_i n_i, so that its
+//    limit point lies in the vertex's tangent plane, n_i . (A Y - P)_i = 0 (A below);
+//    boundary vertices are interpolated fully, so the limit rim passes through them.
+//    The tangential position of the limit point is left where the control net puts it:
+//    on irregular meshes the exact interpolation below forces an O(h) tangential shift of
+//    every limit point, and the control net that achieves it folds (measured: int H^2 dA
+//    error 26 -> 2.4e4 on a refined random Delaunay sphere; the normal fit gives 8.6e-2 ->
+//    9.5e-3, O(h); docs/convergence.md). Where the mesh is symmetric about each vertex
+//    (tube, Clifford torus) the two fits agree. fit_residual() is then the tangential
+//    offset max_i |limit_i - P_i| (its normal part is zero to round-off).
+//  - interpolate: find input-vertex values Y (n_in x 3) such that the limit
 //    surface passes through the given positions P at the input vertices:
 //        L * from_input * Y = P,
 //    where L (n_in x n_control) holds the limit-position masks (loop_limit_mask) and
@@ -45,15 +57,16 @@ class Connectivity;
 
 namespace memshell::discretisation {
 
-enum class FitMode { interpolate, control, quasi_interpolate };
+enum class FitMode { interpolate, control, quasi_interpolate, normal_interpolate };
 
-/// "interpolate" | "control" | "quasi" (quasi_interpolate); throws InputError (key "--fit")
+/// "normal" (normal_interpolate) | "interpolate" | "control" | "quasi" (quasi_interpolate);
+/// throws InputError (key "--fit")
 /// otherwise.
 FitMode parse_fit_mode(const std::string& name);
 const char* to_string(FitMode mode);
 
 struct LoopSurfaceOptions {
-  FitMode fit = FitMode::interpolate;
+  FitMode fit = FitMode::normal_interpolate;
   int quadrature = 0;  ///< points of the triangle rule (quadrature.h); 0 = default
   int boundary_quadrature = default_line_rule_points;  ///< Gauss points per boundary edge
   ControlMeshOptions control;
@@ -68,6 +81,13 @@ struct LimitMesh {
   /// Input face of each display face.
   mesh::FaceData<mesh::FaceId> source_face;
 };
+
+class LoopSurface;
+/// A warning when the fit looks ill-conditioned on this mesh (empty if not): the exact
+/// interpolation moved control values by more than 0.3 mean edges (it folds: the jittered
+/// and random meshes of docs/convergence.md gave int H^2 dA errors of 14 to 550 at 0.39 to
+/// 0.9), or any fit by more than one mean edge.
+std::string fit_quality_warning(const LoopSurface& surface);
 
 class LoopSurface {
  public:
@@ -118,6 +138,9 @@ class LoopSurface {
 
  private:
   void fit(const mesh::TriangleMesh& input);
+  /// Y - P of the normal interpolation (FitMode::normal_interpolate), n_in x 3.
+  Eigen::MatrixX3d normal_fit_correction(const mesh::TriangleMesh& input,
+                                         const Eigen::MatrixX3d& P) const;
 
   std::unique_ptr<ControlMesh> control_;
   std::unique_ptr<mesh::Connectivity> conn_;

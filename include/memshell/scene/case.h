@@ -33,8 +33,11 @@ struct MeshSpec {
   int n_major = 0;                                  ///< torus segments around the major circle
   int n_minor = 0;                                  ///< torus segments around the tube
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< per-axis scaling (ellipsoids)
-  enum class Fit { interpolate, control };
-  Fit fit = Fit::interpolate;  ///< interpolate: limit surface through the vertices
+  enum class Fit { normal, interpolate, control };
+  /// normal: limit points moved along the normals into the vertices' tangent planes (rims
+  /// interpolated); interpolate: limit points at the vertices; control: vertices are the
+  /// control points (discretisation/loop_surface.h).
+  Fit fit = Fit::normal;
   int refine = 0;              ///< global Loop subdivision levels of the control mesh
 };
 
