@@ -79,7 +79,7 @@ bool topologically_ok(const Connectivity& conn, const Quad& q, const std::vector
 
 }  // namespace
 
-int delaunay_flips(TriangleMesh& mesh, int max_rounds) {
+int delaunay_flips(TriangleMesh& mesh, int max_rounds, bool keep_boundary_stars) {
   int total = 0;
   for (int round = 0; round < max_rounds; ++round) {
     const Connectivity conn(mesh);
@@ -97,6 +97,9 @@ int delaunay_flips(TriangleMesh& mesh, int max_rounds) {
       const double opposite = angle_at(x[q.c], x[q.a], x[q.b]) + angle_at(x[q.d], x[q.b], x[q.a]);
       if (opposite <= std::numbers::pi + 1e-10) continue;
       if (!topologically_ok(conn, q, valence, created, 3)) continue;
+      if (keep_boundary_stars && (conn.is_boundary_vertex(q.a) || conn.is_boundary_vertex(q.b) ||
+                                  conn.is_boundary_vertex(q.c) || conn.is_boundary_vertex(q.d)))
+        continue;
       flip(mesh, q, used, valence, created);
       ++flips;
     }

@@ -19,8 +19,8 @@ const std::map<std::string, std::set<std::string>>& generator_keys() {
       {"cube_sphere", {"R", "n"}},
       {"torus", {"R", "r", "n", "m"}},
       {"tube", {"R", "L", "h"}},
-      {"disk", {"R", "h", "h_outer"}},
-      {"annulus", {"r", "R", "h", "h_outer"}},
+      {"disk", {"R", "h", "h_outer", "regular_rims"}},
+      {"annulus", {"r", "R", "h", "h_outer", "regular_rims"}},
       {"random_sphere", {"R", "n", "separation"}},
   };
   return keys;
@@ -136,12 +136,12 @@ TriangleMesh generate_mesh(const GeneratorSpec& spec) {
   } else if (name == "disk") {
     const double R = positive("R", 1.0), h = positive("h", 0.1);
     if (h > R) throw InputError("disk needs h <= R", spec.text, "h");
-    out = disk(R, h, graded_outer(R));
+    out = disk(R, h, graded_outer(R), integer("regular_rims", 0, 0, 1) == 1);
   } else if (name == "annulus") {
     const double r = positive("r", 0.5), R = positive("R", 1.0), h = positive("h", 0.1);
     if (!(r < R)) throw InputError("annulus needs r < R", spec.text, "r");
     if (h > R - r) throw InputError("annulus needs h <= R - r", spec.text, "h");
-    out = annulus(r, R, h, graded_outer(R - r));
+    out = annulus(r, R, h, graded_outer(R - r), integer("regular_rims", 0, 0, 1) == 1);
   } else if (name == "random_sphere") {
     const double separation = get("separation", 0.0);
     if (!(separation >= 0 && separation <= 0.7)) {

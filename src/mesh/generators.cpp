@@ -135,9 +135,10 @@ struct RadialGrading {
 // at the edge midpoints: at rest sum_j (x_j - x)/h_ij = 0, so neighbouring edges are in
 // proportion to h (in 1D d_right/d_left = h_right/h_left), where uniform Laplacian
 // smoothing would erase the grading. grading == nullptr: uniform weights.
-void relax_planar(TriangleMesh& m, int rounds, const RadialGrading* grading) {
+void relax_planar(TriangleMesh& m, int rounds, const RadialGrading* grading,
+                  bool keep_boundary_stars) {
   for (int round = 0; round < rounds; ++round) {
-    delaunay_flips(m);
+    delaunay_flips(m, 100, keep_boundary_stars);
     const Connectivity c(m);
     VertexData<Eigen::Vector3d> next = m.positions;
     for (std::size_t v = 0; v < m.vertex_count(); ++v) {
@@ -156,7 +157,7 @@ void relax_planar(TriangleMesh& m, int rounds, const RadialGrading* grading) {
     }
     m.positions = std::move(next);
   }
-  delaunay_flips(m);
+  delaunay_flips(m, 100, keep_boundary_stars);
 }
 
 // Checks the outer edge length of a graded disk/annulus (0: uniform) and returns it.
@@ -268,14 +269,16 @@ TriangleMesh cube_sphere(double radius, int n) {
   return assemble(p, f, name);
 }
 
-TriangleMesh disk(double radius, double target_edge_length, double outer_edge_length) {
+TriangleMesh disk(double radius, double target_edge_length, double outer_edge_length,
+                  bool regular_rims) {
   const double h = target_edge_length;
-  const std::string name =
+  std::string name =
       outer_edge_length == 0
           ? describe("disk", {{"radius", radius}, {"target_edge_length", h}})
           : describe("disk", {{"radius", radius},
                               {"target_edge_length", h},
                               {"outer_edge_length", outer_edge_length}});
+  if (regular_rims) name.insert(name.size() - 1, ", regular_rims");
   require(radius > 0, "radius must be positive", name);
   require(h > 0 && h <= radius, "target_edge_length must be in (0, radius]", name);
   require(radius / h <= 2000, "target_edge_length too small for the radius", name);
@@ -285,10 +288,15 @@ TriangleMesh disk(double radius, double target_edge_length, double outer_edge_le
   std::vector<Eigen::Vector3d> p{Eigen::Vector3d::Zero()};
   std::vector<std::array<int, 3>> f;
   Ring previous;
+  auto natural_count = [&](int k) {
+    return std::max(k == 1 ? 5 : 6,
+                    static_cast<int>(std::lround(2 * pi * radii[k] / grading.at(radii[k]))));
+  };
   for (int k = 1; k <= m; ++k) {
     const double r = radii[k];
-    const int count =
-        std::max(k == 1 ? 5 : 6, static_cast<int>(std::lround(2 * pi * r / grading.at(r))));
+    // regular_rims: the ring inside the rim has the rim's count, so the rim strip is
+    // regular and every rim vertex gets 3 faces (control valence 6).
+    const int count = regular_rims && m >= 3 && k == m - 1 ? natural_count(m) : natural_count(k);
     // Stagger consecutive rings by half a spacing (as in a hexagonal lattice).
     const double phase = (k % 2) * pi / count;
     Ring ring = make_ring(p, count, phase, [r](double a) {
@@ -302,24 +310,23 @@ TriangleMesh disk(double radius, double target_edge_length, double outer_edge_le
     previous = std::move(ring);
   }
   TriangleMesh mesh = assemble(p, f, name);
-  if (grading.graded())
-    relax_planar(mesh, 4, &grading);
-  else
-    relax_planar(mesh, 8, nullptr);
+  relax_planar(mesh, grading.graded() ? 4 : 8, grading.graded() ? &grading : nullptr,
+               regular_rims);
   mesh.named_loops.emplace_back("outer", VertexId(previous.ids.front()));
   return mesh;
 }
 
 TriangleMesh annulus(double inner, double outer, double target_edge_length,
-                     double outer_edge_length) {
+                     double outer_edge_length, bool regular_rims) {
   const double h = target_edge_length;
-  const std::string name =
+  std::string name =
       outer_edge_length == 0
           ? describe("annulus", {{"inner", inner}, {"outer", outer}, {"target_edge_length", h}})
           : describe("annulus", {{"inner", inner},
                                  {"outer", outer},
                                  {"target_edge_length", h},
                                  {"outer_edge_length", outer_edge_length}});
+  if (regular_rims) name.insert(name.size() - 1, ", regular_rims");
   require(inner > 0 && outer > inner, "radii must satisfy 0 < inner < outer", name);
   require(h > 0 && h <= outer - inner, "target_edge_length must be in (0, outer - inner]", name);
   require(outer / h <= 2000, "target_edge_length too small for the radius", name);
@@ -329,9 +336,16 @@ TriangleMesh annulus(double inner, double outer, double target_edge_length,
   std::vector<Eigen::Vector3d> p;
   std::vector<std::array<int, 3>> f;
   Ring previous, first;
+  const std::size_t last = radii.size() - 1;
+  auto natural_count = [&](std::size_t k) {
+    return std::max(6, static_cast<int>(std::lround(2 * pi * radii[k] / grading.at(radii[k]))));
+  };
   for (std::size_t k = 0; k < radii.size(); ++k) {
     const double r = radii[k];
-    const int count = std::max(6, static_cast<int>(std::lround(2 * pi * r / grading.at(r))));
+    // regular_rims: the rings next to the rims have the rims' counts (3 faces per rim vertex).
+    int count = natural_count(k);
+    if (regular_rims && last >= 3 && k == 1) count = natural_count(0);
+    if (regular_rims && last >= 3 && k == last - 1) count = natural_count(last);
     const double phase = (k % 2) * pi / count;
     Ring ring = make_ring(p, count, phase, [r](double a) {
       return Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
@@ -341,10 +355,8 @@ TriangleMesh annulus(double inner, double outer, double target_edge_length,
     previous = std::move(ring);
   }
   TriangleMesh mesh = assemble(p, f, name);
-  if (grading.graded())
-    relax_planar(mesh, 4, &grading);
-  else
-    relax_planar(mesh, 8, nullptr);
+  relax_planar(mesh, grading.graded() ? 4 : 8, grading.graded() ? &grading : nullptr,
+               regular_rims);
   mesh.named_loops.emplace_back("inner", VertexId(first.ids.front()));
   mesh.named_loops.emplace_back("outer", VertexId(previous.ids.front()));
   return mesh;

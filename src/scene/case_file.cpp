@@ -56,11 +56,13 @@ SectionSchema case_section_schema() {
 }
 
 const std::vector<std::string> generator_params = {
-    "radius", "level", "edge_length", "edge_length_outer", "inner", "outer", "length", "R", "r",
-    "n_major", "n_minor"};
+    "radius", "level", "edge_length", "edge_length_outer", "regular_rims", "inner", "outer",
+    "length", "R", "r", "n_major", "n_minor"};
 
 // Keys a generator takes but does not require.
-bool optional_param(const std::string& p) { return p == "edge_length_outer"; }
+bool optional_param(const std::string& p) {
+  return p == "edge_length_outer" || p == "regular_rims";
+}
 
 std::vector<std::string> params_of(MeshSpec::Generator g) {
   using G = MeshSpec::Generator;
@@ -68,9 +70,9 @@ std::vector<std::string> params_of(MeshSpec::Generator g) {
     case G::icosphere:
       return {"radius", "level"};
     case G::disk:
-      return {"radius", "edge_length", "edge_length_outer"};
+      return {"radius", "edge_length", "edge_length_outer", "regular_rims"};
     case G::annulus:
-      return {"inner", "outer", "edge_length", "edge_length_outer"};
+      return {"inner", "outer", "edge_length", "edge_length_outer", "regular_rims"};
     case G::tube:
       return {"radius", "length", "edge_length"};
     case G::torus:
@@ -120,6 +122,12 @@ SectionSchema mesh_schema() {
                "grows linearly in the radius from `edge_length` (geometrically ring by ring)",
        .min = pos,
        .min_exclusive = true},
+      {.name = "regular_rims",
+       .kinds = kind_boolean,
+       .help = "disk, annulus (optional, default false): give the ring inside each rim the "
+               "rim's point count and never flip a rim-strip edge, so every rim vertex has 3 "
+               "faces and the Loop limit rim is smooth (rim length O(h^4) instead of a "
+               "tangent kink at each rim vertex with another face count)"},
       {.name = "inner",
        .kinds = kind_real,
        .unit = "nm",
@@ -181,8 +189,9 @@ SectionSchema mesh_schema() {
   };
   s.notes =
       "Give exactly one of `file` and `generator`. Each generator takes exactly its own keys: "
-      "icosphere {radius, level}; disk {radius, edge_length [, edge_length_outer]} (rim loop "
-      "\"outer\"); annulus {inner, outer, edge_length [, edge_length_outer]} (loops \"inner\", "
+      "icosphere {radius, level}; disk {radius, edge_length [, edge_length_outer, "
+      "regular_rims]} (rim loop \"outer\"); annulus {inner, outer, edge_length [, "
+      "edge_length_outer, regular_rims]} (loops \"inner\", "
       "\"outer\"); tube {radius, length, "
       "edge_length} (loops \"bottom\", \"top\"); torus {R, r, n_major, n_minor}.";
   return s;
@@ -809,6 +818,7 @@ MeshSpec parse_mesh(const Section& s, const std::string& file) {
     m.level = integer("level");
     m.edge_length = real("edge_length");
     m.edge_length_outer = real("edge_length_outer");
+    m.regular_rims = s.has("regular_rims") && s.boolean("regular_rims");
     m.inner = real("inner");
     m.outer = real("outer");
     m.length = real("length");

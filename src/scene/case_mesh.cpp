@@ -17,10 +17,10 @@ mesh::TriangleMesh build_case_mesh(const Case& c, const Log& log) {
       out = mesh::icosphere(m.radius, m.level);
       break;
     case G::disk:
-      out = mesh::disk(m.radius, m.edge_length, m.edge_length_outer);
+      out = mesh::disk(m.radius, m.edge_length, m.edge_length_outer, m.regular_rims);
       break;
     case G::annulus:
-      out = mesh::annulus(m.inner, m.outer, m.edge_length, m.edge_length_outer);
+      out = mesh::annulus(m.inner, m.outer, m.edge_length, m.edge_length_outer, m.regular_rims);
       break;
     case G::tube:
       out = mesh::tube(m.radius, m.length, m.edge_length);

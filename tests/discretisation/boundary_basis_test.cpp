@@ -14,6 +14,7 @@
 #include "memshell/discretisation/loop_basis.h"
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/discretisation/surface_integrals.h"
+#include "memshell/mesh/connectivity.h"
 #include "memshell/mesh/generators.h"
 
 namespace memshell::discretisation {
@@ -137,8 +138,9 @@ TEST(BoundaryBasis, IrregularRimsConvergeSlowlyThroughTangentKinks) {
   // instead of pi, an O(1) tangent kink (measured max |cos(t, radial)| ~ 0.15 at every h),
   // so the rim sits O(h) off the circle and its length converges slowly. Measured (disk):
   // 4.1e-4, 4.9e-4, 3.8e-4, 1.7e-4; (annulus r 0.5..1): -1.7e-4, 2.7e-4, 2.5e-4, 1.2e-4.
-  // Boundary subdivision rules (Biermann et al. 2000) would remove the kinks; until then
-  // this test records the behaviour (flip the kink expectation when they exist).
+  // Meshes whose rim vertices all have 3 faces avoid the kinks (disk/annulus with
+  // regular_rims, next test); boundary subdivision rules (Biermann et al. 2000) would remove
+  // them on any mesh. This test records the behaviour of the default generators.
   for (const bool annulus : {false, true}) {
     std::vector<double> err;
     for (const double h : {0.2, 0.1, 0.05, 0.025}) {
@@ -151,6 +153,30 @@ TEST(BoundaryBasis, IrregularRimsConvergeSlowlyThroughTangentKinks) {
       EXPECT_GT(r.max_tangent_cos, 0.05);  // the kink: does not shrink with h
     }
     EXPECT_LT(err.back(), 0.6 * *std::max_element(err.begin(), err.end()));
+  }
+}
+
+TEST(BoundaryBasis, RegularRimsAreSmoothAndConvergeAtFourthOrder) {
+  // disk()/annulus() with regular_rims: every rim vertex has 3 faces (control valence 6),
+  // the rim strip is regular, and the kink above is gone. Measured rim length errors:
+  // disk -2.4e-6, -1.4e-7, -8.6e-9, -5.5e-10; annulus 0.4..1 -2.5e-5, -1.7e-6, -1.1e-7,
+  // -6.3e-9 (O(h^4), like the tube's rims), against 2e-4..5e-4 without.
+  for (const bool annulus : {false, true}) {
+    std::vector<double> err;
+    for (const double h : {0.2, 0.1, 0.05, 0.025}) {
+      const mesh::TriangleMesh m = annulus ? mesh::annulus(0.4, 1.0, h, 0.0, true)
+                                           : mesh::disk(1.0, h, 0.0, true);
+      const mesh::Connectivity c(m);
+      for (std::size_t v = 0; v < m.vertex_count(); ++v)
+        if (c.is_boundary_vertex(m.vertex(v))) ASSERT_EQ(c.one_ring(m.vertex(v)).size(), 4u) << v;
+      const RimStats r = rim_stats(m, annulus ? 2 * M_PI * 1.4 : 2 * M_PI);
+      std::printf("regular-rim %s h %.4f: rim length error %.3e, max |cos(t, radial)| %.2e\n",
+                  annulus ? "annulus" : "disk", h, r.length_error, r.max_tangent_cos);
+      err.push_back(std::abs(r.length_error));
+      EXPECT_LT(r.max_tangent_cos, 0.02);
+    }
+    for (std::size_t l = 1; l < err.size(); ++l) EXPECT_GT(std::log2(err[l - 1] / err[l]), 3.5);
+    EXPECT_LT(err.back(), 1e-8);
   }
 }
 

@@ -171,6 +171,15 @@ TEST(GradedGenerators, GeneratorSpecTakesHOuter) {
   EXPECT_EQ(error_key("tube:R=1,L=2,h=0.1,h_outer=0.2"), "h_outer");      // not a tube key
 }
 
+TEST(GradedGenerators, GeneratorSpecTakesRegularRims) {
+  EXPECT_TRUE(same_mesh(generate_mesh("disk:R=2,h=0.1,regular_rims=1"), disk(2.0, 0.1, 0.0, true)));
+  EXPECT_TRUE(same_mesh(generate_mesh("annulus:r=1,R=3,h=0.1,h_outer=0.4,regular_rims=1"),
+                        annulus(1.0, 3.0, 0.1, 0.4, true)));
+  EXPECT_FALSE(same_mesh(disk(2.0, 0.1, 0.0, true), disk(2.0, 0.1)));
+  EXPECT_THROW(generate_mesh("disk:R=1,h=0.1,regular_rims=2"), InputError);
+  EXPECT_THROW(generate_mesh("tube:R=1,L=2,h=0.1,regular_rims=1"), InputError);
+}
+
 TEST(GradedGenerators, BadGradingThrowsInputError) {
   EXPECT_THROW(disk(1.0, 0.1, -0.1), InputError);
   EXPECT_THROW(disk(1.0, 0.1, 1.5), InputError);       // coarser than the disk

@@ -49,6 +49,31 @@ TEST(GradedMeshCase, EdgeLengthOuterBuildsTheGradedMesh) {
             mesh::annulus(11.0, 60.0, 1.5).vertex_count());
 }
 
+TEST(GradedMeshCase, RegularRimsBuildsTheRegularRimMesh) {
+  const LoadedCase lc = load_case_from_string(annulus_case("regular_rims = true\n"), "t.toml");
+  EXPECT_TRUE(lc.model.mesh.regular_rims);
+  const mesh::TriangleMesh m = build_case_mesh(lc.model, Log());
+  const mesh::TriangleMesh g = mesh::annulus(11.0, 60.0, 1.5, 0.0, true);
+  ASSERT_EQ(m.vertex_count(), g.vertex_count());
+  for (std::size_t i = 0; i < m.vertex_count(); ++i)
+    EXPECT_EQ(m.positions[m.vertex(i)], g.positions[g.vertex(i)]);
+  EXPECT_FALSE(load_case_from_string(annulus_case(""), "t.toml").model.mesh.regular_rims);
+  try {
+    load_case_from_string(R"([mesh]
+generator = "tube"
+radius = 5.0
+length = 20.0
+edge_length = 2.0
+regular_rims = true
+[material]
+kB = 30.0
+)", "test.toml");
+    ADD_FAILURE() << "regular_rims on a tube must be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "mesh.regular_rims") << e.what();
+  }
+}
+
 TEST(GradedMeshCase, BadEdgeLengthOuterNamesTheKey) {
   EXPECT_EQ(error_key(annulus_case("edge_length_outer = -1.0\n")), "mesh.edge_length_outer");
   EXPECT_EQ(error_key(annulus_case("edge_length_outer = 0.0\n")), "mesh.edge_length_outer");

@@ -14,7 +14,8 @@ namespace memshell::mesh {
 /// flat or nearly flat meshes, where such flips never fold the surface.
 /// @param[in,out] mesh        faces change, face count and orientation are kept
 /// @param[in]     max_rounds  upper bound on the number of rounds
+/// @param[in]     keep_boundary_stars  skip flips that change a boundary vertex's faces
 /// @return number of flips made
-int delaunay_flips(TriangleMesh& mesh, int max_rounds = 100);
+int delaunay_flips(TriangleMesh& mesh, int max_rounds = 100, bool keep_boundary_stars = false);
 
 }  // namespace memshell::mesh

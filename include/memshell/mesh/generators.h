@@ -46,7 +46,13 @@ inline constexpr double max_edge_length_grading = 0.3;
 /// @param[in] target_edge_length  h (nm) at the centre, 0 < h <= radius
 /// @param[in] outer_edge_length   edge length at the rim (nm), 0 < . <= radius; 0: uniform h.
 ///                                |outer_edge_length - h| <= max_edge_length_grading * radius
-TriangleMesh disk(double radius, double target_edge_length, double outer_edge_length = 0.0);
+/// @param[in] regular_rims        the ring inside the rim gets the rim's point count and no
+///                                edge of the rim strip is flipped, so every rim vertex has
+///                                3 faces: the Loop limit rim is then smooth (with k != 3
+///                                faces a rim vertex makes a tangent kink,
+///                                docs/convergence.md "Boundary rims")
+TriangleMesh disk(double radius, double target_edge_length, double outer_edge_length = 0.0,
+                  bool regular_rims = false);
 
 /// Unstructured flat annulus inner <= |x| <= outer in z = 0, normal +z, as disk(); loops
 /// "inner" (clockwise seen from +z: the surface lies to its left) and "outer". Graded as
@@ -57,7 +63,7 @@ TriangleMesh disk(double radius, double target_edge_length, double outer_edge_le
 ///                                0: uniform h. |outer_edge_length - h| <=
 ///                                max_edge_length_grading * (outer - inner)
 TriangleMesh annulus(double inner, double outer, double target_edge_length,
-                     double outer_edge_length = 0.0);
+                     double outer_edge_length = 0.0, bool regular_rims = false);
 
 /// Open cylinder x^2 + y^2 = radius^2, 0 <= z <= length, outward normals. Rings of equal
 /// size, staggered by half a spacing, so triangles are near-equilateral and interior

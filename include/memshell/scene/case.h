@@ -25,6 +25,7 @@ struct MeshSpec {
   int level = 0;                                    ///< icosphere subdivision level
   double edge_length = 0.0;                         ///< nm: disk, annulus, tube target edge length
   double edge_length_outer = 0.0;  ///< nm: disk, annulus edge length at the outer rim (0: uniform)
+  bool regular_rims = false;       ///< disk, annulus: 3 faces per rim vertex (mesh/generators.h)
   double inner = 0.0;                               ///< nm: annulus inner radius
   double outer = 0.0;                               ///< nm: annulus outer radius
   double length = 0.0;                              ///< nm: tube length
