@@ -18,8 +18,11 @@ namespace memshell::physics {
 enum class EnergyCategory { bending, gaussian, tension, constraint, stabilisation, load, boundary };
 const char* to_string(EnergyCategory c);
 
-/// Which elements a term integrates over.
-enum class Domain { surface, boundary };
+/// Which elements a term integrates over: surface triangles, boundary edges, or node
+/// patches (the union of the elements around a node, discretisation/node_patches.h; the
+/// ElementState's basis then carries only the union's controls, and the term knows the
+/// members).
+enum class Domain { surface, boundary, node_patch };
 
 /// One element as a term sees it.
 struct ElementState {
