@@ -54,14 +54,16 @@ void check_subset(const std::optional<std::vector<int>>& elements, int domain_si
 
 Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elements,
                      std::vector<ElementBasis> boundary_elements, std::vector<TermBinding> terms,
-                     std::vector<FixedDof> fixed, std::vector<GlobalConstraint> constraints)
+                     std::vector<FixedDof> fixed, std::vector<GlobalConstraint> constraints,
+                     std::vector<ElementBasis> node_patches)
     : control_count_(control_count),
       surface_(std::move(surface_elements)),
       boundary_(std::move(boundary_elements)),
+      nodes_(std::move(node_patches)),
       terms_(std::move(terms)),
       constraints_(std::move(constraints)) {
   if (control_count_ < 0) throw InputError("assembler: negative control point count");
-  for (const auto* list : {&surface_, &boundary_})
+  for (const auto* list : {&surface_, &boundary_, &nodes_})
     for (std::size_t e = 0; e < list->size(); ++e) {
       const ElementBasis& b = (*list)[e];
       for (ControlId c : b.controls)
@@ -72,15 +74,12 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
     }
   for (const auto& t : terms_) {
     if (!t.term) throw InputError("assembler: null term");
-    const int n = t.term->domain() == physics::Domain::surface ? surface_count()
-                                                               : static_cast<int>(boundary_.size());
+    const int n = static_cast<int>(domain_elements(t.term->domain()).size());
     check_subset(t.elements, n, "term " + t.term->name());
   }
   for (const auto& c : constraints_) {
     if (!c.quantity) throw InputError("assembler: constraint " + c.name + " without quantity");
-    const int n = c.quantity->domain() == physics::Domain::surface
-                      ? surface_count()
-                      : static_cast<int>(boundary_.size());
+    const int n = static_cast<int>(domain_elements(c.quantity->domain()).size());
     check_subset(c.elements, n, "constraint " + c.name);
   }
 
@@ -106,7 +105,7 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
   // system on every iteration (a Levenberg-Marquardt crawl even on linear problems). Such
   // dofs are held at their values instead (not fixed: apply_fixed leaves them alone).
   std::vector<char> touched(dof_count(), 0);
-  const int item_total = surface_count() + static_cast<int>(boundary_.size());
+  const int item_total = item_count();
   for (int i = 0; i < item_total; ++i) {
     if (task_starts_[i] == task_starts_[i + 1]) continue;
     for (ControlId c : element(i).controls)
@@ -122,11 +121,11 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
       free_index_[d] = -1;
       if (!touched[d]) ++idle_dof_count_;
     }
-  for (const auto* list : {&surface_, &boundary_})
+  for (const auto* list : {&surface_, &boundary_, &nodes_})
     for (const ElementBasis& b : *list) max_points_ = std::max(max_points_, b.quadrature_count());
-  const int item_count = surface_count() + static_cast<int>(boundary_.size());
-  fused_.assign(item_count, 0);
-  for (int i = 0; i < item_count; ++i) {
+  const int item_total_count = item_count();
+  fused_.assign(item_total_count, 0);
+  for (int i = 0; i < item_total_count; ++i) {
     bool all = task_starts_[i] < task_starts_[i + 1];
     for (int t = task_starts_[i]; t < task_starts_[i + 1]; ++t)
       all = all && binding_term(tasks_[t].binding)->has_jet_density();
@@ -134,8 +133,8 @@ Assembler::Assembler(int control_count, std::vector<ElementBasis> surface_elemen
     max_tasks_ = std::max(max_tasks_, task_starts_[i + 1] - task_starts_[i]);
   }
 
-  // Pattern and colouring over all work items (surface then boundary elements).
-  const int items = surface_count() + static_cast<int>(boundary_.size());
+  // Pattern and colouring over all work items (surface, boundary elements, node patches).
+  const int items = item_count();
   std::vector<std::vector<int>> item_dofs(items), item_controls(items);
   for (int i = 0; i < items; ++i) {
     if (task_starts_[i] == task_starts_[i + 1]) continue;  // no term integrates here
@@ -163,7 +162,7 @@ void Assembler::build_scatter_offsets() {
   // column start (every column of b holds the rows of all controls that share an element
   // with b, up to the column's own dof). One offset per pair replaces n^2 binary searches
   // per element and assembly by one per pair, once.
-  const int items = surface_count() + static_cast<int>(boundary_.size());
+  const int items = item_count();
   scatter_start_.assign(items + 1, 0);
   for (int i = 0; i < items; ++i) {
     const std::size_t n = task_starts_[i] == task_starts_[i + 1] ? 0 : element(i).controls.size();
@@ -175,6 +174,10 @@ void Assembler::build_scatter_offsets() {
       scatter_offsets_.clear();  // offsets do not fit 16 bits: binary search instead
       return;
     }
+  if (max_controls_ > kMaxCachedControls) {
+    scatter_offsets_.clear();  // larger than scatter_hessian_cached's local arrays
+    return;
+  }
   auto first_free = [&](ControlId c) {
     for (int k = 0; k < 3; ++k)
       if (free_index_[dof_index(c, k)] >= 0) return free_index_[dof_index(c, k)];
@@ -199,8 +202,8 @@ void Assembler::build_scatter_offsets() {
 void Assembler::scatter_hessian_cached(int item, int n, const int* local_free,
                                        const Eigen::MatrixXd& h_local, double* h_values) const {
   // Free components of each control (in order) and its first free dof.
-  int first[64], comps[64][3], count[64];
-  MEMSHELL_ASSERT(n <= 64, "element with " << n << " controls");
+  int first[kMaxCachedControls], comps[kMaxCachedControls][3], count[kMaxCachedControls];
+  MEMSHELL_ASSERT(n <= kMaxCachedControls, "element with " << n << " controls");
   for (int a = 0; a < n; ++a) {
     count[a] = 0;
     first[a] = -1;
@@ -227,8 +230,17 @@ void Assembler::scatter_hessian_cached(int item, int n, const int* local_free,
   }
 }
 
+const std::vector<ElementBasis>& Assembler::domain_elements(physics::Domain d) const {
+  switch (d) {
+    case physics::Domain::surface: return surface_;
+    case physics::Domain::boundary: return boundary_;
+    case physics::Domain::node_patch: return nodes_;
+  }
+  return surface_;
+}
+
 void Assembler::build_tasks() {
-  const int items = surface_count() + static_cast<int>(boundary_.size());
+  const int items = item_count();
   const int bindings = term_count() + constraint_count();
   std::vector<std::vector<Task>> per_item(items);
   slot_count_ = 0;
@@ -236,9 +248,8 @@ void Assembler::build_tasks() {
     const physics::Term* t = binding_term(b);
     const auto& subset = b < term_count() ? terms_[b].elements
                                           : constraints_[b - term_count()].elements;
-    const bool surface = t->domain() == physics::Domain::surface;
-    const int offset = surface ? 0 : surface_count();
-    const int n = surface ? surface_count() : static_cast<int>(boundary_.size());
+    const int offset = domain_offset(t->domain());
+    const int n = static_cast<int>(domain_elements(t->domain()).size());
     auto add = [&](int e) { per_item[offset + e].push_back(Task{b, slot_count_++}); };
     if (subset) {
       for (int e : *subset) add(e);
@@ -585,9 +596,7 @@ void Assembler::assemble(const State& s, const AssemblyRequest& request,
       const auto& subset = b < term_count() ? terms_[b].elements : constraints_[b - term_count()].elements;
       const physics::Term* t = binding_term(b);
       const int n = subset ? static_cast<int>(subset->size())
-                           : (t->domain() == physics::Domain::surface
-                                  ? surface_count()
-                                  : static_cast<int>(boundary_.size()));
+                           : static_cast<int>(domain_elements(t->domain()).size());
       double sum = 0.0;
       for (int i = 0; i < n; ++i) sum += slot_energy[slot++];
       binding_sum[b] = sum;

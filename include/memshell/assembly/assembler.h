@@ -8,7 +8,13 @@
 //    (touched by no element that a term or constraint integrates), numbered in increasing
 //    global dof order;
 //  - the pattern of the free Hessian (SparsePattern), reused for every assembly;
-//  - a greedy colouring of all elements (surface then boundary) by shared control points.
+//  - a greedy colouring of all elements (surface, boundary, then node patches) by shared
+//    control points.
+// Node patches (Domain::node_patch, discretisation/node_patches.h) are work items like the
+// elements: a term on them sees the union of a node's element patches as one "element"
+// (controls only); the pattern and the colouring include their couplings, so a term whose
+// value at a node depends on several elements (the weak local area constraint) assembles
+// with the same determinism.
 // Assembly loops over colours in order and over the elements of one colour in parallel
 // (OpenMP). Elements of one colour touch disjoint dofs, so each global entry receives its
 // contributions in the order (colour, element, term) whatever the thread count: results
@@ -77,11 +83,13 @@ class Assembler {
   /// @param[in] terms              terms with their element subsets (non-owning)
   /// @param[in] fixed              Dirichlet conditions (a dof listed twice: last wins)
   /// @param[in] constraints        global constraints (non-owning quantity terms)
+  /// @param[in] node_patches       work items of Domain::node_patch terms (controls only)
   /// Throws InputError for an element index or control id out of range.
   Assembler(int control_count, std::vector<discretisation::ElementBasis> surface_elements,
             std::vector<discretisation::ElementBasis> boundary_elements,
             std::vector<TermBinding> terms, std::vector<FixedDof> fixed = {},
-            std::vector<GlobalConstraint> constraints = {});
+            std::vector<GlobalConstraint> constraints = {},
+            std::vector<discretisation::ElementBasis> node_patches = {});
 
   int control_count() const { return control_count_; }
   int dof_count() const { return 3 * control_count_; }
@@ -94,6 +102,9 @@ class Assembler {
   const SparsePattern& pattern() const { return pattern_; }
   const std::vector<discretisation::ElementBasis>& surface_elements() const { return surface_; }
   const std::vector<discretisation::ElementBasis>& boundary_elements() const { return boundary_; }
+  const std::vector<discretisation::ElementBasis>& node_patches() const { return nodes_; }
+  /// The work items of a domain.
+  const std::vector<discretisation::ElementBasis>& domain_elements(physics::Domain d) const;
   const std::vector<TermBinding>& terms() const { return terms_; }
   const std::vector<GlobalConstraint>& constraints() const { return constraints_; }
   /// Global dof index of free dof f.
@@ -138,11 +149,24 @@ class Assembler {
   struct Scratch;
 
   const discretisation::ElementBasis& element(int item) const {
-    return item < surface_count() ? surface_[item] : boundary_[item - surface_count()];
+    if (item < surface_count()) return surface_[item];
+    if (item < surface_count() + boundary_count()) return boundary_[item - surface_count()];
+    return nodes_[item - surface_count() - boundary_count()];
   }
   int surface_count() const { return static_cast<int>(surface_.size()); }
+  int boundary_count() const { return static_cast<int>(boundary_.size()); }
+  /// All work items: surface elements, boundary elements, node patches.
+  int item_count() const { return surface_count() + boundary_count() + static_cast<int>(nodes_.size()); }
+  /// First work item of a domain.
+  int domain_offset(physics::Domain d) const {
+    return d == physics::Domain::surface    ? 0
+           : d == physics::Domain::boundary ? surface_count()
+                                            : surface_count() + boundary_count();
+  }
   int domain_element(int item) const {
-    return item < surface_count() ? item : item - surface_count();
+    if (item < surface_count()) return item;
+    if (item < surface_count() + boundary_count()) return item - surface_count();
+    return item - surface_count() - boundary_count();
   }
   const physics::Term* binding_term(int b) const {
     return b < term_count() ? terms_[b].term : constraints_[b - term_count()].quantity;
@@ -162,6 +186,9 @@ class Assembler {
                      double* h_values) const;
   /// Below this many elements the loop runs on one thread (same result, less overhead).
   static constexpr int kParallelThreshold = 512;
+  /// Largest work item (controls) of the cached Hessian scatter; larger ones (node patches
+  /// of the subgrid multiplier mesh can reach ~70) make the whole assembly use searches.
+  static constexpr int kMaxCachedControls = 128;
   /// The one routine that moves local arrays into global ones, dropping fixed dofs.
   /// scatter_local through the per-element offsets of build_scatter_offsets (same sums, in
   /// the same order per entry; no searches).
@@ -179,6 +206,7 @@ class Assembler {
   int idle_dof_count_ = 0;
   std::vector<discretisation::ElementBasis> surface_;
   std::vector<discretisation::ElementBasis> boundary_;
+  std::vector<discretisation::ElementBasis> nodes_;
   std::vector<TermBinding> terms_;
   std::vector<GlobalConstraint> constraints_;
   std::vector<int> fixed_dofs_;         // global dof indices, ascending
