@@ -350,18 +350,35 @@ SectionSchema constraints_schema() {
        .kinds = kind_real,
        .default_value = "1e-6",
        .help = "area = `local`: the Uzawa updates λ ← λ + K_a (J−1) after each step stop when "
-               "max |J−1| over the quadrature points is at most this (at most 30 updates)",
+               "max |J−1| over the quadrature points is at most this (at most 30 updates); "
+               "with `local_area_form = \"weak\"` the largest hat-weighted mean |g_a| / m_a",
        .min = 0.0,
        .min_exclusive = true},
+      {.name = "local_area_form",
+       .kinds = kind_string,
+       .default_value = "\"pointwise\"",
+       .help = "area = `local`: `weak` holds ∫ N_a (J−1) dA = 0 for the P1 hat N_a of every node "
+               "(one multiplier per node, penalty K_a g_a²/(2 m_a)); `pointwise` holds J = 1 at "
+               "every quadrature point (over-constrained: an oscillating multiplier). `weak` needs "
+               "a shear stabilisation above the in-plane stress (measured: mu = 0.1, not 0.01, "
+               "on the H0 sphere of docs/solver.md)",
+       .allowed = {"weak", "pointwise"}},
+      {.name = "local_area_mesh",
+       .kinds = kind_string,
+       .default_value = "\"control\"",
+       .help = "area = `local`, weak form: the hats of the control mesh's vertices, or "
+               "`input`: of the input mesh's vertices under a once-subdivided control mesh "
+               "(`mesh.refine = 1`; a multiplier mesh twice as coarse as the displacement's)",
+       .allowed = {"control", "input"}},
   };
   s.notes =
       "`volume` and `reduced_volume` exclude each other; a volume constraint excludes a "
       "`pressure` (the pressure is then its multiplier) and `area = \"global\"` excludes a "
       "`tension` (the tension is then its multiplier). Volume and pressure need a closed "
-      "surface. `area = \"local\"` (J = 1 at every quadrature point, against the initial "
+      "surface. `area = \"local\"` (J = 1 in the weak or pointwise form, against the initial "
       "configuration) reports max |J−1| and the mean multiplier (a tension) per step as "
-      "measures `local_area_error` and `local_area_tension`; `area_modulus` and "
-      "`area_tolerance` apply to it only.";
+      "measures `local_area_error` and `local_area_tension`; `area_modulus`, "
+      "`area_tolerance`, `local_area_form` and `local_area_mesh` apply to it only.";
   return s;
 }
 
@@ -892,10 +909,20 @@ Constraints parse_constraints(const Section& s) {
   k.pressure = s.real("pressure");
   k.area_modulus = s.optional_real("area_modulus");
   k.area_tolerance = s.real("area_tolerance");
-  if (k.area != A::local && (s.has("area_modulus") || s.has("area_tolerance")))
-    s.fail(s.has("area_modulus") ? "area_modulus" : "area_tolerance",
-           "area_modulus and area_tolerance belong to area = \"local\" (the augmented "
-           "Lagrangian of J = 1); remove them or set area = \"local\"");
+  k.local_area_form = enum_of<Constraints::LocalAreaForm>(
+      s.string("local_area_form"), {{"weak", Constraints::LocalAreaForm::weak},
+                                    {"pointwise", Constraints::LocalAreaForm::pointwise}});
+  k.local_area_mesh = enum_of<Constraints::LocalAreaMesh>(
+      s.string("local_area_mesh"), {{"control", Constraints::LocalAreaMesh::control},
+                                    {"input", Constraints::LocalAreaMesh::input}});
+  for (const char* key : {"area_modulus", "area_tolerance", "local_area_form", "local_area_mesh"})
+    if (k.area != A::local && s.has(key))
+      s.fail(key,
+             "area_modulus, area_tolerance, local_area_form and local_area_mesh belong to "
+             "area = \"local\" (the augmented Lagrangian of J = 1); remove them or set "
+             "area = \"local\"");
+  if (k.local_area_form == Constraints::LocalAreaForm::pointwise && s.has("local_area_mesh"))
+    s.fail("local_area_mesh", "local_area_mesh belongs to local_area_form = \"weak\"");
   if (k.reduced_volume && k.volume != Constraints::Volume::none)
     s.fail("reduced_volume", "give either 'volume' or 'reduced_volume', not both");
   if (k.reduced_volume && k.area == A::none)

@@ -32,9 +32,7 @@ namespace {
 void add_term_gradient(const Scene& scene, const assembly::State& s, const physics::Term& term,
                        const std::optional<std::vector<int>>& subset, double factor,
                        Eigen::VectorXd& g) {
-  const auto& surf = scene.assembler().surface_elements();
-  const auto& bnd = scene.assembler().boundary_elements();
-  const auto& elems = term.domain() == physics::Domain::surface ? surf : bnd;
+  const auto& elems = scene.assembler().domain_elements(term.domain());
   std::vector<int> list;
   if (subset) {
     list = *subset;

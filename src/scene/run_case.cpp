@@ -529,9 +529,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           scene.set_reference_configuration(state.x);
           if (scene.rereferences_state()) assembly::Assembler::rereference(state);
         }
-        std::optional<physics::QuadratureField> lambda_before;
+        std::optional<std::vector<double>> lambda_before;
         if (area_pending) {
-          lambda_before = scene.local_multipliers();
+          lambda_before = scene.local_multiplier_values();
           scene.update_local_area(state);
           ++uzawa;
         }
@@ -544,7 +544,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           const std::string note = what + " of step " + std::to_string(i) +
                                    " did not converge (" + nr.message +
                                    "); the step keeps the state of the pass before";
-          if (lambda_before) scene.set_local_multipliers(*lambda_before);
+          if (lambda_before) scene.set_local_multiplier_values(*lambda_before);
           log.warning(note);
           unrelaxed.push_back(note);
           break;

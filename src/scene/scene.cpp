@@ -17,6 +17,7 @@
 #include "memshell/physics/bending.h"
 #include "memshell/physics/gaussian.h"
 #include "memshell/physics/local_area.h"
+#include "memshell/physics/weak_local_area.h"
 #include "memshell/physics/position_penalty.h"
 #include "memshell/physics/pressure.h"
 #include "memshell/physics/shear_stabilisation.h"
@@ -361,10 +362,38 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     const double Ka = c.constraints.area_modulus
                           ? *c.constraints.area_modulus
                           : std::max(kLocalAreaFactor * kB / (h_ * h_), 100.0 * gamma_max);
-    auto t = std::make_unique<physics::LocalAreaTerm>(
-        Ka, physics::QuadratureField(qp_counts_, 0.0));
-    local_area_ = t.get();
-    bind(std::move(t));
+    if (c.constraints.local_area_form == Constraints::LocalAreaForm::weak) {
+      const auto where = c.constraints.local_area_mesh == Constraints::LocalAreaMesh::input
+                             ? discretisation::MultiplierMesh::input
+                             : discretisation::MultiplierMesh::control;
+      try {
+        node_patches_ = std::make_shared<const discretisation::NodePatches>(
+            discretisation::build_node_patches(surface_->control_mesh(), surface_->patches(),
+                                               surface_->elements(), where));
+      } catch (const InputError& e) {
+        throw InputError(e.what(), c.file, "constraints.local_area_mesh",
+                         c.line("constraints.local_area_mesh"));
+      }
+      auto t = std::make_unique<physics::WeakLocalAreaTerm>(Ka, node_patches_);
+      weak_area_ = t.get();
+      node_mass_.assign(static_cast<std::size_t>(node_patches_->size()), 0.0);
+      Eigen::MatrixX3d Xa;
+      for (int a = 0; a < node_patches_->size(); ++a) {
+        const auto& p = node_patches_->patches[static_cast<std::size_t>(a)];
+        Xa.resize(static_cast<Eigen::Index>(p.controls.size()), 3);
+        for (std::size_t i = 0; i < p.controls.size(); ++i) Xa.row(i) = X0_.row(p.controls[i].value);
+        discretisation::ElementBasis item;
+        item.controls = p.controls;
+        double g = 0.0;
+        t->constraint(physics::ElementState{item, Xa, Xa, a}, g, node_mass_[a], nullptr, nullptr);
+      }
+      bind(std::move(t));
+    } else {
+      auto t = std::make_unique<physics::LocalAreaTerm>(
+          Ka, physics::QuadratureField(qp_counts_, 0.0));
+      local_area_ = t.get();
+      bind(std::move(t));
+    }
     if (!c.constraints.area_modulus)
       log.info("local area: default K_a = max(1e4 kB/h^2, 100 gamma) = " + std::to_string(Ka) +
                " pN/nm");
@@ -394,7 +423,8 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
 
   assembler_ = std::make_unique<assembly::Assembler>(
       static_cast<int>(surface_->control_count()), surface_->elements(), surface_->boundary_edges(),
-      bindings_, fixed_, constraints_);
+      bindings_, fixed_, constraints_,
+      node_patches_ ? node_patches_->assembly_items() : std::vector<discretisation::ElementBasis>{});
   current_case_ = c;
   apply_case(c);
 }
@@ -562,11 +592,34 @@ void for_each_surface_element(const assembly::Assembler& A, const assembly::Stat
 }
 }  // namespace
 
-double Scene::local_area_modulus() const { return local_area_ ? local_area_->modulus() : 0.0; }
+double Scene::local_area_modulus() const {
+  return local_area_ ? local_area_->modulus() : weak_area_ ? weak_area_->modulus() : 0.0;
+}
+
+namespace {
+// Calls f(patch index, ElementState) for every node patch of the weak local area term.
+template <class F>
+void for_each_node_patch(const assembly::Assembler& A, const assembly::State& s, F&& f) {
+  const auto& items = A.node_patches();
+  Eigen::MatrixX3d x, X;
+  for (std::size_t a = 0; a < items.size(); ++a) {
+    assembly::gather_controls(items[a], s, x, X);
+    f(static_cast<int>(a), physics::ElementState{items[a], x, X, static_cast<int>(a)});
+  }
+}
+}  // namespace
 
 double Scene::local_area_error(const assembly::State& s) const {
-  if (!local_area_) return 0.0;
   double worst = 0.0;
+  if (weak_area_) {
+    for_each_node_patch(*assembler_, s, [&](int, const physics::ElementState& es) {
+      double g = 0.0, m = 0.0;
+      weak_area_->constraint(es, g, m, nullptr, nullptr);
+      worst = std::max(worst, std::abs(g) / m);
+    });
+    return worst;
+  }
+  if (!local_area_) return 0.0;
   Eigen::VectorXd J;
   for_each_surface_element(*assembler_, s, [&](int, const physics::ElementState& es) {
     physics::LocalAreaTerm::area_ratios(es, J);
@@ -576,61 +629,81 @@ double Scene::local_area_error(const assembly::State& s) const {
 }
 
 double Scene::update_local_area(const assembly::State& s) {
-  if (!local_area_) return 0.0;
   double worst = 0.0;
+  if (weak_area_) {
+    for_each_node_patch(*assembler_, s, [&](int, const physics::ElementState& es) {
+      worst = std::max(worst, weak_area_->update_multiplier(es));
+    });
+    return worst;
+  }
+  if (!local_area_) return 0.0;
   for_each_surface_element(*assembler_, s, [&](int, const physics::ElementState& es) {
     worst = std::max(worst, local_area_->update_multipliers(es));
   });
   return worst;
 }
 
-double Scene::mean_local_multiplier() const {
-  if (!local_area_) return 0.0;
-  const auto& lambda = local_area_->multipliers();
-  double sum = 0.0, area = 0.0;
+namespace {
+// The multiplier values and their reference-area weights (quadrature points w dA, or the
+// lumped node masses m_a of the weak form).
+void multiplier_samples(const physics::LocalAreaTerm* pointwise,
+                        const physics::WeakLocalAreaTerm* weak, const std::vector<int>& qp_counts,
+                        const std::vector<double>& qp_area, const std::vector<double>& node_mass,
+                        std::vector<double>& value, std::vector<double>& weight) {
+  value.clear();
+  weight.clear();
+  if (weak) {
+    value.assign(weak->multipliers().data(), weak->multipliers().data() + weak->multipliers().size());
+    weight = node_mass;
+    return;
+  }
+  if (!pointwise) return;
   std::size_t k = 0;
-  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
-    for (int q = 0; q < qp_counts_[e]; ++q, ++k) {
-      sum += qp_area_[k] * lambda(static_cast<int>(e), q);
-      area += qp_area_[k];
+  for (std::size_t e = 0; e < qp_counts.size(); ++e)
+    for (int q = 0; q < qp_counts[e]; ++q, ++k) {
+      value.push_back(pointwise->multipliers()(static_cast<int>(e), q));
+      weight.push_back(qp_area[k]);
     }
+}
+}  // namespace
+
+double Scene::mean_local_multiplier() const {
+  std::vector<double> v, w;
+  multiplier_samples(local_area_, weak_area_, qp_counts_, qp_area_, node_mass_, v, w);
+  double sum = 0.0, area = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    sum += w[k] * v[k];
+    area += w[k];
+  }
   return area > 0.0 ? sum / area : 0.0;
 }
 
 double Scene::local_multiplier_spread() const {
-  if (!local_area_) return 0.0;
-  const auto& lambda = local_area_->multipliers();
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
-    for (int q = 0; q < qp_counts_[e]; ++q) {
-      lo = std::min(lo, lambda(static_cast<int>(e), q));
-      hi = std::max(hi, lambda(static_cast<int>(e), q));
-    }
-  return hi - lo;
+  std::vector<double> v, w;
+  multiplier_samples(local_area_, weak_area_, qp_counts_, qp_area_, node_mass_, v, w);
+  if (v.empty()) return 0.0;
+  return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
 }
 
 double Scene::local_multiplier_rms_deviation() const {
-  if (!local_area_) return 0.0;
-  const auto& lambda = local_area_->multipliers();
+  std::vector<double> v, w;
+  multiplier_samples(local_area_, weak_area_, qp_counts_, qp_area_, node_mass_, v, w);
   const double mean = mean_local_multiplier();
   double sum = 0.0, area = 0.0;
-  std::size_t k = 0;
-  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
-    for (int q = 0; q < qp_counts_[e]; ++q, ++k) {
-      const double d = lambda(static_cast<int>(e), q) - mean;
-      sum += qp_area_[k] * d * d;
-      area += qp_area_[k];
-    }
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    sum += w[k] * (v[k] - mean) * (v[k] - mean);
+    area += w[k];
+  }
   return area > 0.0 ? std::sqrt(sum / area) : 0.0;
 }
 
 const physics::QuadratureField& Scene::local_multipliers() const {
-  if (!local_area_) throw Error("the scene has no local area term");
+  if (!local_area_) throw Error("the scene has no pointwise local area term");
   return local_area_->multipliers();
 }
 
 void Scene::set_local_multipliers(const physics::QuadratureField& lambda) {
-  if (!local_area_) throw Error("the scene has no local area term");
+  if (!local_area_) throw Error("the scene has no pointwise local area term");
   bool fits = lambda.element_count() == static_cast<int>(qp_counts_.size());
   for (std::size_t e = 0; fits && e < qp_counts_.size(); ++e)
     fits = lambda.point_count(static_cast<int>(e)) == qp_counts_[e];
@@ -641,17 +714,21 @@ void Scene::set_local_multipliers(const physics::QuadratureField& lambda) {
 }
 
 std::vector<double> Scene::local_multiplier_values() const {
-  std::vector<double> v;
-  if (!local_area_) return v;
-  v.reserve(qp_area_.size());
-  for (std::size_t e = 0; e < qp_counts_.size(); ++e)
-    for (int q = 0; q < qp_counts_[e]; ++q)
-      v.push_back(local_area_->multipliers()(static_cast<int>(e), q));
+  std::vector<double> v, w;
+  multiplier_samples(local_area_, weak_area_, qp_counts_, qp_area_, node_mass_, v, w);
   return v;
 }
 
 void Scene::set_local_multiplier_values(const std::vector<double>& values) {
-  if (!local_area_) throw Error("the scene has no local area term");
+  if (!has_local_area()) throw Error("the scene has no local area term");
+  if (weak_area_) {
+    if (values.size() != static_cast<std::size_t>(weak_area_->multipliers().size()))
+      throw Error("local area multipliers: " + std::to_string(values.size()) + " values for " +
+                  std::to_string(weak_area_->multipliers().size()) + " nodes");
+    for (std::size_t a = 0; a < values.size(); ++a)
+      weak_area_->multipliers()[static_cast<Eigen::Index>(a)] = values[a];
+    return;
+  }
   if (values.size() != qp_area_.size())
     throw Error("local area multipliers: " + std::to_string(values.size()) + " values for " +
                 std::to_string(qp_area_.size()) + " quadrature points");

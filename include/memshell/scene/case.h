@@ -88,6 +88,15 @@ struct Constraints {
   /// area = local: the Uzawa updates stop when max |J - 1| over the quadrature points is
   /// at most this.
   double area_tolerance = 1e-6;
+  /// area = local: how J = 1 is held (docs/solver.md "Local area incompressibility"):
+  /// weak = one constraint per node, int N_a (J - 1) dA = 0 (physics/weak_local_area.h);
+  /// pointwise = at every quadrature point (physics/local_area.h).
+  enum class LocalAreaForm { weak, pointwise };
+  LocalAreaForm local_area_form = LocalAreaForm::pointwise;
+  /// area = local, weak form: where the multiplier hats live (discretisation/node_patches.h):
+  /// the control mesh, or the input mesh under a once-subdivided control mesh (subgrid).
+  enum class LocalAreaMesh { control, input };
+  LocalAreaMesh local_area_mesh = LocalAreaMesh::control;
 };
 
 /// [[boundary]]: a condition on one boundary loop, imposed on the limit surface.

@@ -55,6 +55,11 @@
 //    tension stiffness (docs/solver.md "Local area incompressibility": on a level-2 sphere
 //    with H0, 1e3 kB / h^2 leaves max |J - 1| = 5e-5 after 30 updates, 1e4 kB / h^2 reaches
 //    5e-7 in 7; 10 kB / h^2 makes Newton stall on the soft in-plane modes).
+//    With constraints.local_area_form = "weak" the WeakLocalAreaTerm on the node patches
+//    (discretisation/node_patches.h, passed to the Assembler as node-patch work items)
+//    replaces it: one multiplier per node (hats of the control mesh, or of the input mesh
+//    under mesh.refine = 1: the stable subgrid pair), same K_a default, Uzawa
+//    lambda_a <- lambda_a + K_a g_a / m_a (docs/solver.md, measured table).
 //  * Reduced volume v: target V = v (4 pi / 3) R_A^3, R_A = sqrt(A / 4 pi), A = the area
 //    target (the initial area).
 
@@ -69,6 +74,7 @@
 #include "memshell/assembly/state.h"
 #include "memshell/core/log.h"
 #include "memshell/discretisation/loop_surface.h"
+#include "memshell/discretisation/node_patches.h"
 #include "memshell/mesh/triangle_mesh.h"
 #include "memshell/physics/term.h"
 #include "memshell/scene/case.h"
@@ -82,6 +88,7 @@ class SurfaceForceTerm;
 class BandPressureTerm;
 class SlopePenaltyTerm;
 class LocalAreaTerm;
+class WeakLocalAreaTerm;
 class QuadratureField;
 }  // namespace memshell::physics
 
@@ -172,9 +179,17 @@ class Scene {
   bool rereferences_state() const { return rereference_state_; }
 
   /// Local area incompressibility (constraints.area = "local"): the LocalAreaTerm on all
-  /// surface elements, J against the state's reference X (the initial configuration; the
-  /// state is then never re-referenced).
-  bool has_local_area() const { return local_area_ != nullptr; }
+  /// surface elements (local_area_form = "pointwise") or the WeakLocalAreaTerm on the node
+  /// patches ("weak": one multiplier per node, the fields below are per node and weighted
+  /// by the lumped masses m_a; the error is max |g_a| / m_a), J against the state's
+  /// reference X (the initial configuration; the state is then never re-referenced).
+  bool has_local_area() const { return local_area_ != nullptr || weak_area_ != nullptr; }
+  /// True for the weak form.
+  bool has_weak_local_area() const { return weak_area_ != nullptr; }
+  /// Weak form: the node patches (nullptr otherwise).
+  const discretisation::NodePatches* local_area_patches() const { return node_patches_.get(); }
+  /// Weak form: the lumped masses m_a = int N_a dA_ref (nm^2), per node.
+  const std::vector<double>& local_area_masses() const { return node_mass_; }
   /// K_a of the local area term (pN/nm; 0 without one).
   double local_area_modulus() const;
   /// max |J - 1| over all surface quadrature points at state s (0 without local area).
@@ -228,7 +243,10 @@ class Scene {
   physics::TensionTerm* tension_ = nullptr;
   physics::PressureTerm* pressure_ = nullptr;
   physics::ShearStabilisationTerm* stabilisation_ = nullptr;
-  physics::LocalAreaTerm* local_area_ = nullptr;  // constraints.area = "local"
+  physics::LocalAreaTerm* local_area_ = nullptr;  // constraints.area = "local" (pointwise)
+  physics::WeakLocalAreaTerm* weak_area_ = nullptr;  // constraints.area = "local" (weak)
+  std::shared_ptr<const discretisation::NodePatches> node_patches_;
+  std::vector<double> node_mass_;  // weak form: m_a of the initial configuration
   struct LoadHandle {
     int load = -1;
     physics::SurfaceForceTerm* force = nullptr;
