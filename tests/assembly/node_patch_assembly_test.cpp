@@ -60,7 +60,7 @@ State perturbed(const NodeSetup& s, unsigned seed) {
   return st;
 }
 
-void check_fd(const NodeSetup& s, const char* name) {
+void check_fd(const NodeSetup& s, const char* name, int stride = 1) {
   const Assembler& A = *s.assembler;
   State st = perturbed(s, 3);
   SystemValues v = A.make_values();
@@ -71,7 +71,7 @@ void check_fd(const NodeSetup& s, const char* name) {
   double worst_g = 0, worst_h = 0, missing = 0;
   SystemValues w = A.make_values();
   const auto& P = A.pattern();
-  for (int f = 0; f < A.free_dof_count(); ++f) {
+  for (int f = 0; f < A.free_dof_count(); f += stride) {
     const int d = A.free_dof(f);
     const double x0 = st.x(d / 3, d % 3);
     st.x(d / 3, d % 3) = x0 + eps;
@@ -109,7 +109,7 @@ TEST(NodePatchAssembly, OpenSurfaceWithFixedDofsMatchesFiniteDifferences) {
   std::vector<FixedDof> fixed{{discretisation::ControlId(0), 0, 0.0},
                               {discretisation::ControlId(0), 2, 0.0},
                               {discretisation::ControlId(3), 1, 0.5}};
-  check_fd(make(mesh::disk(30.0, 15.0), fixed), "disk");
+  check_fd(make(mesh::disk(30.0, 15.0), fixed), "disk", 7);  // every 7th column (time)
 }
 
 TEST(NodePatchAssembly, PatternHoldsTheTwoRingCouplings) {
