@@ -523,7 +523,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       // (arc length: the passes ran inside the arc-length step)
       bool stab_pending = relax_stabilisation && max_passes > 0 && !arc_length;
       double area_error = scene.local_area_error(state);
-      bool area_pending = scene.has_local_area() && area_error > c.constraints.area_tolerance;
+      // The weak form takes at least one update per step: its penalty alone can meet the
+      // tolerance (K_a g_a / m_a carries the tension, lambda_a may still be 0), and lambda_a
+      // is what the step reports as the local tension.
+      bool area_pending =
+          scene.has_local_area() &&
+          (area_error > c.constraints.area_tolerance || scene.has_weak_local_area());
       while (stab_pending || area_pending) {
         if (stab_pending) {
           scene.set_reference_configuration(state.x);

@@ -117,26 +117,40 @@ TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceMeanTension) {
   EXPECT_GT(spread, 0.0);
 }
 
-// The stability criterion of issue 4 (no oscillating multiplier): fails today. Measured with
-// the pointwise constraint (docs/solver.md "Local area incompressibility", with the variants
-// tried): level 2 rms deviation 2.13 pN/nm (spread 13.2) against the mean 0.05, bending
-// energy 66.89 pN nm against 62.88 with a global area constraint (the surface is
-// over-constrained: J = 1 at 6 points per element); level 3 rms 4.41, energy 64.19 / 62.84.
-// Criteria: a uniform field to 10 % rms of the mean (the level-2 Loop sphere is not round:
-// its discrete equilibrium may vary the tension a little) and no stiffening beyond 1 % of the
-// global-area energy (which is 0.08 % above 4 pi kB (1 - H0 R)^2 here).
-TEST(LocalArea, DISABLED_MultiplierFieldOnTheSphereIsUniform) {
-  const std::string text = kSphereH0;
-  const RunResult r = run(text, "sphere_h0_uniform");
+// The stability criterion of issue 4 (no oscillating multiplier), met by the weak form with
+// the subgrid multiplier mesh: constraints.local_area_form = "weak" holds int N_a (J - 1) dA = 0
+// for the P1 hats N_a of the INPUT mesh while the displacement lives on the once-subdivided
+// control mesh (mesh.refine = 1; a Taylor-Hood-like pair, Bressan and Sangalli 2013).
+// Level-1 icosphere (42 multiplier nodes, 162 control points), R = 10, kB = 20, H0 = 0.05,
+// mu = 0.01, free volume. Measured (docs/solver.md "Local area incompressibility"):
+//   weak, input hats:  E_b 62.9452, rms(lambda) 2.9e-4 pN/nm (mean 0.05007), 1 Uzawa update;
+//   global area:       E_b 62.9449;
+//   pointwise (old):   E_b 63.0179, rms 0.398, spread 2.16 (13 updates).
+// The assertions (rms < 2 % of the mean, energy within 5e-4 of the global-area value) fail
+// with the pointwise form on both counts.
+TEST(LocalArea, MultiplierFieldOnTheSphereIsUniform) {
+  std::string text = kSphereH0;
+  text.replace(text.find("level = 2"), 9, "level = 1\nrefine = 1");
+  std::string weak = text;
+  weak.replace(weak.find("area = \"local\""), 14,
+               "area = \"local\"\nlocal_area_form = \"weak\"\nlocal_area_mesh = \"input\"");
+  const RunResult r = run(weak, "sphere_h0_uniform");
   ASSERT_TRUE(r.converged);
   const auto& f = r.summary.steps.back();
-  EXPECT_LT(measure(f, "local_area_tension_rms"), 0.1 * measure(f, "local_area_tension"));
   std::string global = text;
   global.replace(global.find("area = \"local\""), 14, "area = \"global\"");
   const RunResult g = run(global, "sphere_h0_global");
   ASSERT_TRUE(g.converged);
-  EXPECT_NEAR(f.energy.bending, g.summary.steps.back().energy.bending,
-              0.01 * g.summary.steps.back().energy.bending);
+  const double Eg = g.summary.steps.back().energy.bending;
+  std::cout << "weak subgrid sphere: E_b " << f.energy.bending << " (global " << Eg
+            << "), lambda mean " << measure(f, "local_area_tension") << " rms "
+            << measure(f, "local_area_tension_rms") << " spread "
+            << measure(f, "local_area_tension_spread") << ", updates "
+            << measure(f, "local_area_updates") << "\n";
+  EXPECT_LE(measure(f, "local_area_error"), 1e-6);
+  EXPECT_NEAR(measure(f, "local_area_tension"), 0.05, 0.01 * 0.05);
+  EXPECT_LT(measure(f, "local_area_tension_rms"), 0.02 * measure(f, "local_area_tension"));
+  EXPECT_NEAR(f.energy.bending, Eg, 5e-4 * Eg);
 }
 
 // Clamped disk (R = 60 nm, h = 15 nm, gamma = 0.01 pN/nm) pushed at its centre by 1 pN.
@@ -173,6 +187,25 @@ TEST(LocalArea, ClampedDiskCannotDrawAreaInAndBarelyDeflects) {
   EXPECT_LT(measure(b, "local_area_error"), 1e-4);
   EXPECT_GT(measure(b, "local_area_tension"), 5.0 * 0.01);
   EXPECT_NE(local.summary.reason.find("Uzawa"), std::string::npos) << local.summary.reason;
+}
+
+// The weak form on a clamped disk: the node constraints are met in 2 updates (the pointwise
+// form stops at the cap of 30 with max |J - 1| 1.5e-5, test below), with a uniform tension.
+TEST(LocalArea, WeakFormOnTheClampedDiskConverges) {
+  std::string text = disk("local");
+  text.replace(text.find("area = \"local\""), 14, "area = \"local\"\nlocal_area_form = \"weak\"");
+  const RunResult r = run(text, "disk_weak");
+  ASSERT_TRUE(r.converged);
+  const auto& b = r.summary.steps.back();
+  std::cout << "disk weak: tip " << measure(b, "tip") << " nm, tension "
+            << measure(b, "local_area_tension") << " rms " << measure(b, "local_area_tension_rms")
+            << ", updates " << measure(b, "local_area_updates") << "\n";
+  // Measured: tip 1.435 nm (pointwise 1.424, area none 2.775), tension 0.1004 pN/nm, rms
+  // 6.5e-4, 2 updates.
+  EXPECT_EQ(r.summary.reason.find("Uzawa"), std::string::npos) << r.summary.reason;
+  EXPECT_LE(measure(b, "local_area_updates"), 5.0);
+  EXPECT_NEAR(measure(b, "tip"), 1.435, 0.05);
+  EXPECT_LT(measure(b, "local_area_tension_rms"), 0.02 * measure(b, "local_area_tension"));
 }
 
 // The multiplier field is part of the checkpoint (version 3): a resumed run continues with
@@ -234,9 +267,42 @@ TEST(LocalArea, ResumedRunContinuesWithTheConvergedMultipliers) {
 }
 
 TEST(LocalArea, KeysBelongToLocalArea) {
+  for (const char* extra : {"area_modulus = 5.0", "local_area_form = \"weak\"",
+                            "local_area_mesh = \"input\""}) {
+    std::string text(kEllipsoid);
+    text.replace(text.find("area = \"local\""), 14, std::string("area = \"global\"\n") + extra);
+    EXPECT_THROW(load_case_from_string(text, "bad.toml"), InputError) << extra;
+  }
   std::string text(kEllipsoid);
-  text.replace(text.find("area = \"local\""), 14, "area = \"global\"\narea_modulus = 5.0");
+  text.replace(text.find("area = \"local\""), 14,
+               "area = \"local\"\nlocal_area_form = \"pointwise\"\nlocal_area_mesh = \"input\"");
   EXPECT_THROW(load_case_from_string(text, "bad.toml"), InputError);
+  // The input multiplier mesh needs at most one subdivision of the control mesh.
+  std::string twice(kSphereH0);
+  twice.replace(twice.find("level = 2"), 9, "level = 0\nrefine = 2");
+  twice.replace(twice.find("area = \"local\""), 14,
+                "area = \"local\"\nlocal_area_form = \"weak\"\nlocal_area_mesh = \"input\"");
+  const LoadedCase lc = load_case_from_string(twice, "twice.toml");
+  EXPECT_THROW(Scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log()), InputError);
+}
+
+TEST(LocalArea, WeakSceneHasOneMultiplierPerNode) {
+  std::string text(kSphereH0);
+  text.replace(text.find("area = \"local\""), 14, "area = \"local\"\nlocal_area_form = \"weak\"");
+  const LoadedCase lc = load_case_from_string(text, "weak.toml");
+  Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+  ASSERT_TRUE(scene.has_weak_local_area());
+  EXPECT_EQ(scene.local_multiplier_values().size(), 162u);  // control points of level 2
+  EXPECT_EQ(scene.assembler().node_patches().size(), 162u);
+  double M = 0.0;
+  for (double m : scene.local_area_masses()) M += m;
+  EXPECT_NEAR(M / scene.initial_area(), 1.0, 1e-12);
+  EXPECT_LT(scene.local_area_error(scene.initial_state()), 1e-14);
+  std::vector<double> lambda(162, 0.0);
+  lambda[3] = 1.0;
+  scene.set_local_multiplier_values(lambda);
+  EXPECT_NEAR(scene.mean_local_multiplier(), scene.local_area_masses()[3] / M, 1e-15);
+  EXPECT_THROW(scene.set_local_multiplier_values(std::vector<double>(5, 0.0)), Error);
 }
 
 }  // namespace
