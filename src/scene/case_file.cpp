@@ -359,9 +359,9 @@ SectionSchema constraints_schema() {
        .default_value = "\"pointwise\"",
        .help = "area = `local`: `weak` holds ∫ N_a (J−1) dA = 0 for the P1 hat N_a of every node "
                "(one multiplier per node, penalty K_a g_a²/(2 m_a)); `pointwise` holds J = 1 at "
-               "every quadrature point (over-constrained: an oscillating multiplier). `weak` needs "
-               "a shear stabilisation above the in-plane stress (measured: mu = 0.1, not 0.01, "
-               "on the H0 sphere of docs/solver.md)",
+               "every quadrature point (over-constrained: an oscillating multiplier). Stable: `weak` "
+               "with `local_area_mesh = \"input\"` and `mesh.refine = 1`; `weak` on the "
+               "unrefined control mesh can fail Newton at small mu (docs/solver.md)",
        .allowed = {"weak", "pointwise"}},
       {.name = "local_area_mesh",
        .kinds = kind_string,
