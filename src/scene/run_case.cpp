@@ -523,15 +523,20 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       // (arc length: the passes ran inside the arc-length step)
       bool stab_pending = relax_stabilisation && max_passes > 0 && !arc_length;
       double area_error = scene.local_area_error(state);
-      bool area_pending = scene.has_local_area() && area_error > c.constraints.area_tolerance;
+      // The weak form takes at least one update per step: its penalty alone can meet the
+      // tolerance (K_a g_a / m_a carries the tension, lambda_a may still be 0), and lambda_a
+      // is what the step reports as the local tension.
+      bool area_pending =
+          scene.has_local_area() &&
+          (area_error > c.constraints.area_tolerance || scene.has_weak_local_area());
       while (stab_pending || area_pending) {
         if (stab_pending) {
           scene.set_reference_configuration(state.x);
           if (scene.rereferences_state()) assembly::Assembler::rereference(state);
         }
-        std::optional<physics::QuadratureField> lambda_before;
+        std::optional<std::vector<double>> lambda_before;
         if (area_pending) {
-          lambda_before = scene.local_multipliers();
+          lambda_before = scene.local_multiplier_values();
           scene.update_local_area(state);
           ++uzawa;
         }
@@ -544,7 +549,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           const std::string note = what + " of step " + std::to_string(i) +
                                    " did not converge (" + nr.message +
                                    "); the step keeps the state of the pass before";
-          if (lambda_before) scene.set_local_multipliers(*lambda_before);
+          if (lambda_before) scene.set_local_multiplier_values(*lambda_before);
           log.warning(note);
           unrelaxed.push_back(note);
           break;
