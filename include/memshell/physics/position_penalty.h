@@ -7,6 +7,14 @@
 // dA on a surface region (Domain::surface, e.g. a pulled patch under displacement control).
 // Reference measure so the term is quadratic in x (constant Hessian) and its stiffness does
 // not change as the rim stretches. k may be a field (zero outside the rim or region).
+//
+// Augmented Lagrangian (optional, set_multipliers): with a multiplier vector l per
+// quadrature point (pN/nm on a rim: the reaction force per unit reference length, with
+// the sign of a restoring force's negative),
+//   E = int [ sum_c m_c l_c (x_c - x*_c) + (k / 2) sum_c m_c (x_c - x*_c)^2 ] dM,
+// l fixed during a Newton solve and updated between solves by Uzawa's rule
+// l_c <- l_c + k (x_c - x*_c) on the masked components (update_multipliers): the position
+// is then met to a tolerance with a moderate k. l = 0 is the plain penalty.
 
 #include <string>
 
@@ -33,12 +41,26 @@ class PositionPenaltyTerm final : public PointwiseTerm<PositionPenaltyTerm> {
   /// Displacement control: ramp the prescribed displacement (or fixed point).
   void set_offset(const Eigen::Vector3d& u) { offset_ = u; }
 
+  /// Augmented Lagrangian: the multiplier field, three values per quadrature point
+  /// (element e of the term's domain, index 3 q + c for component c, pN/nm on a rim).
+  /// Throws memshell::Error if it is not a per-point field.
+  void set_multipliers(QuadratureField l);
+  bool has_multipliers() const { return !l_.is_constant(); }
+  QuadratureField& multipliers() { return l_; }
+  const QuadratureField& multipliers() const { return l_; }
+  /// max over the element's points and masked components of |x_c - x*_c| (nm).
+  double condition_error(const ElementState& e) const;
+  /// Uzawa update l_c <- l_c + k (x_c - x*_c) (masked components; needs multipliers);
+  /// returns the condition error before the update (nm).
+  double update_multipliers(const ElementState& e);
+
  private:
   QuadratureField k_;
   Domain domain_;
   Eigen::Vector3d mask_;
   bool from_reference_;
   Eigen::Vector3d offset_;
+  QuadratureField l_{0.0};
 };
 
 MEMSHELL_DECLARE_POINTWISE_TERM(PositionPenaltyTerm);

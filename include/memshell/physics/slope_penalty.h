@@ -16,10 +16,19 @@
 //    outward (a cup opening along e); phi = 0: the tangent plane is the plane itself.
 //    Using the current tangent keeps the condition invariant when the rim slides or turns
 //    within the plane. Requires tau not parallel to e.
+//
+// Augmented Lagrangian (optional, set_multipliers): with a multiplier vector l per rim
+// quadrature point (pN/nm * nm = pN, the reaction moment per unit rim length),
+//   E = int [ l . (n - n*) + (k / 2) |n - n*|^2 ] dS,
+// l held fixed during a Newton solve and updated between solves by Uzawa's rule
+// l <- l + k (n - n*) (update_multipliers), so that the condition n = n* is met to a
+// tolerance while k stays moderate (a stiff k ill-conditions the tangent at a steep rim,
+// docs/cases/piezo_footprint.md section 5). l = 0 is the plain penalty.
 
 #include <string>
 
 #include "memshell/physics/pointwise_term.h"
+#include "memshell/physics/quadrature_field.h"
 
 namespace memshell::physics {
 
@@ -38,12 +47,31 @@ class SlopePenaltyTerm final : public PointwiseTerm<SlopePenaltyTerm> {
   template <class S>
   S density(const discretisation::Jet<S>& x, const PointContext& c) const;
   void set_angle(double phi) { phi_ = phi; }
+  double stiffness() const { return k_; }
+
+  /// The mismatch n - n* at a point (both targets), in the jet's scalar type.
+  template <class S>
+  Eigen::Matrix<S, 3, 1> mismatch(const discretisation::Jet<S>& x, const PointContext& c) const;
+
+  /// Augmented Lagrangian: the multiplier field, three values per quadrature point
+  /// (element e of the term's domain, index 3 q + i for component i of l, pN). Throws
+  /// memshell::Error if it is not a per-point field.
+  void set_multipliers(QuadratureField l);
+  bool has_multipliers() const { return !l_.is_constant(); }
+  QuadratureField& multipliers() { return l_; }
+  const QuadratureField& multipliers() const { return l_; }
+  /// max |n - n*| over the element's quadrature points (dimensionless).
+  double condition_error(const ElementState& e) const;
+  /// Uzawa update l <- l + k (n - n*) on the element's points (needs multipliers); returns
+  /// max |n - n*| there before the update.
+  double update_multipliers(const ElementState& e);
 
  private:
   double k_;
   SlopeTarget target_;
   Eigen::Vector3d e_;
   double phi_;
+  QuadratureField l_{0.0};
 };
 
 MEMSHELL_DECLARE_POINTWISE_TERM(SlopePenaltyTerm);
