@@ -36,41 +36,39 @@ void PositionPenaltyTerm::set_multipliers(QuadratureField l) {
   l_ = std::move(l);
 }
 
-namespace {
-// Calls f(q, x - x*, k) at every quadrature point of the element.
-template <class F>
-void for_each_offset(const ElementState& e, bool from_reference, const Eigen::Vector3d& offset,
-                     F&& f) {
+Eigen::Vector3d PositionPenaltyTerm::edge_mean_offset(const ElementState& e,
+                                                      double* mean_k) const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double measure = 0.0, ksum = 0.0;
   for (int q = 0; q < e.basis.quadrature_count(); ++q) {
     const BasisBlock B = e.basis.at(q);
-    const Eigen::Vector3d X = discretisation::make_jet<double>(e.X, B).x;
+    const discretisation::Jet<double> X = discretisation::make_jet<double>(e.X, B);
     const Eigen::Vector3d x = discretisation::make_jet<double>(e.x, B).x;
-    f(q, Eigen::Vector3d(x - (from_reference ? Eigen::Vector3d(X + offset) : offset)));
+    const PointContext c{e, q, B, X};
+    const double w = e.basis.weights[q] * (domain_ == Domain::boundary
+                                               ? curve_speed(X, c.edge_direction())
+                                               : area_element(X));
+    const Eigen::Vector3d target = from_reference_ ? Eigen::Vector3d(X.x + offset_) : offset_;
+    sum += w * (x - target);
+    ksum += w * k_(e.element, q);
+    measure += w;
   }
+  if (mean_k) *mean_k = ksum / measure;
+  return mask_.cwiseAbs().cwiseSign().cwiseProduct(sum / measure);
 }
-}  // namespace
 
 double PositionPenaltyTerm::condition_error(const ElementState& e) const {
-  double worst = 0.0;
-  for_each_offset(e, from_reference_, offset_, [&](int, const Eigen::Vector3d& d) {
-    for (int i = 0; i < 3; ++i)
-      if (mask_[i] != 0.0) worst = std::max(worst, std::abs(d[i]));
-  });
-  return worst;
+  return edge_mean_offset(e, nullptr).cwiseAbs().maxCoeff();
 }
 
 double PositionPenaltyTerm::update_multipliers(const ElementState& e) {
   if (!has_multipliers()) throw Error("position penalty: no multiplier field to update");
-  double worst = 0.0;
-  for_each_offset(e, from_reference_, offset_, [&](int q, const Eigen::Vector3d& d) {
-    const double k = k_(e.element, q);
-    for (int i = 0; i < 3; ++i) {
-      if (mask_[i] == 0.0) continue;
-      l_.at(e.element, 3 * q + i) += k * d[i];
-      worst = std::max(worst, std::abs(d[i]));
-    }
-  });
-  return worst;
+  double k = 0.0;
+  const Eigen::Vector3d m = edge_mean_offset(e, &k);
+  for (int q = 0; q < e.basis.quadrature_count(); ++q)
+    for (int i = 0; i < 3; ++i)
+      if (mask_[i] != 0.0) l_.at(e.element, 3 * q + i) += k * m[i];
+  return m.cwiseAbs().maxCoeff();
 }
 
 MEMSHELL_INSTANTIATE_POINTWISE_TERM(PositionPenaltyTerm);

@@ -15,33 +15,36 @@ SlopePenaltyTerm::SlopePenaltyTerm(double k, SlopeTarget target, const Eigen::Ve
 }
 
 template <class S>
-Eigen::Matrix<S, 3, 1> SlopePenaltyTerm::mismatch(const discretisation::Jet<S>& x, const PointContext& c) const {
-  const Vec3<S> n = unit_normal(x);
-  Vec3<S> d;
-  if (target_ == SlopeTarget::reference_normal) {
-    const Eigen::Vector3d N = unit_normal(c.X);
-    for (int i = 0; i < 3; ++i) d[i] = n[i] - N[i];
-  } else {
-    const Vec3<S> tau = curve_tangent(x, c.edge_direction());
-    const Vec3<S> e = e_.cast<S>();
-    const Vec3<S> m = tau.cross(e);
-    using std::sqrt;
-    const Vec3<S> nu = m / sqrt(m.dot(m));
-    const double ce = std::cos(phi_), se = std::sin(phi_);
-    for (int i = 0; i < 3; ++i) d[i] = n[i] - (ce * e_[i] - se * nu[i]);
-  }
-  return d;
+Eigen::Matrix<S, 3, 1> SlopePenaltyTerm::target_normal(const discretisation::Jet<S>& x,
+                                                       const PointContext& c) const {
+  if (target_ == SlopeTarget::reference_normal) return unit_normal(c.X).cast<S>();
+  const Vec3<S> tau = curve_tangent(x, c.edge_direction());
+  const Vec3<S> m = tau.cross(e_.cast<S>());
+  using std::sqrt;
+  const Vec3<S> nu = m / sqrt(m.dot(m));
+  const double ce = std::cos(phi_), se = std::sin(phi_);
+  Vec3<S> t;
+  for (int i = 0; i < 3; ++i) t[i] = ce * e_[i] - se * nu[i];
+  return t;
+}
+
+template <class S>
+S SlopePenaltyTerm::conormal_mismatch(const discretisation::Jet<S>& x, const PointContext& c,
+                                      const Eigen::Matrix<S, 3, 1>& n,
+                                      const Eigen::Matrix<S, 3, 1>& target) const {
+  const Vec3<S> b = curve_tangent(x, c.edge_direction()).cross(target);
+  using std::sqrt;
+  return n.dot(b) / sqrt(b.dot(b));
 }
 
 template <class S>
 S SlopePenaltyTerm::density(const discretisation::Jet<S>& x, const PointContext& c) const {
   const double dS = curve_speed(c.X, c.edge_direction());
-  const Vec3<S> d = mismatch(x, c);
+  const Vec3<S> n = unit_normal(x);
+  const Vec3<S> t = target_normal(x, c);
+  const Vec3<S> d = n - t;
   S e = (0.5 * k_) * d.dot(d);
-  if (has_multipliers()) {
-    const int b = 3 * c.q;
-    for (int i = 0; i < 3; ++i) e += l_(c.element(), b + i) * d[i];
-  }
+  if (has_multipliers()) e += l_(c.element(), c.q) * conormal_mismatch(x, c, n, t);
   return dS * e;
 }
 
@@ -50,33 +53,38 @@ void SlopePenaltyTerm::set_multipliers(QuadratureField l) {
   l_ = std::move(l);
 }
 
-namespace {
-// Calls f(q, n - n*) at every quadrature point of the element.
-template <class F>
-void for_each_mismatch(const SlopePenaltyTerm& t, const ElementState& e, F&& f) {
+double SlopePenaltyTerm::edge_mismatch(const ElementState& e) const {
+  double sum = 0.0, length = 0.0;
   for (int q = 0; q < e.basis.quadrature_count(); ++q) {
     const BasisBlock B = e.basis.at(q);
     const discretisation::Jet<double> X = discretisation::make_jet<double>(e.X, B);
     const discretisation::Jet<double> x = discretisation::make_jet<double>(e.x, B);
-    f(q, Eigen::Vector3d(t.mismatch(x, PointContext{e, q, B, X})));
+    const PointContext c{e, q, B, X};
+    const double w = e.basis.weights[q] * curve_speed(X, c.edge_direction());
+    sum += w * conormal_mismatch(x, c, Eigen::Vector3d(unit_normal(x)),
+                                 Eigen::Vector3d(target_normal(x, c)));
+    length += w;
   }
+  return sum / length;
 }
-}  // namespace
 
-double SlopePenaltyTerm::condition_error(const ElementState& e) const {
+double SlopePenaltyTerm::point_mismatch(const ElementState& e) const {
   double worst = 0.0;
-  for_each_mismatch(*this, e, [&](int, const Eigen::Vector3d& d) { worst = std::max(worst, d.norm()); });
+  for (int q = 0; q < e.basis.quadrature_count(); ++q) {
+    const BasisBlock B = e.basis.at(q);
+    const discretisation::Jet<double> X = discretisation::make_jet<double>(e.X, B);
+    const discretisation::Jet<double> x = discretisation::make_jet<double>(e.x, B);
+    const PointContext c{e, q, B, X};
+    worst = std::max(worst, (unit_normal(x) - target_normal(x, c)).norm());
+  }
   return worst;
 }
 
 double SlopePenaltyTerm::update_multipliers(const ElementState& e) {
   if (!has_multipliers()) throw Error("slope penalty: no multiplier field to update");
-  double worst = 0.0;
-  for_each_mismatch(*this, e, [&](int q, const Eigen::Vector3d& d) {
-    for (int i = 0; i < 3; ++i) l_.at(e.element, 3 * q + i) += k_ * d[i];
-    worst = std::max(worst, d.norm());
-  });
-  return worst;
+  const double m = edge_mismatch(e);
+  for (int q = 0; q < e.basis.quadrature_count(); ++q) l_.at(e.element, q) += k_ * m;
+  return std::abs(m);
 }
 
 MEMSHELL_INSTANTIATE_POINTWISE_TERM(SlopePenaltyTerm);

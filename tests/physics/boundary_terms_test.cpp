@@ -125,12 +125,13 @@ TEST(SlopePenaltyTerm, AngleConvention) {
   EXPECT_NEAR(clamp.energy(ElementState{el.basis, x, flat, 0}), 0.5 * 5.0 * (2 - 2 * std::cos(phi)), 1e-12);
 }
 
-// A per-point multiplier field of two boundary edges (3 points, 3 components each) with
-// random values: the terms are evaluated on element 1, so the test also checks the indexing.
-QuadratureField random_rim_multipliers(unsigned seed, double scale) {
+// A per-point multiplier field of two boundary edges (3 points, `per_point` values each)
+// with random values: the terms are evaluated on element 1, so the test also checks the
+// indexing.
+QuadratureField random_rim_multipliers(unsigned seed, double scale, int per_point) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-scale, scale);
-  std::vector<std::vector<double>> v(2, std::vector<double>(9));
+  std::vector<std::vector<double>> v(2, std::vector<double>(3 * per_point));
   for (auto& e : v)
     for (auto& x : e) x = u(rng);
   return QuadratureField::from_values(v);
@@ -143,7 +144,7 @@ TEST(SlopePenaltyTerm, AugmentedLagrangianDerivatives) {
                                      : "slope_penalty + multipliers (reference normal)",
         [&] {
           auto t = std::make_unique<SlopePenaltyTerm>(20.0, target, Eigen::Vector3d(0.1, 0.2, 1.0), 0.4);
-          t->set_multipliers(random_rim_multipliers(60, 5.0));
+          t->set_multipliers(random_rim_multipliers(60, 5.0, 1));
           return t;
         },
         true, 61, 3, 1.0, 1);
@@ -157,32 +158,38 @@ TEST(PositionPenaltyTerm, AugmentedLagrangianDerivatives) {
       [] {
         auto t = std::make_unique<PositionPenaltyTerm>(QuadratureField(100.0), Domain::boundary,
                                                        Eigen::Vector3d(1, 0, 1));
-        t->set_multipliers(random_rim_multipliers(62, 3.0));
+        t->set_multipliers(random_rim_multipliers(62, 3.0, 3));
         return t;
       },
       true, 63, 3, 1.0, 1);
   MEMSHELL_EXPECT_FD_OK(err);
 }
 
-TEST(SlopePenaltyTerm, UzawaUpdateAddsPenaltyTimesMismatch) {
-  // Surface tilted by phi against a flat target: |n - n*| = 2 sin(phi/2) at every point;
-  // the multiplier term adds int l . (n - n*) dS, and one update adds k (n - n*).
+TEST(SlopePenaltyTerm, UzawaUpdateAddsPenaltyTimesEdgeMismatch) {
+  // Rim along +x, surface z = -tan(phi) y tilted by phi against a flat target (n* = z):
+  // n = (0, sin phi, cos phi), b* = unit(x cross z) = -y, so the slope mismatch is
+  // s = -sin(phi) at every point and |n - n*|^2 = 2 - 2 cos(phi).
   std::mt19937 rng(64);
   const auto el = testing::make_element(rng, true);
   const double phi = 0.3, k = 7.0;
   const Eigen::MatrixX3d x = el.points(plane({1, 0, 0}, {0, 1, -std::tan(phi)}));
   const ElementState s{el.basis, x, x, 1};
+  const double length = LineTensionTerm(1.0).energy(s);
   SlopePenaltyTerm t(k, SlopeTarget::angle, Eigen::Vector3d::UnitZ(), 0.0);
   EXPECT_THROW(t.update_multipliers(s), Error);
   const double plain = t.energy(s);
-  EXPECT_NEAR(t.condition_error(s), 2 * std::sin(phi / 2), 1e-12);
-  t.set_multipliers(QuadratureField(std::vector<int>{9, 9}, 0.0));
+  EXPECT_NEAR(plain, 0.5 * k * (2 - 2 * std::cos(phi)) * length, 1e-12);
+  EXPECT_NEAR(t.edge_mismatch(s), -std::sin(phi), 1e-12);
+  EXPECT_NEAR(t.point_mismatch(s), 2 * std::sin(phi / 2), 1e-12);
+  t.set_multipliers(QuadratureField(std::vector<int>{3, 3}, 0.0));
   EXPECT_NEAR(t.energy(s), plain, 1e-14);  // l = 0: the plain penalty
-  EXPECT_NEAR(t.update_multipliers(s), 2 * std::sin(phi / 2), 1e-12);
-  // After one update l = k d at each point: E = int (k d.d + k/2 d.d) dS = 3 x plain.
-  EXPECT_NEAR(t.energy(s), 3 * plain, 1e-12);
-  EXPECT_EQ(t.multipliers()(0, 0), 0.0);  // element 0 untouched
-  EXPECT_NE(t.multipliers()(1, 0), 0.0);
+  EXPECT_NEAR(t.update_multipliers(s), std::sin(phi), 1e-12);
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_NEAR(t.multipliers()(1, q), -k * std::sin(phi), 1e-12);  // one value per edge
+    EXPECT_EQ(t.multipliers()(0, q), 0.0);                           // element 0 untouched
+  }
+  // E = int [l s + k/2 |d|^2] dS with l s = k sin^2(phi).
+  EXPECT_NEAR(t.energy(s), plain + k * std::sin(phi) * std::sin(phi) * length, 1e-12);
   EXPECT_THROW(t.set_multipliers(QuadratureField(1.0)), Error);
 }
 

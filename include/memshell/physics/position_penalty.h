@@ -13,8 +13,12 @@
 // the sign of a restoring force's negative),
 //   E = int [ sum_c m_c l_c (x_c - x*_c) + (k / 2) sum_c m_c (x_c - x*_c)^2 ] dM,
 // l fixed during a Newton solve and updated between solves by Uzawa's rule
-// l_c <- l_c + k (x_c - x*_c) on the masked components (update_multipliers): the position
-// is then met to a tolerance with a moderate k. l = 0 is the plain penalty.
+// l_c <- l_c + k <x_c - x*_c> on the masked components, <.> the mean over the element
+// (update_multipliers; l stays constant on each element): the position is then met in the
+// mean over every rim edge with a moderate k. Per element and not per quadrature point
+// because three points per rim edge and three components are more conditions than the
+// limit surface has dofs there (about one control point per edge); see slope_penalty.h.
+// l = 0 is the plain penalty.
 
 #include <string>
 
@@ -48,13 +52,16 @@ class PositionPenaltyTerm final : public PointwiseTerm<PositionPenaltyTerm> {
   bool has_multipliers() const { return !l_.is_constant(); }
   QuadratureField& multipliers() { return l_; }
   const QuadratureField& multipliers() const { return l_; }
-  /// max over the element's points and masked components of |x_c - x*_c| (nm).
+  /// max over the masked components of |<x_c - x*_c>|, the element mean (nm).
   double condition_error(const ElementState& e) const;
-  /// Uzawa update l_c <- l_c + k (x_c - x*_c) (masked components; needs multipliers);
-  /// returns the condition error before the update (nm).
+  /// Uzawa update l_c <- l_c + <k> <x_c - x*_c> (masked components, same value at every
+  /// point of the element; needs multipliers); returns the condition error before (nm).
   double update_multipliers(const ElementState& e);
 
  private:
+  /// Element mean of the masked offset x - x* (nm) and, if mean_k, of k.
+  Eigen::Vector3d edge_mean_offset(const ElementState& e, double* mean_k) const;
+
   QuadratureField k_;
   Domain domain_;
   Eigen::Vector3d mask_;

@@ -17,13 +17,19 @@
 //    Using the current tangent keeps the condition invariant when the rim slides or turns
 //    within the plane. Requires tau not parallel to e.
 //
-// Augmented Lagrangian (optional, set_multipliers): with a multiplier vector l per rim
-// quadrature point (pN/nm * nm = pN, the reaction moment per unit rim length),
-//   E = int [ l . (n - n*) + (k / 2) |n - n*|^2 ] dS,
+// Augmented Lagrangian (optional, set_multipliers): one multiplier l per rim EDGE (stored at
+// its quadrature points, pN: the reaction moment per unit rim length) on the slope proper,
+// the conormal component s = n . b*, b* = unit(tau x n*), of the mismatch (n . tau = 0
+// and |n| = 1 leave it the only first-order condition):
+//   E = int [ l s + (k / 2) |n - n*|^2 ] dS,
 // l held fixed during a Newton solve and updated between solves by Uzawa's rule
-// l <- l + k (n - n*) (update_multipliers), so that the condition n = n* is met to a
-// tolerance while k stays moderate (a stiff k ill-conditions the tangent at a steep rim,
-// docs/cases/piezo_footprint.md section 5). l = 0 is the plain penalty.
+// l <- l + k <s>_edge (update_multipliers, <.> the edge mean), so that the slope is met in
+// the mean over every rim edge while k stays moderate (a stiff k ill-conditions the tangent
+// at a steep rim, docs/cases/piezo_footprint.md section 5). Why per edge and not per
+// quadrature point: the limit surface has about one dof per rim edge that turns the rim's
+// normal (the ghost ring), so pointwise conditions at three points per edge over-constrain
+// it; measured on the piezo annulus, per-point multipliers grow linearly over 24 updates
+// while max |n - n*| stalls at the interpolation floor (6e-3). l = 0 is the plain penalty.
 
 #include <string>
 
@@ -49,21 +55,29 @@ class SlopePenaltyTerm final : public PointwiseTerm<SlopePenaltyTerm> {
   void set_angle(double phi) { phi_ = phi; }
   double stiffness() const { return k_; }
 
-  /// The mismatch n - n* at a point (both targets), in the jet's scalar type.
+  /// The target normal n* at a point (both targets), in the jet's scalar type.
   template <class S>
-  Eigen::Matrix<S, 3, 1> mismatch(const discretisation::Jet<S>& x, const PointContext& c) const;
+  Eigen::Matrix<S, 3, 1> target_normal(const discretisation::Jet<S>& x,
+                                       const PointContext& c) const;
+  /// The slope mismatch s = n . unit(tau x n*) at a point (n, n* given).
+  template <class S>
+  S conormal_mismatch(const discretisation::Jet<S>& x, const PointContext& c,
+                      const Eigen::Matrix<S, 3, 1>& n, const Eigen::Matrix<S, 3, 1>& target) const;
 
-  /// Augmented Lagrangian: the multiplier field, three values per quadrature point
-  /// (element e of the term's domain, index 3 q + i for component i of l, pN). Throws
+  /// Augmented Lagrangian: the multiplier field, one value per quadrature point of the
+  /// term's domain (pN; the Uzawa updates keep it constant on each edge). Throws
   /// memshell::Error if it is not a per-point field.
   void set_multipliers(QuadratureField l);
   bool has_multipliers() const { return !l_.is_constant(); }
   QuadratureField& multipliers() { return l_; }
   const QuadratureField& multipliers() const { return l_; }
-  /// max |n - n*| over the element's quadrature points (dimensionless).
-  double condition_error(const ElementState& e) const;
-  /// Uzawa update l <- l + k (n - n*) on the element's points (needs multipliers); returns
-  /// max |n - n*| there before the update.
+  /// The edge mean <s> of the slope mismatch (dimensionless, ~ the angle error in rad): what
+  /// the Uzawa updates drive to zero.
+  double edge_mismatch(const ElementState& e) const;
+  /// max |n - n*| over the element's quadrature points (the pointwise error, including the
+  /// limit surface's interpolation error that no multiplier per edge removes).
+  double point_mismatch(const ElementState& e) const;
+  /// Uzawa update l <- l + k <s> on the element (needs multipliers); returns |<s>| before.
   double update_multipliers(const ElementState& e);
 
  private:
