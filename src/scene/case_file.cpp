@@ -391,7 +391,26 @@ SectionSchema boundary_schema() {
       {.name = "penalty",
        .kinds = kind_real,
        .unit = "pN/nm",
-       .help = "Penalty stiffness (default: the solver's exact enforcement)",
+       .help = "Penalty stiffness k of the position (the slope uses k h², h the mean edge "
+               "length); default 1e3 kB/h³ (slope 1e3 kB/h)",
+       .min = 0.0,
+       .min_exclusive = true},
+      {.name = "enforcement",
+       .kinds = kind_string,
+       .default_value = "\"penalty\"",
+       .help = "`penalty`: the rim's position (and slope) by penalty alone; `augmented`: "
+               "augmented Lagrangian, multipliers per rim edge (the slope's conormal mismatch, "
+               "the position's components, in the edge mean) added to the penalty and updated "
+               "by Uzawa (l ← l + k·mismatch) after each step until the conditions hold to "
+               "`tolerance` (at most 30 updates), so that a moderate `penalty` (e.g. 10) "
+               "imposes them: docs/cases/piezo_footprint.md",
+       .allowed = {"penalty", "augmented"}},
+      {.name = "tolerance",
+       .kinds = kind_real,
+       .default_value = "1e-4",
+       .help = "enforcement = `augmented`: stop the Uzawa updates when the edge means of the "
+               "slope mismatch n·unit(τ×n*) (≈ rad) and of |x − x*|/h are at most this on "
+               "every rim edge (h the mean edge length)",
        .min = 0.0,
        .min_exclusive = true},
   };
@@ -949,10 +968,17 @@ std::vector<BoundaryCondition> parse_boundaries(const std::vector<Section>& entr
     } else {
       s.forbid("direction", "applies only to conditions \"slope\" and \"roller\"");
     }
-    if (b.condition == T::free)
+    if (b.condition == T::free) {
       s.forbid("penalty", "has no meaning for a free edge");
-    else
+      s.forbid("enforcement", "has no meaning for a free edge");
+    } else {
       b.penalty = s.optional_real("penalty");
+      b.augmented = s.string("enforcement") == "augmented";
+    }
+    if (!b.augmented)
+      s.forbid("tolerance", "belongs to enforcement = \"augmented\" (the Uzawa updates)");
+    else
+      b.tolerance = s.real("tolerance");
     // Two entries naming the same loop the same way contradict each other; loops named
     // differently (index vs name) are compared once the mesh is known.
     for (std::size_t i = 0; i < out.size(); ++i) {

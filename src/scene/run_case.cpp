@@ -524,7 +524,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       bool stab_pending = relax_stabilisation && max_passes > 0 && !arc_length;
       double area_error = scene.local_area_error(state);
       bool area_pending = scene.has_local_area() && area_error > c.constraints.area_tolerance;
-      while (stab_pending || area_pending) {
+      // Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): the same loop
+      // updates their multipliers l <- l + k mismatch (Scene::update_rim_multipliers).
+      Scene::RimConditionError rim_error = scene.rim_condition_error(state);
+      bool rim_pending = scene.has_rim_multipliers() && !rim_error.met;
+      int rim_updates = 0;
+      while (stab_pending || area_pending || rim_pending) {
         if (stab_pending) {
           scene.set_reference_configuration(state.x);
           if (scene.rereferences_state()) assembly::Assembler::rereference(state);
@@ -535,16 +540,24 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           scene.update_local_area(state);
           ++uzawa;
         }
+        std::optional<std::vector<physics::QuadratureField>> rim_before;
+        if (rim_pending) {
+          rim_before = scene.rim_multipliers();
+          scene.update_rim_multipliers(state);
+          ++rim_updates;
+        }
         assembly::State trial = state;
         solver::NewtonResult nr = newton.solve(trial);
         if (!nr.converged()) {
           const std::string what =
               stab_pending ? "stabilisation pass " + std::to_string(passes + 2)
-                           : "local area Uzawa update " + std::to_string(uzawa);
+              : area_pending ? "local area Uzawa update " + std::to_string(uzawa)
+                             : "rim multiplier update " + std::to_string(rim_updates);
           const std::string note = what + " of step " + std::to_string(i) +
                                    " did not converge (" + nr.message +
                                    "); the step keeps the state of the pass before";
           if (lambda_before) scene.set_local_multipliers(*lambda_before);
+          if (rim_before) scene.set_rim_multipliers(*rim_before);
           log.warning(note);
           unrelaxed.push_back(note);
           break;
@@ -581,6 +594,25 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                 "step " + std::to_string(i) + ": local area J = 1 not reached after " +
                 std::to_string(kUzawaMax) + fmt(" Uzawa updates (max |J - 1| = %.3e > ", area_error) +
                 fmt("%.1e; raise constraints.area_modulus)", c.constraints.area_tolerance);
+            log.warning(note);
+            unrelaxed.push_back(note);
+          }
+        }
+        if (scene.has_rim_multipliers()) {
+          rim_error = scene.rim_condition_error(state);
+          log.debug(fmt("step %.0f: rim multiplier update %.0f, max |<s>| = %.3e, ",
+                        double(i), double(rim_updates), rim_error.slope) +
+                    fmt("max |<x - x*>| = %.3e nm, max |l_slope| = %.4g pN", rim_error.position,
+                        scene.max_slope_multiplier()));
+          rim_pending = !rim_error.met;
+          if (rim_pending && rim_updates == kUzawaMax) {
+            rim_pending = false;
+            const std::string note =
+                "step " + std::to_string(i) + ": rim conditions not met after " +
+                std::to_string(kUzawaMax) +
+                fmt(" multiplier updates (max |<s>| = %.3e, max |<x - x*>| = %.3e nm; "
+                    "raise boundary.N.penalty or boundary.N.tolerance)",
+                    rim_error.slope, rim_error.position);
             log.warning(note);
             unrelaxed.push_back(note);
           }
@@ -748,6 +780,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         rec.measures.emplace_back("local_area_tension_spread", scene.local_multiplier_spread());
         rec.measures.emplace_back("local_area_tension_rms", scene.local_multiplier_rms_deviation());
         rec.measures.emplace_back("local_area_updates", static_cast<double>(uzawa));
+      }
+      if (scene.has_rim_multipliers()) {
+        rec.measures.emplace_back("rim_slope_error", rim_error.slope);
+        rec.measures.emplace_back("rim_position_error", rim_error.position);
+        rec.measures.emplace_back("rim_slope_error_pointwise", rim_error.slope_pointwise);
+        rec.measures.emplace_back("rim_slope_multiplier_max", scene.max_slope_multiplier());
+        rec.measures.emplace_back("rim_multiplier_updates", static_cast<double>(rim_updates));
       }
       summary.steps.push_back(rec);
 

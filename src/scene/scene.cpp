@@ -246,6 +246,16 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     const double k_pos = bc.penalty && *bc.penalty > 0.0 ? *bc.penalty : k_pos_default;
     const double k_slope =
         bc.penalty && *bc.penalty > 0.0 ? *bc.penalty * h_ * h_ : k_slope_default;
+    // Augmented rims: multiplier fields on every boundary edge, three values per quadrature
+    // point for the position and one for the slope (the edges of other rims keep zeros and
+    // are never integrated by this rim's terms).
+    AugmentedRim aug;
+    std::vector<int> rim_counts, slope_counts;
+    if (bc.augmented)
+      for (const auto& e : bedges) {
+        rim_counts.push_back(3 * e.quadrature_count());
+        slope_counts.push_back(e.quadrature_count());
+      }
     if (bc.condition != T::free) {
       Eigen::Vector3d mask = Eigen::Vector3d::Ones();
       if (bc.condition == T::roller) {
@@ -259,20 +269,35 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
                            c.line("boundary[" + std::to_string(bi) + "].direction"));
         mask[axis] = 0.0;
       }
-      rb.terms.push_back(bind(std::make_unique<physics::PositionPenaltyTerm>(
-                                  physics::QuadratureField(k_pos), physics::Domain::boundary, mask),
-                              rb.edges));
+      auto p = std::make_unique<physics::PositionPenaltyTerm>(
+          physics::QuadratureField(k_pos), physics::Domain::boundary, mask);
+      if (bc.augmented) {
+        p->set_multipliers(physics::QuadratureField(rim_counts, 0.0));
+        aug.position = p.get();
+      }
+      rb.terms.push_back(bind(std::move(p), rb.edges));
       anchored |= anchors_position(bc);
     }
+    std::unique_ptr<physics::SlopePenaltyTerm> s;
     if (bc.condition == T::clamped) {
-      rb.terms.push_back(bind(std::make_unique<physics::SlopePenaltyTerm>(
-                                  k_slope, physics::SlopeTarget::reference_normal),
-                              rb.edges));
+      s = std::make_unique<physics::SlopePenaltyTerm>(k_slope,
+                                                      physics::SlopeTarget::reference_normal);
     } else if (bc.condition == T::slope) {
-      auto s = std::make_unique<physics::SlopePenaltyTerm>(
+      s = std::make_unique<physics::SlopePenaltyTerm>(
           k_slope, physics::SlopeTarget::angle, bc.direction, bc.angle_deg * kPi / 180.0);
       slopes_.emplace_back(static_cast<int>(bi), s.get());
+    }
+    if (s) {
+      if (bc.augmented) {
+        s->set_multipliers(physics::QuadratureField(slope_counts, 0.0));
+        aug.slope = s.get();
+      }
       rb.terms.push_back(bind(std::move(s), rb.edges));
+    }
+    if (bc.augmented && (aug.position || aug.slope)) {
+      aug.edges = rb.edges;
+      aug.tolerance = bc.tolerance;
+      augmented_.push_back(aug);
     }
     rims_.push_back(std::move(rb));
   }
@@ -561,6 +586,77 @@ void for_each_surface_element(const assembly::Assembler& A, const assembly::Stat
   }
 }
 }  // namespace
+
+namespace {
+// Calls f(edge index, ElementState) for the given boundary edges at state s.
+template <class F>
+void for_each_boundary_edge(const assembly::Assembler& A, const assembly::State& s,
+                            const std::vector<int>& edges, F&& f) {
+  const auto& elems = A.boundary_elements();
+  Eigen::MatrixX3d x, X;
+  for (int ei : edges) {
+    const auto& e = elems[static_cast<std::size_t>(ei)];
+    assembly::gather_controls(e, s, x, X);
+    f(ei, physics::ElementState{e, x, X, ei});
+  }
+}
+}  // namespace
+
+Scene::RimConditionError Scene::rim_condition_error(const assembly::State& s) const {
+  RimConditionError r;
+  for (const auto& a : augmented_) {
+    double slope = 0.0, position = 0.0;
+    for_each_boundary_edge(*assembler_, s, a.edges, [&](int, const physics::ElementState& es) {
+      if (a.slope) {
+        slope = std::max(slope, std::abs(a.slope->edge_mismatch(es)));
+        r.slope_pointwise = std::max(r.slope_pointwise, a.slope->point_mismatch(es));
+      }
+      if (a.position) position = std::max(position, a.position->condition_error(es));
+    });
+    r.slope = std::max(r.slope, slope);
+    r.position = std::max(r.position, position);
+    r.met = r.met && slope <= a.tolerance && position <= a.tolerance * h_;
+  }
+  return r;
+}
+
+void Scene::update_rim_multipliers(const assembly::State& s) {
+  for (auto& a : augmented_)
+    for_each_boundary_edge(*assembler_, s, a.edges, [&](int, const physics::ElementState& es) {
+      if (a.slope) a.slope->update_multipliers(es);
+      if (a.position) a.position->update_multipliers(es);
+    });
+}
+
+std::vector<physics::QuadratureField> Scene::rim_multipliers() const {
+  std::vector<physics::QuadratureField> l;
+  for (const auto& a : augmented_) {
+    l.push_back(a.position ? a.position->multipliers() : physics::QuadratureField(0.0));
+    l.push_back(a.slope ? a.slope->multipliers() : physics::QuadratureField(0.0));
+  }
+  return l;
+}
+
+void Scene::set_rim_multipliers(const std::vector<physics::QuadratureField>& l) {
+  if (l.size() != 2 * augmented_.size())
+    throw Error("rim multipliers: " + std::to_string(l.size()) + " fields for " +
+                std::to_string(augmented_.size()) + " augmented rims");
+  for (std::size_t i = 0; i < augmented_.size(); ++i) {
+    if (augmented_[i].position) augmented_[i].position->set_multipliers(l[2 * i]);
+    if (augmented_[i].slope) augmented_[i].slope->set_multipliers(l[2 * i + 1]);
+  }
+}
+
+double Scene::max_slope_multiplier() const {
+  double m = 0.0;
+  for (const auto& a : augmented_) {
+    if (!a.slope) continue;
+    const auto& l = a.slope->multipliers();
+    for (int e : a.edges)
+      for (int q = 0; q < l.point_count(e); ++q) m = std::max(m, std::abs(l(e, q)));
+  }
+  return m;
+}
 
 double Scene::local_area_modulus() const { return local_area_ ? local_area_->modulus() : 0.0; }
 

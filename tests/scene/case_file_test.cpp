@@ -237,6 +237,44 @@ TEST(CaseFile, ContradictoryKeys) {
             "material.H0");
 }
 
+TEST(CaseFile, RimEnforcement) {
+  // Default: penalty alone; "augmented" with its tolerance; strict checks of both keys.
+  const auto plain = load_case_from_string(kGood, "test.toml", {}).model;
+  EXPECT_FALSE(plain.boundaries[0].augmented);
+  const auto al = load_case_from_string(
+                      replace(kGood, "condition = \"clamped\"",
+                              "condition = \"clamped\"\nenforcement = \"augmented\"\n"
+                              "penalty = 10.0\ntolerance = 1e-5"),
+                      "test.toml", {})
+                      .model;
+  EXPECT_TRUE(al.boundaries[0].augmented);
+  EXPECT_EQ(al.boundaries[0].tolerance, 1e-5);
+  EXPECT_EQ(load_case_from_string(kGood, "test.toml",
+                                  {"boundary.0.enforcement=\"augmented\""})
+                .model.boundaries[0]
+                .tolerance,
+            1e-4);
+  EXPECT_EQ(error_of(replace(kGood, "condition = \"clamped\"",
+                             "condition = \"clamped\"\ntolerance = 1e-5"),
+                     "enforcement = \"augmented\"")
+                .key,
+            "boundary[0].tolerance");
+  EXPECT_EQ(error_of(replace(kGood, "condition = \"clamped\"",
+                             "condition = \"clamped\"\nenforcement = \"lagrange\""))
+                .key,
+            "boundary[0].enforcement");
+  EXPECT_EQ(error_of(replace(kGood, "condition = \"clamped\"",
+                             "condition = \"free\"\nenforcement = \"augmented\""),
+                     "free edge")
+                .key,
+            "boundary[0].enforcement");
+  EXPECT_EQ(error_of(replace(kGood, "condition = \"clamped\"",
+                             "condition = \"clamped\"\nenforcement = \"augmented\"\n"
+                             "tolerance = 0.0"))
+                .key,
+            "boundary[0].tolerance");
+}
+
 TEST(CaseFile, ContinuationParameter) {
   const std::string base = replace(kGood, "[continuation]\nsteps = 4",
                                    "[continuation]\nparameter = \"constraints.tension\"\n"

@@ -240,5 +240,49 @@ TEST(PiezoFootprintCase, SlopeRampReachesSeventyDegrees) {
   }
 }
 
+TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
+  // gamma = 0.1 pN/nm (lambda = 12.2 nm), the slope ramped 25 -> 50 -> 70 degrees with the
+  // augmented-Lagrangian rim (penalty 10 pN/nm^2, 17x softer than the default here; the
+  // multipliers per rim edge make the slope exact in the edge mean) and the `initial` shear
+  // reference with mu = 2 gamma (docs/cases/piezo_footprint.md section 5). With the plain
+  // penalty 100 the same ramp stalls at 30 degrees on the R = 60 nm, edge 3 -> 8 mesh
+  // (relative residual 2.4e-5, shift 70, 50 iterations); this coarse mesh (R = 50 nm,
+  // edge 4 -> 10 nm, 750 dofs) keeps the test fast.
+  const RunResult r = run_piezo(
+      {"constraints.tension=0.1", "mesh.outer=50.0", "mesh.edge_length=4.0",
+       "mesh.edge_length_outer=10.0", "boundary.0.penalty=10.0",
+       "boundary.0.enforcement=\"augmented\"", "material.stabilisation.reference=\"initial\"",
+       "material.stabilisation.mu=0.2", "continuation.values=[25.0, 50.0, 70.0]",
+       "output.formats=[]"},
+      "augmented_seventy");
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  ASSERT_EQ(r.summary.steps.size(), 3u);
+  const auto m = [](const output::StepRecord& st, const std::string& n) { return test::measure(st, n); };
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& st = r.summary.steps[i];
+    SCOPED_TRACE("step " + std::to_string(i));
+    // The Uzawa updates met the slope and the position in every edge mean.
+    EXPECT_LE(m(st, "rim_slope_error"), 1e-4);
+    EXPECT_LE(m(st, "rim_position_error"), 1e-4 * 10.0);
+    EXPECT_GE(m(st, "rim_multiplier_updates"), 1.0);
+    // The pointwise mismatch keeps the limit surface's interpolation error (measured 3-4e-2
+    // on this mesh): the reason the multipliers act per edge.
+    EXPECT_GT(m(st, "rim_slope_error_pointwise"), 10 * m(st, "rim_slope_error"));
+    ASSERT_TRUE(st.negative_eigenvalues.has_value());
+    EXPECT_EQ(*st.negative_eigenvalues, 0);
+    EXPECT_LT(m(st, "rim_m3"), 2e-2);  // measured 5.8e-3 .. 8.9e-3 (mesh level)
+    if (i > 0) {
+      const auto& prev = r.summary.steps[i - 1];
+      EXPECT_GT(-m(st, "z_outer"), -m(prev, "z_outer") + 1.0);  // measured 3.57, 6.81, 9.06
+      EXPECT_LT(m(st, "footprint"), m(prev, "footprint"));     // 32.10, 30.96, 29.63 nm
+      // The reaction moment per unit rim length grows with the slope.
+      EXPECT_GT(m(st, "rim_slope_multiplier_max"), m(prev, "rim_slope_multiplier_max"));
+    }
+  }
+  // 70 degrees: u(a) within 1 % of the finer, larger annulus (R = 60 nm, edge 3 -> 8 nm, the
+  // same rim condition: 9.126 nm; measured here 9.057).
+  EXPECT_NEAR(-m(r.summary.steps[2], "z_outer"), 9.126, 0.01 * 9.126);
+}
+
 }  // namespace
 }  // namespace memshell::scene

@@ -99,6 +99,12 @@ struct BoundaryCondition {
   Eigen::Vector3d direction =
       Eigen::Vector3d::UnitZ();   ///< slope: reference normal; roller: the free direction
   std::optional<double> penalty;  ///< pN/nm (0/absent = the solver's default enforcement)
+  /// enforcement = "augmented": multipliers per rim edge for the position and slope
+  /// conditions, updated by Uzawa between Newton solves (slope_penalty.h).
+  bool augmented = false;
+  /// augmented: the Uzawa updates stop when the edge means of the slope mismatch
+  /// n . unit(tau x n*) and of |x_c − x*_c| / h (h the mean edge length) are at most this.
+  double tolerance = 1e-4;
 };
 
 /// [[load]]

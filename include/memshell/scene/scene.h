@@ -71,6 +71,7 @@
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/mesh/triangle_mesh.h"
 #include "memshell/physics/term.h"
+#include "memshell/physics/quadrature_field.h"
 #include "memshell/scene/case.h"
 
 namespace memshell::physics {
@@ -81,6 +82,7 @@ class ShearStabilisationTerm;
 class SurfaceForceTerm;
 class BandPressureTerm;
 class SlopePenaltyTerm;
+class PositionPenaltyTerm;
 class LocalAreaTerm;
 class QuadratureField;
 }  // namespace memshell::physics
@@ -201,6 +203,28 @@ class Scene {
   std::vector<double> local_multiplier_values() const;
   void set_local_multiplier_values(const std::vector<double>& values);
 
+  /// Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): multipliers per rim
+  /// quadrature point on the position and slope penalties, fixed during a Newton solve.
+  bool has_rim_multipliers() const { return !augmented_.empty(); }
+  /// The rim conditions' mismatch at state s over the augmented rims' edges: max |<s>|
+  /// (slope, the edge mean of n . unit(tau x n*), ~ rad), max |<x_c - x*_c>| (position, nm),
+  /// both what the multipliers per edge drive to zero, and whether every augmented rim meets
+  /// its tolerance (position relative to h); slope_pointwise = max |n - n*| over the
+  /// quadrature points (information: it keeps the limit surface's interpolation error).
+  struct RimConditionError {
+    double slope = 0.0, position = 0.0, slope_pointwise = 0.0;
+    bool met = true;
+  };
+  RimConditionError rim_condition_error(const assembly::State& s) const;
+  /// One Uzawa update l <- l + k <mismatch> on every edge of the augmented rims.
+  void update_rim_multipliers(const assembly::State& s);
+  /// The multiplier fields of the augmented rims (position, slope per rim; for rollback of
+  /// a failed re-solve), and their restore (same scene).
+  std::vector<physics::QuadratureField> rim_multipliers() const;
+  void set_rim_multipliers(const std::vector<physics::QuadratureField>& l);
+  /// Largest |l| of the slope multipliers (pN, the reaction moment per unit rim length).
+  double max_slope_multiplier() const;
+
   /// H0 (1/nm) of the last applied case's field (or constant) at reference points (output:
   /// display vertices), with the field's coordinate (coat_coordinate.h).
   std::vector<double> H0_at(const std::vector<Eigen::Vector3d>& reference_points) const;
@@ -238,6 +262,13 @@ class Scene {
   };
   std::vector<LoadHandle> loads_;
   std::vector<std::pair<int, physics::SlopePenaltyTerm*>> slopes_;  // boundary index, term
+  struct AugmentedRim {
+    std::vector<int> edges;                          // boundary edge indices
+    physics::PositionPenaltyTerm* position = nullptr;
+    physics::SlopePenaltyTerm* slope = nullptr;      // null for pinned / roller rims
+    double tolerance = 1e-6;
+  };
+  std::vector<AugmentedRim> augmented_;
   std::unique_ptr<physics::Term> area_quantity_, volume_quantity_;
 
   Eigen::MatrixX3d X0_;                  // initial control points
