@@ -275,7 +275,8 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
       const auto& prev = r.summary.steps[i - 1];
       EXPECT_GT(-m(st, "z_outer"), -m(prev, "z_outer") + 1.0);  // measured 3.57, 6.81, 9.06
       EXPECT_LT(m(st, "footprint"), m(prev, "footprint"));     // 32.10, 30.96, 29.63 nm
-      // The reaction moment per unit rim length grows with the slope.
+      // The multiplier (the edge-mean part of the reaction moment per unit rim length)
+      // grows with the slope.
       EXPECT_GT(m(st, "rim_slope_multiplier_max"), m(prev, "rim_slope_multiplier_max"));
     }
   }

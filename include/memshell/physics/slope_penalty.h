@@ -18,7 +18,8 @@
 //    within the plane. Requires tau not parallel to e.
 //
 // Augmented Lagrangian (optional, set_multipliers): one multiplier l per rim EDGE (stored at
-// its quadrature points, pN: the reaction moment per unit rim length) on the slope proper,
+// its quadrature points, pN: the part of the reaction moment per unit rim length that the
+// penalty's k s does not carry; it depends on k) on the slope proper,
 // the conormal component s = n . b*, b* = unit(tau x n*), of the mismatch (n . tau = 0
 // and |n| = 1 leave it the only first-order condition):
 //   E = int [ l s + (k / 2) |n - n*|^2 ] dS,

@@ -222,7 +222,8 @@ class Scene {
   /// a failed re-solve), and their restore (same scene).
   std::vector<physics::QuadratureField> rim_multipliers() const;
   void set_rim_multipliers(const std::vector<physics::QuadratureField>& l);
-  /// Largest |l| of the slope multipliers (pN, the reaction moment per unit rim length).
+  /// Largest |l| of the slope multipliers (pN: the edge-mean part of the reaction moment per
+  /// unit rim length; the penalty carries the rest, so it depends on k).
   double max_slope_multiplier() const;
 
   /// H0 (1/nm) of the last applied case's field (or constant) at reference points (output:
