@@ -244,10 +244,12 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
   // gamma = 0.1 pN/nm (lambda = 12.2 nm), the slope ramped 25 -> 50 -> 70 degrees with the
   // augmented-Lagrangian rim (penalty 10 pN/nm^2, 17x softer than the default here; the
   // multipliers per rim edge make the slope exact in the edge mean) and the `initial` shear
-  // reference with mu = 2 gamma (docs/cases/piezo_footprint.md section 5). With the plain
-  // penalty 100 the same ramp stalls at 30 degrees on the R = 60 nm, edge 3 -> 8 mesh
-  // (relative residual 2.4e-5, shift 70, 50 iterations); this coarse mesh (R = 50 nm,
-  // edge 4 -> 10 nm, 750 dofs) keeps the test fast.
+  // reference with mu = 2 gamma (docs/cases/piezo_footprint.md section 5b). With the plain
+  // penalty 100 the tangent is indefinite in most iterations on the R = 60 nm, edge 3 -> 8
+  // mesh (52 Newton iterations at 30 degrees, 30 of them at a relative residual of 2.4e-5
+  // with a diagonal shift of 50-76), and a plain soft penalty imposes the slope loosely;
+  // this coarse mesh (R = 50 nm, edge 4 -> 10 nm, 750 dofs) keeps the test fast. Without
+  // the augmented rim the test fails (the keys and the rim_* measures do not exist).
   const RunResult r = run_piezo(
       {"constraints.tension=0.1", "mesh.outer=50.0", "mesh.edge_length=4.0",
        "mesh.edge_length_outer=10.0", "boundary.0.penalty=10.0",
