@@ -238,6 +238,14 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       throw InputError("constraints.area = \"local\" (Uzawa updates between steps) is not "
                        "supported with continuation.method = \"arc_length\"",
                        c.file, "continuation.method", c.line("continuation.method"));
+    // The same for the rim multipliers: their re-solves are at fixed parameter, singular
+    // at the limit points arc length is for.
+    for (std::size_t bi = 0; bi < c.boundaries.size(); ++bi)
+      if (c.boundaries[bi].augmented)
+        throw InputError("boundary.enforcement = \"augmented\" (Uzawa updates between steps) "
+                         "is not supported with continuation.method = \"arc_length\"",
+                         c.file, "boundary[" + std::to_string(bi) + "].enforcement",
+                         c.line("boundary[" + std::to_string(bi) + "].enforcement"));
   }
   const std::vector<Measure> measures = supported_measures(c, log);
 
