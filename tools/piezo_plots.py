@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Figures and results tables of docs/cases/piezo_footprint.md from the out/piezo/* runs.
 
-  piezo_plots.py OUT_DIR IMG_DIR      (tools/piezo-sweep calls it)
+  piezo_plots.py OUT_DIR IMG_DIR [--phi70]   (tools/piezo-sweep calls it; --phi70: only
+                                             piezo_footprint_phi70.png)
 Reads each run's history.csv, summary.json, steps/*.vtp and time.txt; writes
 piezo_profiles.png, piezo_footprint_vs_tension.png, piezo_monge.png (and piezo_phi70.png
-when the 70 degree run has steps) into IMG_DIR and prints markdown tables.
+when the 70 degree run has steps; piezo_footprint_phi70.png from the phi70_g* ramps)
+into IMG_DIR and prints markdown tables.
 """
 import csv
 import glob
@@ -56,8 +58,44 @@ def profile(vtp):
     return R, r, u
 
 
+def phi70_footprint(out, img):
+    """Footprint and u(a) against tension at 10, 40, 70 degrees from the phi70_g* ramps
+    (piezo_footprint_phi70.png), with the linear Monge footprint (phi-independent)."""
+    pts = {}
+    for run in sorted(glob.glob(os.path.join(out, "phi70_g*"))):
+        d = load(run)
+        if d is None:
+            continue
+        g = float(os.path.basename(run)[len("phi70_g"):])
+        for row in d["h"]:
+            pts.setdefault(float(row["parameter"]), []).append(
+                (g, float(row["footprint"]), -float(row["z_outer"])))
+    if not pts:
+        return
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for phi in (10.0, 40.0, 70.0):
+        if phi not in pts:
+            continue
+        p = sorted(pts[phi])
+        ax1.plot([x[0] for x in p], [x[1] for x in p], "o-", label="φ = %g°" % phi)
+        ax2.plot([x[0] for x in p], [x[2] for x in p], "o-", label="φ = %g°" % phi)
+    gg = np.geomspace(0.008, 1.2, 60)
+    ax1.plot(gg, [Monge(A, 200.0, KB, x, 5.0).footprint() for x in gg], "k--", lw=1,
+             label="linear Monge (R = 200 nm)")
+    for ax in (ax1, ax2):
+        ax.set_xscale("log")
+        ax.set_xlabel("tension γ (pN/nm)")
+        ax.legend(fontsize=8)
+    ax1.set_ylabel("footprint radius (nm)")
+    ax1.set_title("Footprint (u = 10 % of u(a)), augmented rim")
+    ax2.set_ylabel("u(a) (nm)")
+    ax2.set_title("Height of the dome edge above the reservoir")
+    save(fig, os.path.join(img, "piezo_footprint_phi70.png"))
+
+
 def main(out, img):
     os.makedirs(img, exist_ok=True)
+    phi70_footprint(out, img)
     rows = []
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     fps = []
@@ -187,4 +225,8 @@ def main(out, img):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    if len(sys.argv) > 3 and sys.argv[3] == "--phi70":  # only the 70-degree footprint figure
+        os.makedirs(sys.argv[2], exist_ok=True)
+        phi70_footprint(sys.argv[1], sys.argv[2])
+    else:
+        main(sys.argv[1], sys.argv[2])
