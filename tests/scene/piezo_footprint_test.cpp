@@ -240,5 +240,89 @@ TEST(PiezoFootprintCase, SlopeRampReachesSeventyDegrees) {
   }
 }
 
+TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
+  // gamma = 0.1 pN/nm (lambda = 12.2 nm), the slope ramped 25 -> 50 -> 70 degrees with the
+  // augmented-Lagrangian rim (penalty 10 pN/nm^2, 17x softer than the default here; the
+  // multipliers per rim edge make the slope exact in the edge mean) and the `initial` shear
+  // reference with mu = 2 gamma (docs/cases/piezo_footprint.md section 5b). With the plain
+  // penalty 100 the tangent is indefinite in most iterations on the R = 60 nm, edge 3 -> 8
+  // mesh (52 Newton iterations at 30 degrees, 30 of them at a relative residual of 2.4e-5
+  // with a diagonal shift of 50-76), and a plain soft penalty imposes the slope loosely;
+  // this coarse mesh (R = 50 nm, edge 4 -> 10 nm, 750 dofs) keeps the test fast. Without
+  // the augmented rim the test fails (the keys and the rim_* measures do not exist).
+  const RunResult r = run_piezo(
+      {"constraints.tension=0.1", "mesh.outer=50.0", "mesh.edge_length=4.0",
+       "mesh.edge_length_outer=10.0", "boundary.0.penalty=10.0",
+       "boundary.0.enforcement=\"augmented\"", "material.stabilisation.reference=\"initial\"",
+       "material.stabilisation.mu=0.2", "continuation.values=[25.0, 50.0, 70.0]",
+       "output.formats=[]"},
+      "augmented_seventy");
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  ASSERT_EQ(r.summary.steps.size(), 3u);
+  const auto m = [](const output::StepRecord& st, const std::string& n) { return test::measure(st, n); };
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& st = r.summary.steps[i];
+    SCOPED_TRACE("step " + std::to_string(i));
+    // The Uzawa updates met the slope and the position in every edge mean.
+    EXPECT_LE(m(st, "rim_slope_error"), 1e-4);
+    EXPECT_LE(m(st, "rim_position_error"), 1e-4 * 10.0);
+    EXPECT_GE(m(st, "rim_multiplier_updates"), 1.0);
+    // The pointwise mismatch keeps the limit surface's interpolation error (measured 3-4e-2
+    // on this mesh): the reason the multipliers act per edge.
+    EXPECT_GT(m(st, "rim_slope_error_pointwise"), 10 * m(st, "rim_slope_error"));
+    ASSERT_TRUE(st.negative_eigenvalues.has_value());
+    EXPECT_EQ(*st.negative_eigenvalues, 0);
+    EXPECT_LT(m(st, "rim_m3"), 2e-2);  // measured 5.8e-3 .. 8.9e-3 (mesh level)
+    if (i > 0) {
+      const auto& prev = r.summary.steps[i - 1];
+      EXPECT_GT(-m(st, "z_outer"), -m(prev, "z_outer") + 1.0);  // measured 3.57, 6.81, 9.06
+      EXPECT_LT(m(st, "footprint"), m(prev, "footprint"));     // 32.10, 30.96, 29.63 nm
+      // The multiplier (the edge-mean part of the reaction moment per unit rim length)
+      // grows with the slope.
+      EXPECT_GT(m(st, "rim_slope_multiplier_max"), m(prev, "rim_slope_multiplier_max"));
+    }
+  }
+  // 70 degrees: u(a) within 1 % of the finer, larger annulus (R = 60 nm, edge 3 -> 8 nm, the
+  // same rim condition: 9.126 nm; measured here 9.057).
+  EXPECT_NEAR(-m(r.summary.steps[2], "z_outer"), 9.126, 0.01 * 9.126);
+}
+
+TEST(PiezoFootprintCase, AugmentedRimIsRefusedWithArcLength) {
+  // Its Uzawa re-solves are at fixed parameter (singular at a limit point).
+  const std::string text = R"([mesh]
+generator = "disk"
+radius = 10.0
+edge_length = 2.5
+[material]
+kB = 20.0
+[constraints]
+tension = 0.1
+[[boundary]]
+loop = "outer"
+condition = "clamped"
+enforcement = "augmented"
+[[load]]
+type = "patch_force"
+center = [0.0, 0.0, 0.0]
+radius = 5.0
+value = 0.0
+[continuation]
+method = "arc_length"
+parameter = "load.0.value"
+start = 0.0
+stop = 1.0
+)";
+  RunSettings rs;
+  rs.out_dir = test::fresh_dir("piezo", "augmented_arc_length");
+  rs.quiet = true;
+  try {
+    run_case(load_case_from_string(text, "arc.toml"), rs, Log());
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "boundary[0].enforcement") << e.what();
+    EXPECT_GT(e.line(), 0) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace memshell::scene
