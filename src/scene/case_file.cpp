@@ -367,13 +367,15 @@ SectionSchema constraints_schema() {
        .min_exclusive = true},
       {.name = "local_area_form",
        .kinds = kind_string,
-       .default_value = "\"pointwise\"",
+       .default_value = "\"subgrid\"",
        .help = "area = `local`: `weak` holds ∫ N_a (J−1) dA = 0 for the P1 hat N_a of every node "
-               "(one multiplier per node, penalty K_a g_a²/(2 m_a)); `pointwise` holds J = 1 at "
-               "every quadrature point (over-constrained: an oscillating multiplier). Stable: `weak` "
-               "with `local_area_mesh = \"input\"` and `mesh.refine = 1`; `weak` on the "
-               "unrefined control mesh can fail Newton at small mu (docs/solver.md)",
-       .allowed = {"weak", "pointwise"}},
+               "(one multiplier per node, penalty K_a g_a²/(2 m_a)); `subgrid` (the stable "
+               "pair) is `weak` with the hats of the input mesh and the displacement on the "
+               "control mesh subdivided once (`mesh.refine` >= 1 implied: 4x the dofs); "
+               "`pointwise` holds J = 1 at every quadrature point (over-constrained: an "
+               "oscillating multiplier and a stiffened shape); `weak` on the unrefined control "
+               "mesh can fail Newton at small mu (docs/solver.md)",
+       .allowed = {"subgrid", "weak", "pointwise"}},
       {.name = "local_area_mesh",
        .kinds = kind_string,
        .default_value = "\"control\"",
@@ -944,7 +946,8 @@ Constraints parse_constraints(const Section& s) {
   k.area_modulus = s.optional_real("area_modulus");
   k.area_tolerance = s.real("area_tolerance");
   k.local_area_form = enum_of<Constraints::LocalAreaForm>(
-      s.string("local_area_form"), {{"weak", Constraints::LocalAreaForm::weak},
+      s.string("local_area_form"), {{"subgrid", Constraints::LocalAreaForm::subgrid},
+                                    {"weak", Constraints::LocalAreaForm::weak},
                                     {"pointwise", Constraints::LocalAreaForm::pointwise}});
   k.local_area_mesh = enum_of<Constraints::LocalAreaMesh>(
       s.string("local_area_mesh"), {{"control", Constraints::LocalAreaMesh::control},
@@ -955,8 +958,10 @@ Constraints parse_constraints(const Section& s) {
              "area_modulus, area_tolerance, local_area_form and local_area_mesh belong to "
              "area = \"local\" (the augmented Lagrangian of J = 1); remove them or set "
              "area = \"local\"");
-  if (k.local_area_form == Constraints::LocalAreaForm::pointwise && s.has("local_area_mesh"))
-    s.fail("local_area_mesh", "local_area_mesh belongs to local_area_form = \"weak\"");
+  if (k.local_area_form != Constraints::LocalAreaForm::weak && s.has("local_area_mesh"))
+    s.fail("local_area_mesh",
+           "local_area_mesh belongs to local_area_form = \"weak\" (\"subgrid\" always uses "
+           "the input mesh's hats)");
   if (k.reduced_volume && k.volume != Constraints::Volume::none)
     s.fail("reduced_volume", "give either 'volume' or 'reduced_volume', not both");
   if (k.reduced_volume && k.area == A::none)

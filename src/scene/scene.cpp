@@ -107,7 +107,10 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
   so.fit = c.mesh.fit == MeshSpec::Fit::control       ? discretisation::FitMode::control
            : c.mesh.fit == MeshSpec::Fit::interpolate ? discretisation::FitMode::interpolate
                                                       : discretisation::FitMode::normal_interpolate;
-  so.control.min_subdivision_steps = c.mesh.refine;
+  // The subgrid local-area pair needs the displacement one level finer than the hats.
+  const bool subgrid_area = c.constraints.area == Constraints::Area::local &&
+                            c.constraints.local_area_form == Constraints::LocalAreaForm::subgrid;
+  so.control.min_subdivision_steps = subgrid_area ? std::max(c.mesh.refine, 1) : c.mesh.refine;
   surface_ = std::make_unique<discretisation::LoopSurface>(mesh_, so);
   X0_ = surface_->control_points();
   ref_limit_ = surface_->limit_positions();
@@ -385,8 +388,9 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     const double Ka = c.constraints.area_modulus
                           ? *c.constraints.area_modulus
                           : std::max(kLocalAreaFactor * kB / (h_ * h_), 100.0 * gamma_max);
-    if (c.constraints.local_area_form == Constraints::LocalAreaForm::weak) {
-      const auto where = c.constraints.local_area_mesh == Constraints::LocalAreaMesh::input
+    if (c.constraints.local_area_form != Constraints::LocalAreaForm::pointwise) {
+      const auto where = subgrid_area || c.constraints.local_area_mesh ==
+                                             Constraints::LocalAreaMesh::input
                              ? discretisation::MultiplierMesh::input
                              : discretisation::MultiplierMesh::control;
       try {
@@ -394,8 +398,9 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
             discretisation::build_node_patches(surface_->control_mesh(), surface_->patches(),
                                                surface_->elements(), where));
       } catch (const InputError& e) {
-        throw InputError(e.what(), c.file, "constraints.local_area_mesh",
-                         c.line("constraints.local_area_mesh"));
+        // The subgrid pair has no local_area_mesh key: its only setting is mesh.refine.
+        const char* key = subgrid_area ? "mesh.refine" : "constraints.local_area_mesh";
+        throw InputError(e.what(), c.file, key, c.line(key));
       }
       auto t = std::make_unique<physics::WeakLocalAreaTerm>(Ka, node_patches_);
       weak_area_ = t.get();

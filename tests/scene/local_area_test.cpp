@@ -26,6 +26,13 @@ namespace {
 std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("local_area_test", name); }
 using test::measure;
 
+// The case text with the pointwise form (J = 1 at every quadrature point) instead of the
+// default subgrid pair: the tests of the pointwise term and its Uzawa loop.
+std::string pointwise(std::string text) {
+  return text.replace(text.find("area = \"local\""), 14,
+                      "area = \"local\"\nlocal_area_form = \"pointwise\"");
+}
+
 RunResult run(const std::string& text, const std::string& name) {
   const LoadedCase lc = load_case_from_string(text, name + ".toml");
   RunSettings rs;
@@ -43,7 +50,7 @@ const char* kEllipsoid =
     "[output]\nformats = []\n";
 
 TEST(LocalArea, SceneBuildsTheTermAndKeepsTheReference) {
-  const LoadedCase lc = load_case_from_string(kEllipsoid, "ellipsoid.toml");
+  const LoadedCase lc = load_case_from_string(pointwise(kEllipsoid), "ellipsoid.toml");
   Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
   EXPECT_TRUE(scene.has_local_area());
   EXPECT_FALSE(scene.rereferences_state()) << "J is measured against the initial surface";
@@ -59,7 +66,7 @@ TEST(LocalArea, SceneBuildsTheTermAndKeepsTheReference) {
 }
 
 TEST(LocalArea, EllipsoidRelaxesAtFixedLocalAreaAndVolume) {
-  const RunResult r = run(kEllipsoid, "ellipsoid");
+  const RunResult r = run(pointwise(kEllipsoid), "ellipsoid");
   ASSERT_TRUE(r.converged);
   ASSERT_EQ(r.summary.steps.size(), 1u);
   const auto& f = r.summary.steps.back();
@@ -71,7 +78,7 @@ TEST(LocalArea, EllipsoidRelaxesAtFixedLocalAreaAndVolume) {
   EXPECT_LE(err, 1e-6);
   EXPECT_EQ(r.summary.reason.find("Uzawa"), std::string::npos) << r.summary.reason;
   // Total area = integral of J dA over the reference: unchanged to the tolerance.
-  const LoadedCase lc = load_case_from_string(kEllipsoid, "ellipsoid.toml");
+  const LoadedCase lc = load_case_from_string(pointwise(kEllipsoid), "ellipsoid.toml");
   Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
   EXPECT_NEAR(f.area / scene.initial_area(), 1.0, 1e-6);
   EXPECT_NEAR(*f.volume / scene.initial_volume(), 1.0, 1e-8);
@@ -88,7 +95,7 @@ TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceMeanTension) {
   // Helfrich sphere of radius R at fixed area, free volume: E = 4 pi kB (1 - H0 R)^2 +
   // lambda (A - A0) is stationary in R for lambda = kB H0 (1 - H0 R) / R (the Laplace law
   // with p = 0); kB = 20, H0 = 0.05, R = 10: lambda = 0.05 pN/nm.
-  const std::string text = kSphereH0;
+  const std::string text = pointwise(kSphereH0);
   const RunResult r = run(text, "sphere_h0");
   ASSERT_TRUE(r.converged);
   const auto& f = r.summary.steps.back();
@@ -129,11 +136,18 @@ TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceMeanTension) {
 // The assertions (rms < 2 % of the mean, energy within 5e-4 of the global-area value) fail
 // with the pointwise form on both counts.
 TEST(LocalArea, MultiplierFieldOnTheSphereIsUniform) {
+  // The default form (local_area_form = "subgrid") is this pair: no refine key needed.
+  std::string weak = kSphereH0;
+  weak.replace(weak.find("level = 2"), 9, "level = 1");
+  {
+    const LoadedCase lc = load_case_from_string(weak, "sphere.toml");
+    EXPECT_EQ(lc.model.constraints.local_area_form, Constraints::LocalAreaForm::subgrid);
+    Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
+    EXPECT_TRUE(scene.has_weak_local_area());
+    EXPECT_EQ(scene.surface().control_count(), 162u);  // subdivided once: 42 -> 162
+  }
   std::string text = kSphereH0;
   text.replace(text.find("level = 2"), 9, "level = 1\nrefine = 1");
-  std::string weak = text;
-  weak.replace(weak.find("area = \"local\""), 14,
-               "area = \"local\"\nlocal_area_form = \"weak\"\nlocal_area_mesh = \"input\"");
   const RunResult r = run(weak, "sphere_h0_uniform");
   ASSERT_TRUE(r.converged);
   const auto& f = r.summary.steps.back();
@@ -168,7 +182,7 @@ std::string disk(const std::string& area) {
 
 TEST(LocalArea, ClampedDiskCannotDrawAreaInAndBarelyDeflects) {
   const RunResult free_area = run(disk("none"), "disk_none");
-  const RunResult local = run(disk("local"), "disk_local");
+  const RunResult local = run(pointwise(disk("local")), "disk_local");
   ASSERT_TRUE(free_area.converged);
   ASSERT_TRUE(local.converged);
   const auto& a = free_area.summary.steps.back();
@@ -225,7 +239,7 @@ TEST(LocalArea, CheckpointRoundTripKeepsTheMultipliers) {
 
 TEST(LocalArea, ResumedRunContinuesWithTheConvergedMultipliers) {
   // Two H0 steps on the level-2 sphere; interrupted after the first and resumed.
-  std::string text = kSphereH0;
+  std::string text = pointwise(kSphereH0);
   text.replace(text.find("H0 = 0.05"), 9, "H0 = 0.04");
   text += "[continuation]\nparameter = \"material.H0\"\nstart = 0.04\nstop = 0.05\nsteps = 1\n";
   const LoadedCase lc = load_case_from_string(text, "sphere_resume.toml");
@@ -284,6 +298,20 @@ TEST(LocalArea, KeysBelongToLocalArea) {
                 "area = \"local\"\nlocal_area_form = \"weak\"\nlocal_area_mesh = \"input\"");
   const LoadedCase lc = load_case_from_string(twice, "twice.toml");
   EXPECT_THROW(Scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log()), InputError);
+  // The default subgrid pair: the same limit, named by its own key; no local_area_mesh.
+  std::string sub_twice(kSphereH0);
+  sub_twice.replace(sub_twice.find("level = 2"), 9, "level = 0\nrefine = 2");
+  const LoadedCase st = load_case_from_string(sub_twice, "twice.toml");
+  try {
+    Scene(st.model, build_case_mesh(st.model, Log()), {st.model}, Log());
+    ADD_FAILURE() << "refine = 2 under the subgrid pair must be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "mesh.refine") << e.what();
+  }
+  std::string with_mesh(kEllipsoid);
+  with_mesh.replace(with_mesh.find("area = \"local\""), 14,
+                    "area = \"local\"\nlocal_area_mesh = \"input\"");
+  EXPECT_THROW(load_case_from_string(with_mesh, "bad.toml"), InputError);
 }
 
 TEST(LocalArea, WeakSceneHasOneMultiplierPerNode) {

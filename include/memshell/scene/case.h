@@ -94,9 +94,11 @@ struct Constraints {
   double area_tolerance = 1e-6;
   /// area = local: how J = 1 is held (docs/solver.md "Local area incompressibility"):
   /// weak = one constraint per node, int N_a (J - 1) dA = 0 (physics/weak_local_area.h);
-  /// pointwise = at every quadrature point (physics/local_area.h).
-  enum class LocalAreaForm { weak, pointwise };
-  LocalAreaForm local_area_form = LocalAreaForm::pointwise;
+  /// subgrid (default, the stable pair) = weak with the hats of the input mesh and the
+  /// displacement on the control mesh subdivided at least once (mesh.refine >= 1 implied);
+  /// pointwise = at every quadrature point (physics/local_area.h; over-constrained).
+  enum class LocalAreaForm { subgrid, weak, pointwise };
+  LocalAreaForm local_area_form = LocalAreaForm::subgrid;
   /// area = local, weak form: where the multiplier hats live (discretisation/node_patches.h):
   /// the control mesh, or the input mesh under a once-subdivided control mesh (subgrid).
   enum class LocalAreaMesh { control, input };
