@@ -58,18 +58,24 @@ def profile(vtp):
     return R, r, u
 
 
-def phi70_footprint(out, img):
-    """Footprint and u(a) against tension at 10, 40, 70 degrees from the phi70_g* ramps
-    (piezo_footprint_phi70.png), with the linear Monge footprint (phi-independent)."""
-    pts = {}
+def phi70_rows(out):
+    """(tension, history row) of every step of the phi70_g<tension> ramps under out."""
     for run in sorted(glob.glob(os.path.join(out, "phi70_g*"))):
         d = load(run)
         if d is None:
             continue
         g = float(os.path.basename(run)[len("phi70_g"):])
         for row in d["h"]:
-            pts.setdefault(float(row["parameter"]), []).append(
-                (g, float(row["footprint"]), -float(row["z_outer"])))
+            yield g, row
+
+
+def phi70_footprint(out, img):
+    """Footprint and u(a) against tension at 10, 40, 70 degrees from the phi70_g* ramps
+    (piezo_footprint_phi70.png), with the linear Monge footprint (phi-independent)."""
+    pts = {}
+    for g, row in phi70_rows(out):
+        pts.setdefault(float(row["parameter"]), []).append(
+            (g, float(row["footprint"]), -float(row["z_outer"])))
     if not pts:
         return
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
@@ -137,15 +143,10 @@ def main(out, img):
         gg = np.geomspace(0.005, 2, 60)
         ax.plot(gg, [Monge(A, 200.0, KB, x, 5.0).footprint() for x in gg], "k--", lw=1,
                 label="linear Monge (R = 200 nm)")
-        for run in sorted(glob.glob(os.path.join(out, "phi70_g*"))):
-            d = load(run)
-            if d is None:
-                continue
-            g = float(os.path.basename(run)[len("phi70_g"):])
-            for row in d["h"]:
-                if float(row["parameter"]) in (30.0, 50.0, 70.0):
-                    ax.plot([g], [float(row["footprint"])], "s", ms=5, mfc="none",
-                            label="memshell, φ = %g°" % float(row["parameter"]))
+        for g, row in phi70_rows(out):
+            if float(row["parameter"]) in (30.0, 50.0, 70.0):
+                ax.plot([g], [float(row["footprint"])], "s", ms=5, mfc="none",
+                        label="memshell, φ = %g°" % float(row["parameter"]))
         ax.set_xscale("log")
         ax.set_xlabel("tension γ (pN/nm)")
         ax.set_ylabel("footprint radius (nm)")

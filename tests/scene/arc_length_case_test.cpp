@@ -117,6 +117,26 @@ TEST(ArcLengthCase, NonlinearParameterIsRefused) {
   }
 }
 
+TEST(ArcLengthCase, AugmentedRimIsRefused) {
+  // boundary.enforcement = "augmented": its Uzawa re-solves are at fixed parameter
+  // (singular at the limit points arc length is for).
+  std::string text = kBase;
+  const std::string clamped = "condition = \"clamped\"";
+  text.replace(text.find(clamped), clamped.size(), clamped + "\nenforcement = \"augmented\"");
+  text += "[continuation]\nmethod = \"arc_length\"\nparameter = \"load.0.value\"\nstart = 0.0\n"
+          "stop = 1.0\n";
+  RunSettings rs;
+  rs.out_dir = fresh_dir("arc", "augmented");
+  rs.threads = 1;
+  try {
+    run_case(load_case_from_string(text, "arc.toml"), rs, Log{});
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "boundary[0].enforcement") << e.what();
+    EXPECT_GT(e.line(), 0) << e.what();
+  }
+}
+
 TEST(ArcLengthCase, TetherUnderForceControlPassesTheForceMaximum) {
   // cases/tube_pulling_force.toml on a coarse mesh (centre edge 3 nm = 0.42 R0, rim 12 nm),
   // a few points past the maximum.

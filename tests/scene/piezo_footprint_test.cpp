@@ -287,42 +287,5 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
   EXPECT_NEAR(-m(r.summary.steps[2], "z_outer"), 9.126, 0.01 * 9.126);
 }
 
-TEST(PiezoFootprintCase, AugmentedRimIsRefusedWithArcLength) {
-  // Its Uzawa re-solves are at fixed parameter (singular at a limit point).
-  const std::string text = R"([mesh]
-generator = "disk"
-radius = 10.0
-edge_length = 2.5
-[material]
-kB = 20.0
-[constraints]
-tension = 0.1
-[[boundary]]
-loop = "outer"
-condition = "clamped"
-enforcement = "augmented"
-[[load]]
-type = "patch_force"
-center = [0.0, 0.0, 0.0]
-radius = 5.0
-value = 0.0
-[continuation]
-method = "arc_length"
-parameter = "load.0.value"
-start = 0.0
-stop = 1.0
-)";
-  RunSettings rs;
-  rs.out_dir = test::fresh_dir("piezo", "augmented_arc_length");
-  rs.quiet = true;
-  try {
-    run_case(load_case_from_string(text, "arc.toml"), rs, Log());
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "boundary[0].enforcement") << e.what();
-    EXPECT_GT(e.line(), 0) << e.what();
-  }
-}
-
 }  // namespace
 }  // namespace memshell::scene
