@@ -215,6 +215,29 @@ TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
   }
 }
 
+
+TEST(PiezoFootprintCase, RegularRimsHalveTheMongeDeficitAndTheRimNoise) {
+  // The small-slope set-up above at gamma = 0.1 with mesh.regular_rims: every rim vertex has
+  // 3 faces, so the limit rim has no tangent kinks (docs/cases/piezo_footprint.md, "Regular
+  // rims"). Measured: u(a) 0.7253 against Monge 0.7274 (-0.29 %; default rims 0.7234,
+  // -0.55 %), footprint 33.156 (-0.01 %), rim_range 4.3e-4 (default rims 1.3e-2).
+  const double a = 11, R = 100, kB = 30, phi = 5, gamma = 0.1;
+  const RunResult r = run_piezo({"mesh.outer=100.0", "mesh.edge_length=3.0", "mesh.edge_length_outer=16.0",
+                                  "mesh.regular_rims=true", "boundary.0.angle_deg=5.0",
+                                  "continuation.parameter=\"constraints.tension\"",
+                                  "continuation.values=[0.1]"},
+                                 "regular_rims");
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  const auto& step = r.summary.steps.back();
+  const MongeAnnulus m = solve_monge_annulus(a, R, kB, gamma, -std::tan(phi * pi / 180),
+                                             MongeAnnulus::Outer::roller);
+  const double u_rim = -measure(step, "z_outer"), u_monge = m.height(a) - m.height(R);
+  EXPECT_NEAR(u_rim, u_monge, 0.004 * u_monge);  // default rims: 0.55 % off
+  const double fp_monge = monge_footprint_radius(m, 0.1);
+  EXPECT_NEAR(measure(step, "footprint"), fp_monge, 0.001 * fp_monge);
+  EXPECT_LT(measure(step, "rim_range"), 2e-3);  // default rims: 1.3e-2
+}
+
 TEST(PiezoFootprintCase, SlopeRampReachesSeventyDegrees) {
   const RunResult r = run_piezo({"constraints.tension=1.0", "mesh.outer=30.0", "mesh.edge_length=2.5",
                                   "mesh.edge_length_outer=6.0", "boundary.0.penalty=100.0",
