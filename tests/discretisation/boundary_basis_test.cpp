@@ -167,8 +167,11 @@ TEST(BoundaryBasis, RegularRimsAreSmoothAndConvergeAtFourthOrder) {
       const mesh::TriangleMesh m = annulus ? mesh::annulus(0.4, 1.0, h, 0.0, true)
                                            : mesh::disk(1.0, h, 0.0, true);
       const mesh::Connectivity c(m);
-      for (std::size_t v = 0; v < m.vertex_count(); ++v)
-        if (c.is_boundary_vertex(m.vertex(v))) ASSERT_EQ(c.one_ring(m.vertex(v)).size(), 4u) << v;
+      for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+        if (c.is_boundary_vertex(m.vertex(v))) {
+          ASSERT_EQ(c.one_ring(m.vertex(v)).size(), 4u) << v;
+        }
+      }
       const RimStats r = rim_stats(m, annulus ? 2 * M_PI * 1.4 : 2 * M_PI);
       std::printf("regular-rim %s h %.4f: rim length error %.3e, max |cos(t, radial)| %.2e\n",
                   annulus ? "annulus" : "disk", h, r.length_error, r.max_tangent_cos);

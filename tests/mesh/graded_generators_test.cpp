@@ -138,7 +138,9 @@ TEST(GradedGenerators, DiskFineAtTheCentre) {
     EXPECT_LT(q.area, std::numbers::pi * radius * radius);
     EXPECT_NEAR(q.area, std::numbers::pi * radius * radius, 0.6 * h1 * h1);
     // Far fewer vertices than a uniform mesh at the finest size.
-    if (h1 > h0) EXPECT_LT(m.vertex_count(), disk(radius, h0).vertex_count() / 3);
+    if (h1 > h0) {
+      EXPECT_LT(m.vertex_count(), disk(radius, h0).vertex_count() / 3);
+    }
     std::cout << "graded disk R=" << radius << " h " << h0 << " -> " << h1
               << ": V=" << m.vertex_count() << " min angle " << q.min_angle_deg << "\n";
   }

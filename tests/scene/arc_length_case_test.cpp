@@ -175,8 +175,12 @@ TEST(ArcLengthCase, TetherUnderForceControlPassesTheForceMaximum) {
   // unstable under force control).
   for (std::size_t i = 1; i < steps.size(); ++i) {
     EXPECT_GT(measure(steps[i], "tip"), measure(steps[i - 1], "tip")) << "step " << i;
-    if (i <= top) EXPECT_GT(steps[i].parameter, steps[i - 1].parameter) << "step " << i;
-    if (i > top + 1) EXPECT_LT(steps[i].parameter, steps[i - 1].parameter) << "step " << i;
+    if (i <= top) {
+      EXPECT_GT(steps[i].parameter, steps[i - 1].parameter) << "step " << i;
+    }
+    if (i > top + 1) {
+      EXPECT_LT(steps[i].parameter, steps[i - 1].parameter) << "step " << i;
+    }
   }
   EXPECT_EQ(steps[top - 1].negative_eigenvalues, 0);
   EXPECT_EQ(steps.back().negative_eigenvalues, 1);
