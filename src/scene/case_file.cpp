@@ -427,7 +427,26 @@ SectionSchema boundary_schema() {
        .max = 90.0},
       {.name = "direction",
        .kinds = kind_vector3,
-       .help = "slope: normal of the reference plane; roller: the free direction (default z)"},
+       .help = "slope: normal of the reference plane; roller: the free direction; with "
+               "`slide` or `tension`: the held direction and the normal of the plane the rim "
+               "slides in (default z)"},
+      {.name = "slide",
+       .kinds = kind_boolean,
+       .default_value = "false",
+       .help = "clamped, pinned, slope: hold the rim's position along `direction` only (a "
+               "coordinate axis) and let it slide freely in the plane ⟂ direction, the "
+               "paper's budding rim; the in-plane rigid motions (two translations, the "
+               "rotation about `direction`) are then removed by fixing control points"},
+      {.name = "tension",
+       .kinds = kind_real,
+       .default_value = "0",
+       .unit = "pN/nm",
+       .help = "The reservoir's pull γ on a sliding (`slide = true`) or free rim: an "
+               "in-plane traction γ along the rim's outward conormal per current length, "
+               "energy −γ·(area enclosed by the rim, projected on the plane ⟂ direction). "
+               "With `constraints.area = \"local\"` it is how the reservoir feeds membrane "
+               "in (docs/cases/budding.md)",
+       .min = 0.0},
       {.name = "penalty",
        .kinds = kind_real,
        .unit = "pN/nm",
@@ -1044,14 +1063,28 @@ std::vector<BoundaryCondition> parse_boundaries(const std::vector<Section>& entr
     } else {
       s.forbid("angle_deg", "applies only to condition = \"slope\"");
     }
-    if (b.condition == T::slope || b.condition == T::roller) {
+    const bool held = b.condition != T::free && b.condition != T::roller;
+    if (s.has("slide")) {
+      if (!held) s.fail("slide", "applies only to conditions \"clamped\", \"pinned\" and \"slope\"");
+      b.slide = s.boolean("slide");
+    }
+    if (s.has("tension")) {
+      b.tension = s.real("tension");
+      if (held && !b.slide && b.tension != 0.0)
+        s.fail("tension",
+               "a rim held in place does no work against the reservoir's tension; set "
+               "slide = true (or use condition = \"free\")");
+    }
+    if (b.condition == T::slope || b.condition == T::roller || b.slide || b.tension != 0.0) {
       if (s.has("direction")) {
         b.direction = s.vector3("direction");
         if (b.direction.norm() == 0.0) s.fail("direction", "direction must not be zero");
         b.direction.normalize();
       }
     } else {
-      s.forbid("direction", "applies only to conditions \"slope\" and \"roller\"");
+      s.forbid("direction",
+               "applies only to conditions \"slope\" and \"roller\" and to sliding or "
+               "tensioned rims");
     }
     if (b.condition == T::free) {
       s.forbid("penalty", "has no meaning for a free edge");

@@ -20,6 +20,7 @@
 #include "memshell/physics/weak_local_area.h"
 #include "memshell/physics/position_penalty.h"
 #include "memshell/physics/pressure.h"
+#include "memshell/physics/rim_tension.h"
 #include "memshell/physics/shear_stabilisation.h"
 #include "memshell/physics/slope_penalty.h"
 #include "memshell/physics/surface_force.h"
@@ -64,8 +65,28 @@ double total_pressure(const Case& c) {
   return p;
 }
 
+/// Whether the rim holds every rigid motion of the patch (a sliding rim holds only the
+/// motion along its direction and the tilts).
 bool anchors_position(const BoundaryCondition& b) {
-  return b.condition != BoundaryCondition::Type::free;
+  return b.condition != BoundaryCondition::Type::free && !b.slide;
+}
+
+/// The coordinate axis a unit vector lies on, or -1.
+int coordinate_axis(const Eigen::Vector3d& d) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(d[k]) - 1.0) < 1e-12) return k;
+  return -1;
+}
+
+/// The largest reservoir tension of any step, on the membrane or on a rim (pN/nm): the scale
+/// of the indefinite in-plane stress that the stabilisation and the area modulus must exceed.
+double max_tension(const std::vector<Case>& all) {
+  double gamma = 0.0;
+  for (const auto& s : all) {
+    gamma = std::max(gamma, std::abs(s.constraints.tension));
+    for (const auto& b : s.boundaries) gamma = std::max(gamma, std::abs(b.tension));
+  }
+  return gamma;
 }
 
 }  // namespace
@@ -195,8 +216,7 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     // shifts (measured: the clamped disk of cases/patch_point_force.toml, gamma = 0.01,
     // fails with mu = 0.001 and converges with mu = 0.05). Default:
     // mu = max(1e-3 kB / h^2, 2 gamma_max).
-    double gamma_max = 0.0;
-    for (const auto& s : all) gamma_max = std::max(gamma_max, std::abs(s.constraints.tension));
+    const double gamma_max = max_tension(all);
     const bool mu_given = c.material.stabilisation && c.material.stabilisation->mu;
     mu_ = mu_given ? *c.material.stabilisation->mu
                    : std::max(kStabilisationFactor * kB / h2, 2.0 * gamma_max);
@@ -248,6 +268,7 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
   const double k_pos_default = kPositionPenaltyFactor * kB / (h_ * h_ * h_);
   const double k_slope_default = kSlopePenaltyFactor * kB / h_;
   bool anchored = false;
+  int slide_axis = -1;  // the direction a sliding rim holds, if any
   for (std::size_t bi = 0; bi < c.boundaries.size(); ++bi) {
     const auto& bc = c.boundaries[bi];
     RimBinding rb;
@@ -271,16 +292,24 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       }
     if (bc.condition != T::free) {
       Eigen::Vector3d mask = Eigen::Vector3d::Ones();
-      if (bc.condition == T::roller) {
-        const Eigen::Vector3d d = bc.direction.normalized();
-        int axis = -1;
-        for (int k = 0; k < 3; ++k)
-          if (std::abs(std::abs(d[k]) - 1.0) < 1e-12) axis = k;
+      const std::string dir_key = "boundary[" + std::to_string(bi) + "].direction";
+      if (bc.condition == T::roller || bc.slide) {
+        // The penalty's mask works on coordinate components.
+        const int axis = coordinate_axis(bc.direction.normalized());
         if (axis < 0)
-          throw InputError("a roller needs its free direction along x, y or z", c.file,
-                           "boundary[" + std::to_string(bi) + "].direction",
-                           c.line("boundary[" + std::to_string(bi) + "].direction"));
-        mask[axis] = 0.0;
+          throw InputError(bc.slide ? "a sliding rim needs its held direction along x, y or z"
+                                    : "a roller needs its free direction along x, y or z",
+                           c.file, dir_key, c.line(dir_key));
+        if (bc.slide) {
+          mask = Eigen::Vector3d::Zero();
+          mask[axis] = 1.0;
+          if (slide_axis >= 0 && slide_axis != axis)
+            throw InputError("sliding rims must all hold the same direction", c.file, dir_key,
+                             c.line(dir_key));
+          slide_axis = axis;
+        } else {
+          mask[axis] = 0.0;
+        }
       }
       auto p = std::make_unique<physics::PositionPenaltyTerm>(
           physics::QuadratureField(k_pos), physics::Domain::boundary, mask);
@@ -307,6 +336,9 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       }
       rb.terms.push_back(bind(std::move(s), rb.edges));
     }
+    if (bc.tension != 0.0)
+      rb.terms.push_back(
+          bind(std::make_unique<physics::RimTensionTerm>(bc.tension, bc.direction), rb.edges));
     if (bc.augmented && (aug.position || aug.slope)) {
       aug.edges = rb.edges;
       aug.tolerance = bc.tolerance;
@@ -406,7 +438,12 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     loads_.push_back(std::move(lh));
   }
 
-  if (!anchored) choose_rigid_body_dofs(log);
+  if (!anchored) {
+    if (slide_axis >= 0)
+      choose_in_plane_rigid_dofs(slide_axis, log);
+    else
+      choose_rigid_body_dofs(log);
+  }
 
   // Dilational stabilisation (scene.h): where nothing holds the reference configuration
   // (no rim penalty, no displacement load), the reference X follows the converged steps and
@@ -425,8 +462,7 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
 
   // --- Local area incompressibility (scene.h) --------------------------------------------
   if (local_area) {
-    double gamma_max = 0.0;
-    for (const auto& st : all) gamma_max = std::max(gamma_max, std::abs(st.constraints.tension));
+    const double gamma_max = max_tension(all);
     const double Ka = c.constraints.area_modulus
                           ? *c.constraints.area_modulus
                           : std::max(kLocalAreaFactor * kB / (h_ * h_), 100.0 * gamma_max);
@@ -463,6 +499,16 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
           Ka, physics::QuadratureField(qp_counts_, 0.0));
       local_area_ = t.get();
       bind(std::move(t));
+    }
+    // Start the multiplier (the membrane tension) at the reservoir's tension on the rims:
+    // the flat patch is then in equilibrium at once. From zero, the first solve has only the
+    // penalty to balance the rim's pull and Newton needs shifts (measured: 80 iterations on
+    // the coarse budding disk, against a few).
+    double gamma_rim = 0.0;
+    for (const auto& b : c.boundaries) gamma_rim = std::max(gamma_rim, b.tension);
+    if (gamma_rim > 0.0) {
+      if (weak_area_) weak_area_->multipliers().setConstant(gamma_rim);
+      if (local_area_) local_area_->multipliers() = physics::QuadratureField(qp_counts_, gamma_rim);
     }
     if (!c.constraints.area_modulus)
       log.info("local area: default K_a = max(1e4 kB/h^2, 100 gamma) = " + std::to_string(Ka) +
@@ -542,6 +588,46 @@ void Scene::choose_rigid_body_dofs(const Log& log) {
   std::ostringstream os;
   os << "rigid-body modes removed by fixing control points " << a << " (xyz), " << b
      << " (2 components), " << c << " (1 component)";
+  log.info(os.str());
+}
+
+void Scene::choose_in_plane_rigid_dofs(int axis, const Log& log) {
+  // A rim that slides in the plane ⟂ axis leaves the two in-plane translations and the
+  // rotation about the axis free (the tilts and the motion along the axis it holds). Fix
+  // the in-plane components of the control point nearest the centroid, a, and the
+  // component of the point farthest from a, b, that lies most across ab (the paper's
+  // "Dirichlet conditions to eliminate rigid body motions", Fig. 1c). Every term is
+  // invariant under these motions, so the fixed values select a frame, not a shape.
+  const auto& ghost = surface_->control_mesh().ghost;
+  const int n = static_cast<int>(mesh_.vertex_count());
+  auto pos = [&](int i) -> Eigen::Vector3d {
+    Eigen::Vector3d p = X0_.row(i).transpose();
+    p[axis] = 0.0;
+    return p;
+  };
+  std::vector<int> cand;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i)
+    if (!ghost[mesh::VertexId(i)]) cand.push_back(i), centroid += pos(i);
+  if (cand.size() < 2)
+    throw MeshError("too few vertices to fix the in-plane rigid-body modes", mesh_.source);
+  centroid /= static_cast<double>(cand.size());
+  int a = cand[0], b = cand[0];
+  for (int i : cand)
+    if ((pos(i) - centroid).norm() < (pos(a) - centroid).norm()) a = i;
+  for (int i : cand)
+    if ((pos(i) - pos(a)).norm() > (pos(b) - pos(a)).norm()) b = i;
+  const Eigen::Vector3d d = pos(b) - pos(a);
+  int across = -1;
+  for (int k = 0; k < 3; ++k)
+    if (k != axis && (across < 0 || std::abs(d[k]) < std::abs(d[across]))) across = k;
+  auto fix = [&](int v, int k) { fixed_.push_back({discretisation::ControlId(v), k, X0_(v, k)}); };
+  for (int k = 0; k < 3; ++k)
+    if (k != axis) fix(a, k);
+  fix(b, across);
+  std::ostringstream os;
+  os << "sliding rim: in-plane rigid-body modes removed by fixing control points " << a
+     << " (2 in-plane components) and " << b << " (" << "xyz"[across] << ")";
   log.info(os.str());
 }
 

@@ -124,6 +124,13 @@ struct BoundaryCondition {
   /// augmented: the Uzawa updates stop when the edge means of the slope mismatch
   /// n . unit(tau x n*) and of |x_c − x*_c| / h (h the mean edge length) are at most this.
   double tolerance = 1e-4;
+  /// clamped, pinned, slope: hold the rim's position along `direction` only and let it slide
+  /// in the plane ⟂ direction (the paper's budding rim, Fig. 1c); the in-plane rigid motions
+  /// are then removed by fixing control points (Scene::choose_in_plane_rigid_dofs).
+  bool slide = false;
+  /// The reservoir's pull on a sliding or free rim (pN/nm): energy −γ · (the area the rim
+  /// encloses, projected on the plane ⟂ direction), physics/rim_tension.h.
+  double tension = 0.0;
 };
 
 /// [[load]]

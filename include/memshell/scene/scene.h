@@ -256,6 +256,7 @@ class Scene {
  private:
   std::vector<double> H0_values(const Case& c) const;
   void choose_rigid_body_dofs(const Log& log);
+  void choose_in_plane_rigid_dofs(int axis, const Log& log);
 
   Case case_;
   Case current_case_;  // last case given to apply_case (for H0_at)

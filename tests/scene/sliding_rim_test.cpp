@@ -1,0 +1,117 @@
+// The paper's budding rim (Fig. 1c): a rim held only along z, free to slide in its plane, and
+// pulled by the reservoir's tension gamma (`[[boundary]] slide = true, tension = gamma`,
+// physics/rim_tension.h), on a membrane with local area incompressibility.
+//
+// For a fluid membrane the two ways of modelling the reservoir must give the same shape: a
+// held rim with the tension gamma A on a membrane free to dilate, or an incompressible
+// membrane (J = 1) whose rim slides in and is pulled by gamma. The multiplier of J = 1 is then
+// the tension, gamma. They differ only by the frame: the sliding rim draws in by the excess
+// area over its length, ΔR = ΔA / (2πR), about 1e-3 R here.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+
+#include "memshell/core/error.h"
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/run_case.h"
+
+#include "scene/run_test_helpers.h"
+
+namespace memshell::scene {
+namespace {
+
+using test::measure;
+
+RunResult run(const std::string& text, const std::string& name) {
+  const LoadedCase lc = load_case_from_string(text, name + ".toml");
+  RunSettings rs;
+  rs.out_dir = test::fresh_dir("sliding_rim_test", name);
+  rs.threads = 1;
+  return run_case(lc, rs, Log());
+}
+
+// A disk of radius 60 nm under a 1 pN point force at its centre (kB = 40 pN nm, gamma =
+// 0.01 pN/nm: decay length sqrt(kB / 2 gamma) = 45 nm), once subdivided (the subgrid local
+// area form implies mesh.refine = 1, so the free-area run uses it too).
+std::string disk(const std::string& constraints, const std::string& rim,
+                 const std::string& condition = "clamped") {
+  return "[case]\nname = \"disk\"\n"
+         "[mesh]\ngenerator = \"disk\"\nradius = 60.0\nedge_length = 15.0\nrefine = 1\n"
+         "[material]\nkB = 40.0\n[material.stabilisation]\nmu = 0.02\n"
+         "[constraints]\n" + constraints +
+         "[[boundary]]\nloop = \"outer\"\ncondition = \"" + condition + "\"\n" + rim +
+         "[[load]]\ntype = \"point_force\"\npoint = [0.0, 0.0, 0.0]\n"
+         "direction = [0.0, 0.0, 1.0]\nvalue = 1.0\n"
+         "[continuation]\nparameter = \"load.0.value\"\nvalues = [0.0, 1.0]\n"
+         "[output]\nformats = []\n"
+         "[[measure]]\ntype = \"displacement\"\nname = \"tip\"\npoint = [0.0, 0.0, 0.0]\n"
+         "component = \"z\"\n"
+         "[[measure]]\ntype = \"area\"\nname = \"area\"\n";
+}
+
+TEST(SlidingRim, IncompressibleDiskPulledByTheReservoirHasTheFreeAreaShape) {
+  const RunResult held = run(disk("tension = 0.01\n", ""), "held");
+  const RunResult sliding =
+      run(disk("area = \"local\"\n", "slide = true\ntension = 0.01\n"), "sliding");
+  ASSERT_TRUE(held.converged) << held.summary.reason;
+  ASSERT_TRUE(sliding.converged) << sliding.summary.reason;
+  const auto& a = held.summary.steps.back();
+  const auto& b = sliding.summary.steps.back();
+  std::cout << "tip held " << measure(a, "tip") << " nm (area " << measure(a, "area")
+            << "), sliding " << measure(b, "tip") << " nm (area " << measure(b, "area")
+            << "); tension " << measure(b, "local_area_tension") << " rms "
+            << measure(b, "local_area_tension_rms") << " pN/nm, max|J-1| "
+            << measure(b, "local_area_error") << "\n";
+  // The multiplier of J = 1 is the reservoir's tension (its mean over the disk; the bending
+  // stresses move it locally: measured mean 0.01012, rms 1.6e-4 pN/nm). With the wrong sign
+  // of the rim traction it would be -gamma; without the traction, 0.
+  EXPECT_NEAR(measure(b, "local_area_tension"), 0.01, 3e-4);
+  EXPECT_LT(measure(b, "local_area_tension_rms"), 0.05 * 0.01);
+  // Same shape. Measured: tip 2.9858 nm sliding, 3.0015 held (-0.5 %; 2.9907 when the force
+  // is applied from the start: the previous-step stabilisation makes it path dependent). The frame is 0.12 %
+  // of it (the held disk shrunk by ΔR gives 2.9981); the rest is the discretisation of J = 1
+  // on this coarse mesh (2.9833 / 2.9907 / 2.9918 nm for mu = 0.005 / 0.02 / 0.08). A rim
+  // that did not slide would give about half the tip (LocalArea.ClampedDisk...), a rim
+  // without the reservoir's pull a tensionless one several times larger.
+  EXPECT_NEAR(measure(b, "tip"), measure(a, "tip"), 1e-2 * measure(a, "tip"));
+  // The incompressible membrane keeps its area, the held one gains the excess area (14.8
+  // nm²), so the sliding rim drew in (measured: the sliding area is off A0 by 0.28 nm²,
+  // 2.5e-5 relative, the weak constraint's quadrature against the measure's).
+  const double A0 = measure(held.summary.steps.front(), "area");  // the flat step
+  EXPECT_GT(measure(a, "area") - A0, 10.0);
+  EXPECT_LT(std::abs(measure(b, "area") - A0), 0.05 * (measure(a, "area") - A0));
+}
+
+TEST(SlidingRim, KeysAreValidatedAndNamed) {
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      const LoadedCase lc = load_case_from_string(text, "bad.toml");
+      RunSettings rs;
+      rs.out_dir = test::fresh_dir("sliding_rim_test", "bad");
+      rs.threads = 1;
+      run_case(lc, rs, Log());
+    } catch (const InputError& e) {
+      return e.what() + std::string(" @") + e.key();
+    }
+    return "";
+  };
+  const std::string area = "area = \"local\"\n";
+  // A free rim cannot slide (it is not held at all).
+  std::string e = error_of(disk(area, "slide = true\n", "free"));
+  EXPECT_NE(e.find("slide"), std::string::npos) << e;
+  // A held rim that does not slide does no work against a rim tension.
+  e = error_of(disk(area, "tension = 0.01\n"));
+  EXPECT_NE(e.find("tension"), std::string::npos) << e;
+  EXPECT_NE(e.find("slide = true"), std::string::npos) << e;
+  // The held direction must be a coordinate axis (the position penalty masks components).
+  e = error_of(disk(area, "slide = true\ndirection = [1.0, 1.0, 0.0]\n"));
+  EXPECT_NE(e.find("x, y or z"), std::string::npos) << e;
+  EXPECT_NE(e.find("direction"), std::string::npos) << e;
+  // A negative tension is out of range.
+  e = error_of(disk(area, "slide = true\ntension = -0.01\n"));
+  EXPECT_NE(e.find("tension"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace memshell::scene
