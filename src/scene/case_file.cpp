@@ -443,7 +443,8 @@ SectionSchema boundary_schema() {
        .unit = "pN/nm",
        .help = "The reservoir's pull γ on a sliding (`slide = true`) or free rim: an "
                "in-plane traction γ along the rim's outward conormal per current length, "
-               "energy −γ·(area enclosed by the rim, projected on the plane ⟂ direction). "
+               "energy −γ·(area enclosed by the rim, projected on the plane ⟂ direction; one "
+               "rim per case, every other rim held). "
                "With `constraints.area = \"local\"` it is how the reservoir feeds membrane "
                "in (docs/cases/budding.md)",
        .min = 0.0},

@@ -20,7 +20,7 @@
 #include "memshell/physics/weak_local_area.h"
 #include "memshell/physics/position_penalty.h"
 #include "memshell/physics/pressure.h"
-#include "memshell/physics/rim_tension.h"
+#include "memshell/physics/frame_tension.h"
 #include "memshell/physics/shear_stabilisation.h"
 #include "memshell/physics/slope_penalty.h"
 #include "memshell/physics/surface_force.h"
@@ -336,9 +336,6 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       }
       rb.terms.push_back(bind(std::move(s), rb.edges));
     }
-    if (bc.tension != 0.0)
-      rb.terms.push_back(
-          bind(std::make_unique<physics::RimTensionTerm>(bc.tension, bc.direction), rb.edges));
     if (bc.augmented && (aug.position || aug.slope)) {
       aug.edges = rb.edges;
       aug.tolerance = bc.tolerance;
@@ -436,6 +433,11 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       anchored = true;
     }
     loads_.push_back(std::move(lh));
+  }
+
+  if (const int t = frame_tension_rim(c); t >= 0) {
+    const auto& tb = c.boundaries[static_cast<std::size_t>(t)];
+    bind(std::make_unique<physics::FrameTensionTerm>(tb.tension, tb.direction));
   }
 
   if (!anchored) {
@@ -589,6 +591,40 @@ void Scene::choose_rigid_body_dofs(const Log& log) {
   os << "rigid-body modes removed by fixing control points " << a << " (xyz), " << b
      << " (2 components), " << c << " (1 component)";
   log.info(os.str());
+}
+
+int Scene::frame_tension_rim(const Case& c) const {
+  // The rim tension acts through the projected area of the whole surface (frame_tension.h),
+  // so it pulls every rim that can move: allow it only where the tensioned rim is the one
+  // rim that is not held in place.
+  int tensioned = -1;
+  for (std::size_t bi = 0; bi < c.boundaries.size(); ++bi)
+    if (c.boundaries[bi].tension != 0.0) {
+      const std::string key = "boundary[" + std::to_string(bi) + "].tension";
+      if (tensioned >= 0)
+        throw InputError("only one rim may carry the reservoir's tension (boundary[" +
+                             std::to_string(tensioned) + "] has one too)",
+                         c.file, key, c.line(key));
+      tensioned = static_cast<int>(bi);
+    }
+  if (tensioned < 0) return -1;
+  const std::string key = "boundary[" + std::to_string(tensioned) + "].tension";
+  using T = BoundaryCondition::Type;
+  for (int l = 0; l < static_cast<int>(loops_.size()); ++l) {
+    if (l == rims_[static_cast<std::size_t>(tensioned)].loop) continue;
+    bool held = false;
+    for (const auto& rb : rims_)
+      if (rb.loop == l) {
+        const auto& b = c.boundaries[static_cast<std::size_t>(rb.boundary)];
+        held = b.condition != T::free && b.condition != T::roller && !b.slide;
+      }
+    if (!held)
+      throw InputError("the reservoir's tension acts on the projected area of the whole patch, "
+                       "so every other rim must be held in place (boundary loop " +
+                           std::to_string(l) + " is not)",
+                       c.file, key, c.line(key));
+  }
+  return tensioned;
 }
 
 void Scene::choose_in_plane_rigid_dofs(int axis, const Log& log) {

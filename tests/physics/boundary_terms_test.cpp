@@ -1,12 +1,10 @@
-// FD and value checks of the rim terms: line tension, traction, rim tension, position and
-// slope penalty.
+// FD and value checks of the rim terms: line tension, traction, position and slope penalty.
 #include <gtest/gtest.h>
 
 #include <memory>
 
 #include "memshell/physics/line_tension.h"
 #include "memshell/physics/position_penalty.h"
-#include "memshell/physics/rim_tension.h"
 #include "memshell/physics/slope_penalty.h"
 #include "memshell/physics/traction.h"
 #include "synthetic_element.h"
@@ -50,26 +48,6 @@ TEST(TractionTerm, DerivativesAndWork) {
   const TractionTerm t(Eigen::Vector3d(0.1, -0.2, 0.3));
   EXPECT_NEAR(t.energy(ElementState{el.basis, x, X, 0}) - t.energy(ElementState{el.basis, X, X, 0}),
               -(0.05 - 0.2 - 0.3) * 2.0, 1e-12);
-}
-
-TEST(RimTensionTerm, DerivativesAndEnclosedArea) {
-  const auto err = worst_fd(
-      "rim_tension",
-      [] { return std::make_unique<RimTensionTerm>(0.7, Eigen::Vector3d(0.2, -0.3, 1.0)); },
-      true, 48);
-  MEMSHELL_EXPECT_FD_OK(err);
-  // A straight edge x0 -> x0 + a1 sweeps the triangle (0, x0, x0 + a1): its signed area
-  // e . (x0 x a1) / 2 = (1 * 4 - 2 * 3) / 2 = -1, so E = -gamma * (-1).
-  std::mt19937 rng(49);
-  const auto el = testing::make_element(rng, true);
-  const Eigen::MatrixX3d x = el.points(plane({3, 4, 0}, {0, 1, 0}, {1, 2, 0}));
-  const RimTensionTerm t(0.7, Eigen::Vector3d::UnitZ());
-  EXPECT_NEAR(t.energy(ElementState{el.basis, x, x, 0}), 0.7, 1e-12);
-  // Only the projection on the plane perpendicular to e counts: lifting the edge along e
-  // changes nothing.
-  const Eigen::MatrixX3d lifted = x.rowwise() + Eigen::RowVector3d(0, 0, 5.0);
-  EXPECT_NEAR(t.energy(ElementState{el.basis, lifted, x, 0}), 0.7, 1e-12);
-  EXPECT_THROW(RimTensionTerm(1.0, Eigen::Vector3d::Zero()), InputError);
 }
 
 TEST(PositionPenaltyTerm, DerivativesOnRimAndSurface) {

@@ -1,10 +1,13 @@
-// FD and physical checks of the simple surface terms: Gaussian, tension, area, volume,
-// pressure (one file: they share fixtures and each is a few lines).
+// FD and physical checks of the simple surface terms: Gaussian, tension, frame tension, area,
+// volume, pressure (one file: they share fixtures and each is a few lines).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
+#include "memshell/core/error.h"
 #include "memshell/physics/area.h"
+#include "memshell/physics/frame_tension.h"
 #include "memshell/physics/gaussian.h"
 #include "memshell/physics/pressure.h"
 #include "memshell/physics/tension.h"
@@ -49,6 +52,38 @@ TEST(TensionTerm, FlatPatchEnergyIsGammaTimesArea) {
   const AreaTerm area;
   EXPECT_NEAR(term.energy(ElementState{el.basis, x, x, 0}), 0.7 * 3.0, 1e-12);
   EXPECT_NEAR(area.energy(ElementState{el.basis, x, x, 0}), 3.0, 1e-12);
+}
+
+TEST(FrameTensionTerm, DerivativesMatchFiniteDifferences) {
+  const auto err = worst_fd(
+      "frame_tension",
+      [] { return std::make_unique<FrameTensionTerm>(0.7, Eigen::Vector3d(0.2, -0.3, 1.0)); },
+      false, 16);
+  MEMSHELL_EXPECT_FD_OK(err);
+}
+
+TEST(FrameTensionTerm, IsMinusGammaTimesTheProjectedArea) {
+  std::mt19937 rng(17);
+  const auto el = testing::make_element(rng, false);
+  // The flat triangle of area 3 of the tension test, then tilted about x by 60 degrees: its
+  // projection on z = 0 has half the area, the same rule as the membrane area.
+  Eigen::Matrix<double, 12, 3> C = Eigen::Matrix<double, 12, 3>::Zero();
+  C.row(0) << 1, 2, 3;
+  C.row(1) << 2, 0, 0;
+  C.row(2) << 0.5, 3, 0;
+  const FrameTensionTerm term(0.7, Eigen::Vector3d::UnitZ());
+  const Eigen::MatrixX3d flat = el.points(C);
+  EXPECT_NEAR(term.energy(ElementState{el.basis, flat, flat, 0}), -0.7 * 3.0, 1e-12);
+  EXPECT_NEAR(term.energy(ElementState{el.basis, flat, flat, 0}),
+              -TensionTerm(0.7).energy(ElementState{el.basis, flat, flat, 0}), 1e-14);
+  C.row(2) << 0.5, 1.5, 3 * std::sqrt(0.75);
+  const Eigen::MatrixX3d tilted = el.points(C);
+  EXPECT_NEAR(term.energy(ElementState{el.basis, tilted, flat, 0}), -0.7 * 1.5, 1e-12);
+  EXPECT_NEAR(TensionTerm(0.7).energy(ElementState{el.basis, tilted, flat, 0}), 0.7 * 3.0, 1e-12);
+  // Translation changes nothing (it reads the tangents only).
+  const Eigen::MatrixX3d moved = tilted.rowwise() + Eigen::RowVector3d(4, -1, 2);
+  EXPECT_NEAR(term.energy(ElementState{el.basis, moved, flat, 0}), -0.7 * 1.5, 1e-12);
+  EXPECT_THROW(FrameTensionTerm(1.0, Eigen::Vector3d::Zero()), InputError);
 }
 
 TEST(AreaTerm, DerivativesMatchFiniteDifferences) {

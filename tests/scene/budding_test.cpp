@@ -141,23 +141,27 @@ TEST(BuddingMonge, LinearResponseIsLinearAndRegularAtTheCentre) {
 
 TEST(BuddingH0Case, SmallSpontaneousCurvatureMatchesMonge) {
   // Case (ii) at H0 = 0, 5e-4, 1e-3 nm^-1 (max slope 0.067 at 1e-3: geometric nonlinearity
-  // O(slope^2) ~ 0.5 %). Measured (coarse mesh, 332 input vertices, 4326 dofs): h(0) 0.63 % below Monge,
-  // energy 0.25 % below, h(1e-3)/h(5e-4) = 1.991; the bounds (2 %, 2 %, 1 %) leave room for
-  // the mesh and the previous-step stabilisation but not for a wrong sign, a factor 2 in
-  // kB = 2 kappa or in H = (c1 + c2)/2, or a tension that does not act.
+  // O(slope^2) ~ 0.5 %), in the paper's model: local area J = 1, the rim sliding in along
+  // its plane, pulled by the reservoir's tension (frame_tension.h). The Monge energy
+  // int kB (H - H0)^2 + gamma/2 |grad h|^2 is then bending + gamma (the projected area the rim
+  // gave up). Measured (coarse mesh, once subdivided, 4089 dofs): h(0) 0.06 % / 0.04 % below
+  // Monge, energy 0.44 % / 0.34 % above, h(1e-3)/h(5e-4) = 2.0004 (the held rim with the
+  // tension gamma A on a free-area membrane gave -0.63 % and -0.25 %). The bounds (1 %, 2 %,
+  // 1 %) leave room for the mesh and the stabilisation but not for a wrong sign, a factor 2
+  // in kB = 2 kappa or in H = (c1 + c2)/2, or a tension that does not act.
   const RunResult r = run_coarse("budding_h0.toml",
                                  {"continuation.stop=0.001", "continuation.steps=2"},
                                  "memshell_budding_h0_test");
   ASSERT_TRUE(r.converged) << r.summary.reason;
   ASSERT_EQ(r.summary.steps.size(), 3u);
-  const double E_flat = r.summary.steps[0].energy.total;  // gamma A of the flat disk
+  const double E_flat = r.summary.steps[0].energy.total;  // -gamma A_e of the flat disk
   EXPECT_NEAR(measure(r.summary.steps[0], "bud_height"), 0.0, 1e-9);
   for (std::size_t i = 1; i < 3; ++i) {
     const auto& s = r.summary.steps[i];
     const MongeBud m = monge_bud(s.parameter, 80, 20, 320, 0.002, 400);
     SCOPED_TRACE("H0 = " + std::to_string(s.parameter));
     const double h = measure(s, "bud_height"), dE = s.energy.total - E_flat;
-    EXPECT_NEAR(h, m.height, 0.02 * m.height);
+    EXPECT_NEAR(h, m.height, 0.01 * m.height);
     EXPECT_NEAR(dE, m.energy, 0.02 * m.energy);
     // The spherical-cap bound: the coat cannot bend more than H0 in the linear regime.
     EXPECT_LT(measure(s, "max_H"), s.parameter);
@@ -169,11 +173,11 @@ TEST(BuddingH0Case, SmallSpontaneousCurvatureMatchesMonge) {
   const double h1 = measure(r.summary.steps[1], "bud_height");
   const double h2 = measure(r.summary.steps[2], "bud_height");
   EXPECT_NEAR(h2 / h1, 2.0, 0.02);
-  // The coat sits where the reference put it while the slopes are small: the in-plane flow
-  // that moves it is second order in H0 (measured -0.14 % at 5e-4; -0.76 % at 1e-3).
+  // The coat keeps its protein-covered area: J = 1 holds the material's area (measured
+  // 21147.0 and 21146.8 nm²; without the local constraint it shrank by 0.14 % and 0.76 %).
   const double A_flat = flat_coat_area(80, 20, 400);
-  EXPECT_NEAR(measure(r.summary.steps[1], "coat_area"), A_flat, 0.005 * A_flat);
-  EXPECT_LT(measure(r.summary.steps[2], "coat_area"), measure(r.summary.steps[1], "coat_area"));
+  for (std::size_t i = 1; i < 3; ++i)
+    EXPECT_NEAR(measure(r.summary.steps[i], "coat_area"), A_flat, 5e-4 * A_flat);
   // Axisymmetric (linear response to an axisymmetric coat): the mesh's irregularity alone
   // gives delta_h_median 0.07 here; the phase diagram's threshold for "broken symmetry" is
   // higher (docs/cases/budding.md).

@@ -1,6 +1,6 @@
 // The paper's budding rim (Fig. 1c): a rim held only along z, free to slide in its plane, and
 // pulled by the reservoir's tension gamma (`[[boundary]] slide = true, tension = gamma`,
-// physics/rim_tension.h), on a membrane with local area incompressibility.
+// physics/frame_tension.h), on a membrane with local area incompressibility.
 //
 // For a fluid membrane the two ways of modelling the reservoir must give the same shape: a
 // held rim with the tension gamma A on a membrane free to dilate, or an incompressible
@@ -64,16 +64,15 @@ TEST(SlidingRim, IncompressibleDiskPulledByTheReservoirHasTheFreeAreaShape) {
             << measure(b, "local_area_tension_rms") << " pN/nm, max|J-1| "
             << measure(b, "local_area_error") << "\n";
   // The multiplier of J = 1 is the reservoir's tension (its mean over the disk; the bending
-  // stresses move it locally: measured mean 0.01012, rms 1.6e-4 pN/nm). With the wrong sign
-  // of the rim traction it would be -gamma; without the traction, 0.
+  // stresses move it locally: measured mean 0.010113, rms 1.2e-4 pN/nm). With the wrong sign
+  // of the frame tension it would be -gamma; without it, 0.
   EXPECT_NEAR(measure(b, "local_area_tension"), 0.01, 3e-4);
   EXPECT_LT(measure(b, "local_area_tension_rms"), 0.05 * 0.01);
-  // Same shape. Measured: tip 2.9858 nm sliding, 3.0015 held (-0.5 %; 2.9907 when the force
-  // is applied from the start: the previous-step stabilisation makes it path dependent). The frame is 0.12 %
+  // Same shape. Measured: tip 2.9932 nm sliding, 3.0015 held (-0.28 %). The frame is 0.12 %
   // of it (the held disk shrunk by ΔR gives 2.9981); the rest is the discretisation of J = 1
-  // on this coarse mesh (2.9833 / 2.9907 / 2.9918 nm for mu = 0.005 / 0.02 / 0.08). A rim
-  // that did not slide would give about half the tip (LocalArea.ClampedDisk...), a rim
-  // without the reservoir's pull a tensionless one several times larger.
+  // on this coarse mesh and the path of the previous-step stabilisation. A rim that did not
+  // slide would give about half the tip (LocalArea.ClampedDisk...), a rim without the
+  // reservoir's pull a tensionless one several times larger.
   EXPECT_NEAR(measure(b, "tip"), measure(a, "tip"), 1e-2 * measure(a, "tip"));
   // The incompressible membrane keeps its area, the held one gains the excess area (14.8
   // nm²), so the sliding rim drew in (measured: the sliding area is off A0 by 0.28 nm²,

@@ -129,7 +129,7 @@ struct BoundaryCondition {
   /// are then removed by fixing control points (Scene::choose_in_plane_rigid_dofs).
   bool slide = false;
   /// The reservoir's pull on a sliding or free rim (pN/nm): energy −γ · (the area the rim
-  /// encloses, projected on the plane ⟂ direction), physics/rim_tension.h.
+  /// encloses, projected on the plane ⟂ direction), physics/frame_tension.h.
   double tension = 0.0;
 };
 

@@ -257,6 +257,9 @@ class Scene {
   std::vector<double> H0_values(const Case& c) const;
   void choose_rigid_body_dofs(const Log& log);
   void choose_in_plane_rigid_dofs(int axis, const Log& log);
+  /// The boundary entry that carries the reservoir's tension (-1: none); throws if there are
+  /// several, or if another rim is not held (the frame tension pulls every rim).
+  int frame_tension_rim(const Case& c) const;
 
   Case case_;
   Case current_case_;  // last case given to apply_case (for H0_at)
