@@ -107,6 +107,15 @@ TEST(SlidingRim, KeysAreValidatedAndNamed) {
   e = error_of(disk(area, "slide = true\ndirection = [1.0, 1.0, 0.0]\n"));
   EXPECT_NE(e.find("x, y or z"), std::string::npos) << e;
   EXPECT_NE(e.find("direction"), std::string::npos) << e;
+  // The frame tension pulls every rim of the patch: an annulus whose inner rim is free is
+  // refused (the inner rim would be pulled too).
+  std::string annulus = disk(area, "slide = true\ntension = 0.01\n");
+  const std::string disk_keys = "generator = \"disk\"\nradius = 60.0";
+  annulus.replace(annulus.find(disk_keys), disk_keys.size(),
+                  "generator = \"annulus\"\ninner = 20.0\nouter = 60.0");
+  e = error_of(annulus);
+  EXPECT_NE(e.find("every other rim must be held"), std::string::npos) << e;
+  EXPECT_NE(e.find("tension"), std::string::npos) << e;
   // A negative tension is out of range.
   e = error_of(disk(area, "slide = true\ntension = -0.01\n"));
   EXPECT_NE(e.find("tension"), std::string::npos) << e;
