@@ -4,8 +4,11 @@
 //  - case (ii) at small H0 against the linear (Monge) response of a tensed membrane to a
 //    spontaneous-curvature patch: bud height, energy, linearity in H0, and the coat area;
 //  - case (i) at the paper's H0 = 0.02 nm^-1 with a growing coat: the bud rises with the
-//    coat, the cap's curvature stays at H0, and bending relaxes nearly all of the flat
-//    coat's energy (low tension: the neck is close to a minimal surface).
+//    coat, the cap's curvature stays at H0, the coat keeps its area, and bending relaxes
+//    nearly all of the flat coat's energy (low tension: the neck is close to a minimal
+//    surface).
+// Both in the paper's model: local area J = 1, the rim held along z only and pulled by the
+// reservoir's tension (tests/scene/sliding_rim_test.cpp).
 
 #include <gtest/gtest.h>
 
@@ -185,11 +188,12 @@ TEST(BuddingH0Case, SmallSpontaneousCurvatureMatchesMonge) {
 }
 
 TEST(BuddingAreaCase, BudRisesWithTheCoatAtThePapersH0) {
-  // Case (i), H0 = 0.02 nm^-1, coat radius 30, 50, 70 nm (areas 0.28, 0.79, 1.54 e4 nm^2).
-  // Measured (coarse mesh): bud height 38.3, 52.6, 60.8 nm; max H 0.0182..0.0189;
-  // bending energy 2.2..7.7 pN nm against 515..2105 pN nm for the flat coat. (The coat's
-  // current area is 3000..5200 nm^2 against 4000..16400 on the reference disk: it shrinks,
-  // docs/cases/budding.md "The coat does not keep its area"; not asserted, it is a defect.)
+  // Case (i), H0 = 0.02 nm^-1, coat radius 30, 50, 70 nm (areas 0.28, 0.79, 1.54 e4 nm^2),
+  // in the paper's model (local area, sliding rim pulled by gamma). Measured (coarse mesh):
+  // bud height 50.0, 99.8, 161.7 nm; max H 0.0184, 0.0194, 0.0200; bending energy 3.7,
+  // 15.0, 29.5 pN nm against 515..2104 pN nm for the flat coat; the coat keeps its area
+  // (4030, 8945, 16435 nm^2). Without the local constraint the coat shrank to 3000..5200 nm^2
+  // and the bud stalled at 38..61 nm (docs/cases/budding.md).
   const RunResult r = run_coarse("budding_area.toml", {"continuation.values=[30.0, 50.0, 70.0]"},
                                  "memshell_budding_area_test");
   ASSERT_TRUE(r.converged) << r.summary.reason;
@@ -208,6 +212,11 @@ TEST(BuddingAreaCase, BudRisesWithTheCoatAtThePapersH0) {
     // energy kB H0^2 A_coat; less than 5 % is left.
     const double flat = 320.0 * 0.02 * 0.02 * flat_coat_area(s.parameter, 20, 400);
     EXPECT_LT(s.energy.bending, 0.05 * flat);
+    // The coat keeps its protein-covered area (J = 1 on the material): measured +0.23 %,
+    // +0.02 %, -0.04 % against the analytic flat-disk value, the measure's own quadrature
+    // of the tanh edge (width 20 nm) on this mesh.
+    EXPECT_NEAR(measure(s, "coat_area"), flat_coat_area(s.parameter, 20, 400),
+                5e-3 * flat_coat_area(s.parameter, 20, 400));
     std::cout << "r_c " << s.parameter << ": bud height " << h << ", max H "
               << measure(s, "max_H") << ", E_bending " << s.energy.bending << " (flat coat "
               << flat << "), coat area " << measure(s, "coat_area") << " (reference "
