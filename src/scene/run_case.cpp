@@ -499,8 +499,8 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         iterations = arc_point.newton.iterations;
         arc_history.emplace_back(arc_point.arc_length, step_parameter);
         if (!arc_point.relaxed)
-          unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
-                              "still moving after the last of the arc-length passes");
+          unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation: " +
+                              arc_point.relax_note);
       } else {
         const solver::LoadSteppingResult lr = solver::ramp_parameter(
             newton, state, lso,
@@ -638,7 +638,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           }
         }
       }
-      if (relax_stabilisation) {
+      // (arc length: not here. The path object re-references inside its passes and hands
+      // back a point in equilibrium with the reference it leaves; re-referencing it here
+      // moved the start point off the path, and no corrector from it converged: arc_length.h.)
+      if (relax_stabilisation && !arc_length) {
         scene.set_reference_configuration(state.x);
         if (scene.rereferences_state()) assembly::Assembler::rereference(state);
       }

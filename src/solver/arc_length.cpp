@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "memshell/solver/kkt_solver.h"
 
@@ -240,6 +241,57 @@ NewtonResult as_newton_result(const Correction& c) {
   return r;
 }
 
+/// What the relaxation passes of one point did.
+struct PassOutcome {
+  int passes = 0;      // converged passes
+  int iterations = 0;  // their corrector iterations
+  bool relaxed = true;
+  std::string note;    // why not relaxed
+  std::optional<Correction> last;  // the last converged pass
+};
+
+/// Relaxation passes for the converged point (s, p) on `plane` (header comment): relax,
+/// correct again, stop once a pass starts in equilibrium to sqrt(tolerance). A pass that
+/// fails restores the point and, through relax(reference), the reference it is in
+/// equilibrium with. `reference` holds the configuration of the last re-reference.
+PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelax& relax, int max_passes,
+                        int max_iterations, double sqrt_tol, const Hyperplane& plane,
+                        assembly::State& reference, assembly::State& s, double& p, const Log& log) {
+  PassOutcome out;
+  if (!relax || max_passes <= 0) return out;
+  out.relaxed = false;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    const assembly::State before = s;  // in equilibrium with `reference`
+    const double p_before = p;
+    relax(s);
+    Correction again = corrector.correct(s, p, plane, max_iterations);
+    if (!again.ok) {
+      out.note = "relaxation pass " + std::to_string(pass + 1) + fmt(" at p = %.8g", p_before) +
+                 " did not converge (" + again.message +
+                 "); the point and the reference are those before it";
+      log.warning("arc length: " + out.note);
+      assembly::State back = reference;
+      relax(back);  // the reference back where `before` is in equilibrium
+      s = before;
+      s.X = back.X;
+      p = p_before;
+      corrector.at(p, s);
+      return out;
+    }
+    reference = before;  // relax() just referenced to before.x
+    ++out.passes;
+    out.iterations += again.iterations;
+    const bool done = again.iterations == 0 || again.start_relative <= sqrt_tol;
+    out.last = std::move(again);
+    if (done) {
+      out.relaxed = true;
+      return out;
+    }
+  }
+  out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
+  return out;
+}
+
 }  // namespace
 
 ArcLengthContinuation::ArcLengthContinuation(NewtonSolver& newton, ArcLengthOptions options,
@@ -277,6 +329,28 @@ bool ArcLengthContinuation::start(assembly::State& state, ArcLengthPoint& point)
   point.parameter = o_.start;
   point.tangent_parameter = dir;
   point.newton = std::move(nr);
+  // The start's relaxation passes, at fixed p = start (header comment: without them the
+  // first re-reference would leave the start off the path). The reference before them is
+  // the initial one, state.X.
+  reference_ = state;
+  reference_.x = state.X;
+  {
+    Hyperplane at_start;
+    at_start.fixed_p = true;
+    at_start.p0 = o_.start;
+    double p = o_.start;
+    const PassOutcome passes =
+        relax_point(*corrector_, relax_, o_.relax_passes, newton_.options().max_iterations,
+                    std::sqrt(newton_.options().tolerance), at_start, reference_, state, p, log_);
+    point.passes = passes.passes;
+    point.relaxed = passes.relaxed;
+    point.relax_note = passes.note;
+    if (passes.last) {
+      const int iterations = point.newton.iterations + passes.iterations;
+      point.newton = as_newton_result(*passes.last);
+      point.newton.iterations = iterations;
+    }
+  }
 
   // Start tangent: J b = -F_p, t ~ dir (b, 1) (header comment).
   p_k_ = o_.start;
@@ -357,37 +431,12 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
       }
       continue;
     }
-    int iterations = corr.iterations;
     const int corrector_iterations = corr.iterations;  // the step's own difficulty
     // Relaxation passes on the same hyperplane (header comment).
-    int passes = 0;
-    bool relaxed = true;
-    if (relax_ && o_.relax_passes > 0) {
-      relaxed = false;
-      for (int pass = 0; pass < o_.relax_passes; ++pass) {
-        relax_(trial);
-        assembly::State before = trial;
-        const double p_before = p;
-        Correction again = corrector_->correct(trial, p, plane, max_iterations);
-        if (!again.ok) {
-          log_.warning("arc length: relaxation pass " + std::to_string(pass + 1) +
-                       fmt(" at p = %.8g", p_before) + " did not converge (" + again.message +
-                       "); keeping the point before it");
-          trial = std::move(before);
-          p = p_before;
-          corrector_->at(p, trial);
-          relaxed = true;  // nothing more to gain from further passes
-          break;
-        }
-        ++passes;
-        iterations += again.iterations;
-        corr = std::move(again);
-        if (corr.iterations == 0 || corr.start_relative <= sqrt_tol) {
-          relaxed = true;
-          break;
-        }
-      }
-    }
+    const PassOutcome relaxation = relax_point(*corrector_, relax_, o_.relax_passes, max_iterations,
+                                               sqrt_tol, plane, reference_, trial, p, log_);
+    const int iterations = corr.iterations + relaxation.iterations;
+    if (relaxation.last) corr = *relaxation.last;
     // Secant tangent through the last two points (the direction of the step taken).
     const Eigen::VectorXd u = a.gather_free(trial.x);
     const Eigen::VectorXd du = u - u_k_;
@@ -417,8 +466,9 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
     point.newton = as_newton_result(corr);
     point.newton.iterations = iterations;
     point.cutbacks = cutbacks;
-    point.passes = passes;
-    point.relaxed = relaxed;
+    point.passes = relaxation.passes;
+    point.relaxed = relaxation.relaxed;
+    point.relax_note = relaxation.note;
     point.at_end = end_step;
     log_.info(fmt("arc length: point %.0f  p = %.8g  s = %.6g  ds = %.4g", count_, p, s_total_, ds_) +
               fmt("  dp/ds %+.3f  %.0f iterations", tp_, iterations));

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -186,6 +187,63 @@ TEST(ArcLengthCase, TetherUnderForceControlPassesTheForceMaximum) {
   EXPECT_EQ(steps.back().negative_eigenvalues, 1);
   ASSERT_TRUE(steps.back().min_eigenvalue.has_value());
   EXPECT_LT(*steps.back().min_eigenvalue, 0.0);
+}
+
+/// cases/vesicle_pear.toml's vesicle (level 2, area and reduced volume v = 0.8 held by global
+/// multipliers, previous-step stabilisation), H0 ramped from the mesh's own 0.06 /nm, with the
+/// [continuation] section given.
+std::string vesicle_case(const std::string& continuation) {
+  return std::string("[case]\nname = \"arc_vesicle\"\n[mesh]\nfile = \"") + MEMSHELL_SOURCE_DIR +
+         "/meshes/vesicle_pear_prolate_v08.obj\"\n"
+         "[material]\nkB = 20.0\nH0 = 0.06\n"
+         "[material.stabilisation]\nmu = 0.002\nreference = \"previous_step\"\npasses = 1\n"
+         "[constraints]\narea = \"global\"\nreduced_volume = 0.8\n"
+         "[solver]\ntolerance = 1e-10\nmax_iterations = 60\nstability = false\n"
+         "[output]\nformats = []\nevery = 100\n"
+         "[continuation]\nparameter = \"material.H0\"\n" +
+         continuation;
+}
+
+TEST(ArcLengthCase, ClosedVesicleWithAreaAndVolumeConstraintsReachesTheLoadSteppingPoint) {
+  // Issue 7: arc length on a closed vesicle with global area and volume constraints. The
+  // start (H0 = 0.12) is one Newton solve from a mesh relaxed at H0 = 0.06, so the
+  // stabilisation holds a large in-plane strain there. run_case used to re-reference the
+  // start after it converged: that left it off the path (|F| = 5.6e-3 pN along soft in-plane
+  // modes) and no first corrector converged, down to ds = 6e-6 (exit 3). Now the path object
+  // owns the reference (arc_length.h): with passes = 1 it is never moved, so every point is an
+  // equilibrium against the mesh, the same problem as one load step from the mesh to p = stop.
+  RunSettings rs;
+  rs.threads = 1;
+  rs.out_dir = fresh_dir("arc", "vesicle_arc");
+  const RunResult arc = run_case(
+      load_case_from_string(vesicle_case("method = \"arc_length\"\nstart = 0.12\nstop = 0.125\n"
+                                         "steps = 2\n"),
+                            "arc_vesicle.toml"),
+      rs, Log{});
+  ASSERT_TRUE(arc.converged);
+  EXPECT_EQ(arc.summary.status, "converged");
+  const auto& path = arc.summary.steps;
+  ASSERT_GE(path.size(), 3u);  // the start, at least one corrected point, p = stop
+  EXPECT_EQ(path.back().parameter, 0.125);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    EXPECT_GT(path[i].parameter, path[i - 1].parameter) << "point " << i;  // no fold here
+    EXPECT_LE(path[i].newton_iterations, 8) << "point " << i;  // measured 3 to 5
+  }
+  rs.out_dir = fresh_dir("arc", "vesicle_load");
+  const RunResult load = run_case(
+      load_case_from_string(vesicle_case("values = [0.125]\n"), "arc_vesicle.toml"), rs, Log{});
+  ASSERT_TRUE(load.converged);
+  const auto& a = path.back();
+  const auto& b = load.summary.steps.back();
+  std::printf("arc vesicle: %zu points, E %.12g (arc) %.12g (load step), relative %.2e\n",
+              path.size(), a.energy.total, b.energy.total,
+              std::abs(a.energy.total - b.energy.total) / std::abs(b.energy.total));
+  // The same equilibrium: energies, area and volume to 1e-8.
+  EXPECT_NEAR(a.energy.total, b.energy.total, 1e-8 * std::abs(b.energy.total));
+  EXPECT_NEAR(a.energy.bending, b.energy.bending, 1e-8 * std::abs(b.energy.bending));
+  EXPECT_NEAR(a.area, b.area, 1e-8 * b.area);
+  ASSERT_TRUE(a.volume && b.volume);
+  EXPECT_NEAR(*a.volume, *b.volume, 1e-8 * *b.volume);
 }
 
 }  // namespace

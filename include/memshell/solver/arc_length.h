@@ -61,7 +61,22 @@
 // the point is corrected again on the *same* hyperplane N = 0, up to relax_passes times,
 // stopping early once a pass starts in equilibrium to sqrt(tolerance) (as the load-control
 // relaxation in run_case). Keeping the arc-length equation, not p, fixed in these re-solves
-// keeps them well posed at a limit point, where a solve at fixed p is singular.
+// keeps them well posed at a limit point, where a solve at fixed p is singular. The start
+// point gets the same passes at fixed p = start (a regular point: the path starts there).
+//
+// Invariant: every point handed back is an equilibrium (to tolerance) of the problem as it
+// is left, reference included; the caller must not re-reference behind this object's back.
+// Why: the path is continued from that point (hyperplane, secant, the next predictor). A
+// point that is re-referenced without a converged re-solve is not on the path of the
+// re-referenced problem, and every corrector from it must first do that re-solve. Measured
+// (issue 7, the pear case of docs/stability.md with a pole force, level 2): re-referencing
+// the start point, solved in one Newton solve from a mesh relaxed at another H0, left
+// |F| = 5.6e-3 pN (1.4e-4 relative) along soft in-plane modes; the corrector's full steps
+// (|du| = 1.5 nm, dp = -0.017) were all cut to 1/64 and no step down to ds = 6e-6 converged
+// in 60 iterations, while the un-re-referenced start converged in 3 to 5. So a pass that
+// fails restores the state *and* the reference it was in equilibrium with: relax() is then
+// called with a state whose x is the configuration of the previous re-reference (at the
+// start: state.X as passed to start(), the initial reference configuration).
 
 #include <functional>
 #include <memory>
@@ -101,9 +116,12 @@ struct ArcLengthPoint {
   /// point (status converged). For the start point: NewtonSolver's result.
   NewtonResult newton;
   int cutbacks = 0;
-  /// Relaxation passes run, and false if they stopped at relax_passes still moving.
+  /// Relaxation passes run (converged ones), and false if they stopped at relax_passes
+  /// still moving or a pass failed (then `relax_note` says which; the point and the
+  /// reference are those before the failed pass).
   int passes = 0;
   bool relaxed = true;
+  std::string relax_note;
   /// The end point, solved at exactly p = end.
   bool at_end = false;
 };
@@ -121,7 +139,8 @@ struct ArcLengthResult {
   double scale = 0.0;  ///< theta used (nm per parameter unit)
 };
 
-/// Called before each relaxation pass (e.g. re-reference the stabilisation to state.x).
+/// Called before each relaxation pass (e.g. re-reference the stabilisation to state.x), and
+/// after a failed pass with the previous reference configuration as state.x (to restore it).
 using ArcRelax = std::function<void(assembly::State& state)>;
 /// Called after each converged point (output, re-referencing for the next step).
 using OnArcPoint = std::function<void(const ArcLengthPoint& point, assembly::State& state)>;
@@ -173,6 +192,9 @@ class ArcLengthContinuation {
   ArcRelax relax_;
   Log log_;
   std::unique_ptr<ArcLengthCorrector> corrector_;
+  // The configuration of the last re-reference (relax) that the current point is in
+  // equilibrium with, to restore after a failed pass (header comment).
+  assembly::State reference_;
   Eigen::VectorXd u_k_, tu_, tl_;  // last point's free dofs, tangent (u and multipliers)
   double p_k_ = 0.0, tp_ = 0.0, theta_ = 1.0, ds_ = 0.0, s_total_ = 0.0;
   int count_ = 0, limit_points_ = 0, failed_attempts_ = 0;
