@@ -171,6 +171,87 @@ TEST(ArcLength, BelowTheMinimumStepTheLastConvergedPointIsKept) {
   EXPECT_NEAR(last_p, t.path_load(s.x(1, 2)), 1e-9 * t.p_max());
 }
 
+// A constrained problem whose relaxation passes change it: the apex C of the triangle
+// A = (-1, 0, 0), B = (1, 0, 0), C = (0, y, z) (x held; starts at (0, h, 0)) keeps the area
+// sqrt(y^2 + z^2) = h (a global constraint, multiplier lambda), so C moves on a circle about
+// the x axis; a dead load p pushes it down (-z); an anchor k/6 |x - X|^2 per control point
+// ties it to the reference X, and relax() re-references X = x, like the previous-step
+// stabilisation of a vesicle. Every pass moves C further down the circle by about 3 p / k
+// (the passes have no fixed point while p > 0), until the energy is NaN below z_min (toy
+// barrier) and the pass fails; the path itself cannot pass the barrier either.
+struct AnchoredApex {
+  static constexpr double k = 10.0, h = 1.0, z_min = -0.05;
+  Eigen::MatrixX3d x0 = Eigen::MatrixX3d::Zero(3, 3);
+  toy::AnchorTerm anchor{k};
+  toy::LoadTerm load{Eigen::Vector3d::Zero()};
+  toy::AreaTerm area;
+  toy::NanBelowTerm barrier{z_min};
+  std::unique_ptr<Assembler> assembler;
+  AnchoredApex() {
+    x0 << -1.0, 0.0, 0.0, 0.0, h, 0.0, 1.0, 0.0, 0.0;
+    std::vector<FixedDof> fixed;
+    for (int v : {0, 2})
+      for (int c = 0; c < 3; ++c) fixed.push_back({ControlId(v), c, x0(v, c)});
+    fixed.push_back({ControlId(1), 0, 0.0});
+    assembler = std::make_unique<Assembler>(
+        3, std::vector<discretisation::ElementBasis>{toy::linear_triangle(0, 1, 2, 0)},
+        std::vector<discretisation::ElementBasis>{},
+        std::vector<assembly::TermBinding>{{&anchor, std::nullopt}, {&load, std::nullopt},
+                                           {&barrier, std::nullopt}},
+        fixed, std::vector<assembly::GlobalConstraint>{{"area", &area, h, std::nullopt}});
+  }
+  SetParameter setter() {
+    return [this](double p, State&) { load.set_force(Eigen::Vector3d(0.0, 0.0, -3.0 * p)); };
+  }
+  /// |F| of the extended residual [dE/du + C lambda; G - G0] at s for load p.
+  double residual(const State& s, double p) {
+    State t = s;
+    setter()(p, t);
+    assembly::SystemValues v = assembler->make_values();
+    assembler->assemble(t, assembly::AssemblyRequest{true, false}, v);
+    Eigen::VectorXd r = v.gradient + t.multipliers[0] * v.constraint_gradients.col(0);
+    return std::hypot(r.norm(), v.constraint_values[0] - h);
+  }
+};
+
+TEST(ArcLength, EveryPointIsAnEquilibriumOfTheProblemAsLeftWhenAPassFails) {
+  // Issue 7: arc length hands back points it continues from (hyperplane, secant), so each
+  // must be an equilibrium of the problem as left, reference included. A failed relaxation
+  // pass used to keep the point before it but not its reference (X already re-referenced):
+  // that point was off the path by the whole anchor force, |F| = p. The start now gets the
+  // passes too (at fixed p = start).
+  AnchoredApex t;
+  NewtonSolver newton(*t.assembler);
+  State s = t.assembler->make_state(t.x0);
+  ArcLengthOptions o;
+  o.start = 0.02;  // p > 0 at the start: its passes move C, as a vesicle's do
+  o.end = 0.2;
+  o.initial_step = 0.01;
+  o.max_step = 0.01;
+  o.min_step = 1e-4;
+  o.relax_passes = 2;
+  int failed_passes = 0, start_passes = -1;
+  std::vector<double> residuals;
+  const ArcLengthResult r = continue_arc_length(
+      newton, s, o, t.setter(),
+      [&](const ArcLengthPoint& pt, State& st) {
+        if (start_passes < 0) start_passes = pt.passes;
+        failed_passes += pt.relax_note.find("did not converge") != std::string::npos;
+        residuals.push_back(t.residual(st, pt.parameter));
+        EXPECT_GE(st.x(1, 2), AnchoredApex::z_min) << "p " << pt.parameter;
+      },
+      [](State& st) { Assembler::rereference(st); });
+  std::printf("anchored apex: %zu points, %d failed passes, last p %.5f: %s\n", residuals.size(),
+              failed_passes, r.parameter, r.message.c_str());
+  EXPECT_EQ(start_passes, 2);  // neither converges while p > 0 (no fixed point)
+  EXPECT_GT(failed_passes, 0);  // the barrier is reached in a pass: what this test is about
+  ASSERT_GE(residuals.size(), 3u) << r.message;
+  for (std::size_t i = 0; i < residuals.size(); ++i)
+    EXPECT_LT(residuals[i], 1e-9) << "point " << i;
+  // The state handed back last is the last point, in equilibrium at its parameter.
+  EXPECT_LT(t.residual(s, r.parameter), 1e-9);
+}
+
 TEST(ArcLength, MultiColumnKktSolveMatchesSingleSolves) {
   // Indefinite K with one constraint: solve_columns (one factorisation, 2 right-hand sides)
   // against KktSolver::solve without inertia control, column by column.
