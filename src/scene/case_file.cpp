@@ -314,7 +314,9 @@ SectionSchema stabilisation_schema() {
        .help = "previous_step: at most this many Newton solves per continuation step, each "
                "re-referenced to the last (1 = Sauer et al.'s a-st); default 8 on closed "
                "surfaces (the passes converge and remove the bias of large steps), 1 on open "
-               "ones (they drift in-plane; refinement pays more): docs/solver.md",
+               "ones (they drift in-plane; refinement pays more): docs/solver.md. Under "
+               "continuation.method = \"arc_length\" the reference moves only through converged "
+               "passes (1 = it stays the start's), so every point stays on the path",
        .min = 1.0,
        .max = 50.0},
   };
