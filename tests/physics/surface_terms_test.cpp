@@ -39,15 +39,20 @@ TEST(TensionTerm, DerivativesMatchFiniteDifferences) {
   MEMSHELL_EXPECT_FD_OK(err);
 }
 
-TEST(TensionTerm, FlatPatchEnergyIsGammaTimesArea) {
-  std::mt19937 rng(14);
-  const auto el = testing::make_element(rng, false);
-  // x = (2 xi1 + 0.5 xi2, 3 xi2, 0) + offset: a flat triangle of area 3
+// Monomial coefficients of x = (2 xi1 + 0.5 xi2, 3 xi2, 0) + (1, 2, 3): a flat triangle of
+// area 3 in a plane z = const.
+Eigen::Matrix<double, 12, 3> flat_triangle_of_area_3() {
   Eigen::Matrix<double, 12, 3> C = Eigen::Matrix<double, 12, 3>::Zero();
   C.row(0) << 1, 2, 3;
   C.row(1) << 2, 0, 0;
   C.row(2) << 0.5, 3, 0;
-  const Eigen::MatrixX3d x = el.points(C);
+  return C;
+}
+
+TEST(TensionTerm, FlatPatchEnergyIsGammaTimesArea) {
+  std::mt19937 rng(14);
+  const auto el = testing::make_element(rng, false);
+  const Eigen::MatrixX3d x = el.points(flat_triangle_of_area_3());
   const TensionTerm term(0.7);
   const AreaTerm area;
   EXPECT_NEAR(term.energy(ElementState{el.basis, x, x, 0}), 0.7 * 3.0, 1e-12);
@@ -67,10 +72,7 @@ TEST(FrameTensionTerm, IsMinusGammaTimesTheProjectedArea) {
   const auto el = testing::make_element(rng, false);
   // The flat triangle of area 3 of the tension test, then tilted about x by 60 degrees: its
   // projection on z = 0 has half the area, the same rule as the membrane area.
-  Eigen::Matrix<double, 12, 3> C = Eigen::Matrix<double, 12, 3>::Zero();
-  C.row(0) << 1, 2, 3;
-  C.row(1) << 2, 0, 0;
-  C.row(2) << 0.5, 3, 0;
+  Eigen::Matrix<double, 12, 3> C = flat_triangle_of_area_3();
   const FrameTensionTerm term(0.7, Eigen::Vector3d::UnitZ());
   const Eigen::MatrixX3d flat = el.points(C);
   EXPECT_NEAR(term.energy(ElementState{el.basis, flat, flat, 0}), -0.7 * 3.0, 1e-12);
