@@ -156,6 +156,7 @@ double parameter_mismatch(const SceneParameters& a, const SceneParameters& b) {
   check(a.H0, b.H0);
   check(a.load_values, b.load_values);
   check(a.slope_angles, b.slope_angles);
+  check(a.rim_tensions, b.rim_tensions);
   return worst;
 }
 

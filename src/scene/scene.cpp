@@ -108,6 +108,7 @@ SceneParameters interpolate(const SceneParameters& a, const SceneParameters& b, 
   r.area_target = lerp(a.area_target, b.area_target);
   r.volume_target = lerp(a.volume_target, b.volume_target);
   r.slope_angles = lerpv(a.slope_angles, b.slope_angles);
+  r.rim_tensions = lerpv(a.rim_tensions, b.rim_tensions);
   return r;
 }
 
@@ -435,9 +436,12 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     loads_.push_back(std::move(lh));
   }
 
-  if (const int t = frame_tension_rim(c); t >= 0) {
+  if (const int t = frame_tension_rim(c, all); t >= 0) {
     const auto& tb = c.boundaries[static_cast<std::size_t>(t)];
-    bind(std::make_unique<physics::FrameTensionTerm>(tb.tension, tb.direction));
+    auto f = std::make_unique<physics::FrameTensionTerm>(tb.tension, tb.direction);
+    frame_tension_ = f.get();
+    frame_tension_boundary_ = t;
+    bind(std::move(f));
   }
 
   if (!anchored) {
@@ -593,13 +597,19 @@ void Scene::choose_rigid_body_dofs(const Log& log) {
   log.info(os.str());
 }
 
-int Scene::frame_tension_rim(const Case& c) const {
+int Scene::frame_tension_rim(const Case& c, const std::vector<Case>& steps) const {
   // The rim tension acts through the projected area of the whole surface (frame_tension.h),
   // so it pulls every rim that can move: allow it only where the tensioned rim is the one
   // rim that is not held in place.
+  // A rim whose tension is ramped up from 0 counts: the term must exist from the first step.
+  auto has_tension = [&](std::size_t bi) {
+    for (const auto& s : steps)
+      if (bi < s.boundaries.size() && s.boundaries[bi].tension != 0.0) return true;
+    return c.boundaries[bi].tension != 0.0;
+  };
   int tensioned = -1;
   for (std::size_t bi = 0; bi < c.boundaries.size(); ++bi)
-    if (c.boundaries[bi].tension != 0.0) {
+    if (has_tension(bi)) {
       const std::string key = "boundary[" + std::to_string(bi) + "].tension";
       if (tensioned >= 0)
         throw InputError("only one rim may carry the reservoir's tension (boundary[" +
@@ -714,7 +724,10 @@ SceneParameters Scene::parameters(const Case& c) const {
   } else {
     p.volume_target = volume0_;
   }
-  for (const auto& b : c.boundaries) p.slope_angles.push_back(b.angle_deg * kPi / 180.0);
+  for (const auto& b : c.boundaries) {
+    p.slope_angles.push_back(b.angle_deg * kPi / 180.0);
+    p.rim_tensions.push_back(b.tension);
+  }
   if (p.load_values.size() != case_.loads.size() ||
       p.slope_angles.size() != case_.boundaries.size())
     throw InputError("a continuation step changes the number of loads or boundaries", c.file);
@@ -742,6 +755,8 @@ void Scene::apply(const SceneParameters& p) {
     bending_->spontaneous_curvature() = physics::QuadratureField::from_values(v);
   }
   if (tension_) tension_->set_tension(p.tension);
+  if (frame_tension_)
+    frame_tension_->set_tension(p.rim_tensions[static_cast<std::size_t>(frame_tension_boundary_)]);
   if (pressure_) pressure_->set_pressure(p.pressure);
   for (const auto& lh : loads_) {
     const Load& l = case_.loads[lh.load];

@@ -82,6 +82,25 @@ TEST(SlidingRim, IncompressibleDiskPulledByTheReservoirHasTheFreeAreaShape) {
   EXPECT_LT(std::abs(measure(b, "area") - A0), 0.05 * (measure(a, "area") - A0));
 }
 
+// The rim tension can be the continuation parameter: every step must use its own value (the
+// scene carries it in SceneParameters::rim_tensions; before, a ramp kept the first value
+// without a word: 0.01011 at both steps).
+TEST(SlidingRim, RampedRimTensionActsAtEveryStep) {
+  std::string text = disk("area = \"local\"\n", "slide = true\ntension = 0.01\n");
+  const std::string ramp_of_force = "parameter = \"load.0.value\"\nvalues = [0.0, 1.0]";
+  text.replace(text.find(ramp_of_force), ramp_of_force.size(),
+               "parameter = \"boundary[0].tension\"\nvalues = [0.01, 0.02]");
+  const RunResult r = run(text, "ramp");
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  ASSERT_EQ(r.summary.steps.size(), 2u);
+  for (const auto& s : r.summary.steps) {
+    SCOPED_TRACE("gamma = " + std::to_string(s.parameter));
+    EXPECT_NEAR(measure(s, "local_area_tension"), s.parameter, 0.03 * s.parameter);
+  }
+  // More tension, a lower tip (measured 2.99 -> 2.72 nm, the decay length 45 -> 32 nm).
+  EXPECT_LT(measure(r.summary.steps[1], "tip"), 0.95 * measure(r.summary.steps[0], "tip"));
+}
+
 TEST(SlidingRim, KeysAreValidatedAndNamed) {
   auto error_of = [](const std::string& text) -> std::string {
     try {

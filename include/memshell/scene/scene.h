@@ -83,6 +83,7 @@
 namespace memshell::physics {
 class BendingTerm;
 class TensionTerm;
+class FrameTensionTerm;
 class PressureTerm;
 class ShearStabilisationTerm;
 class TangentialProjection;
@@ -110,6 +111,7 @@ struct SceneParameters {
   double area_target = 0.0;          ///< nm^2 (if area = global)
   double volume_target = 0.0;        ///< nm^3 (if a volume constraint)
   std::vector<double> slope_angles;  ///< rad, per [[boundary]] entry
+  std::vector<double> rim_tensions;  ///< pN/nm, per [[boundary]] entry (the frame tension)
 };
 
 /// Linear interpolation a + t (b - a) of every number (same case structure).
@@ -257,9 +259,9 @@ class Scene {
   std::vector<double> H0_values(const Case& c) const;
   void choose_rigid_body_dofs(const Log& log);
   void choose_in_plane_rigid_dofs(int axis, const Log& log);
-  /// The boundary entry that carries the reservoir's tension (-1: none); throws if there are
-  /// several, or if another rim is not held (the frame tension pulls every rim).
-  int frame_tension_rim(const Case& c) const;
+  /// The boundary entry that carries the reservoir's tension in any step (-1: none); throws
+  /// if there are several, or if another rim is not held (the frame tension pulls every rim).
+  int frame_tension_rim(const Case& c, const std::vector<Case>& steps) const;
 
   Case case_;
   Case current_case_;  // last case given to apply_case (for H0_at)
@@ -277,6 +279,8 @@ class Scene {
   // Typed handles to the owned terms whose parameters change along a continuation.
   physics::BendingTerm* bending_ = nullptr;
   physics::TensionTerm* tension_ = nullptr;
+  physics::FrameTensionTerm* frame_tension_ = nullptr;
+  int frame_tension_boundary_ = -1;  ///< the [[boundary]] entry whose tension it carries
   physics::PressureTerm* pressure_ = nullptr;
   physics::ShearStabilisationTerm* stabilisation_ = nullptr;
   physics::TangentialProjection* projection_ = nullptr;  // material.stabilisation.projection
