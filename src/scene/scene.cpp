@@ -507,9 +507,9 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       bind(std::move(t));
     }
     // Start the multiplier (the membrane tension) at the reservoir's tension on the rims:
-    // the flat patch is then in equilibrium at once. From zero, the first solve has only the
-    // penalty to balance the rim's pull and Newton needs shifts (measured: 80 iterations on
-    // the coarse budding disk, against a few).
+    // the flat patch is then in equilibrium at once (the frame tension and lambda J cancel
+    // point by point; measured: 0 Newton iterations on the budding disk's flat step). From
+    // zero, the first solve would have only the penalty K_a g to balance the rim's pull.
     double gamma_rim = 0.0;
     for (const auto& b : c.boundaries) gamma_rim = std::max(gamma_rim, b.tension);
     if (gamma_rim > 0.0) {
