@@ -571,22 +571,24 @@ SectionSchema continuation_schema() {
       {.name = "branch_switch",
        .kinds = kind_boolean,
        .default_value = "false",
-       .help = "At a bifurcation found by the stability analysis (solver.stability), perturb the "
-               "state along the unstable mode and re-solve with inertia control to leave the "
-               "unstable branch (docs/stability.md)"},
+       .help = "At a bifurcation found by the stability analysis (solver.stability), leave the "
+               "branch along the crossing mode. Load stepping: perturb the state along the "
+               "unstable mode and re-solve with inertia control (finds a stable state nearby). "
+               "Arc length: follow the bifurcating branch from the located critical point, "
+               "stable or not (docs/stability.md)"},
       {.name = "branch_amplitude",
        .kinds = kind_real,
        .default_value = "0.1",
-       .help = "branch_switch: largest control-point displacement of the perturbation, in mean "
-               "edge lengths",
+       .help = "branch_switch: largest control-point displacement of the perturbation (arc "
+               "length: of the first predictor on the new branch), in mean edge lengths",
        .min = 0.0,
        .min_exclusive = true},
   };
   s.notes = "With `parameter`, give `values` or `start` + `stop` (+ `steps`). "
             "`method = \"arc_length\"` needs `parameter` with `start` + `stop` (the path may "
             "turn back in between; `steps` sets the default first step |stop − start|/steps) "
-            "and takes its step control from `[continuation.arc_length]`; `adaptive` and "
-            "`branch_switch` do not apply to it.";
+            "and takes its step control from `[continuation.arc_length]`; `adaptive` does not "
+            "apply to it.";
   s.keys.push_back({.name = "arc_length",
                     .kinds = kind_table,
                     .help = "method = arc_length: step control of the pseudo-arc-length "
@@ -1211,7 +1213,6 @@ Continuation::ArcLength parse_arc_length(const Section& s, const Continuation& k
                      "values); give 'start' and 'stop'");
   s.forbid("adaptive", "does not apply to method = \"arc_length\" (always adaptive; see "
                        "[continuation.arc_length])");
-  s.forbid("branch_switch", "is not supported with method = \"arc_length\"");
   const double span = std::abs(k.values.back() - k.values.front());
   if (!(span > 0.0)) s.fail("stop", "method = \"arc_length\" needs stop != start");
   const SectionSchema schema = arc_length_schema();
@@ -1429,6 +1430,12 @@ Case parse_case(const toml::table& table, const std::string& file) {
   const Section sol = top.table("solver", sol_s);
   record_lines(sol, c);
   c.solver = parse_solver(sol);
+  // The switch leaves along the crossing mode, which only the eigen analysis computes.
+  if (c.continuation.branch_switch && !(c.solver.stability && c.solver.eigenvalues >= 1))
+    throw InputError("continuation.branch_switch needs the eigen analysis that finds the "
+                     "bifurcation and its mode (solver.stability = true, solver.eigenvalues "
+                     ">= 1)",
+                     file, "continuation.branch_switch", c.line("continuation.branch_switch"));
   const Section out = top.table("output", out_s);
   record_lines(out, c);
   c.output = parse_output(out);

@@ -473,8 +473,37 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           },
           newton_log);
     }
+    // Arc length with continuation.branch_switch: a bifurcation found at step i is left at
+    // the next step, from the re-solve nearest the critical point along its mode
+    // (ArcLengthContinuation::switch_branch). arc_branch_start: the first point of the
+    // branch being followed (limit points and crossings are looked for along one branch).
+    struct ArcSwitch {
+      assembly::State state;
+      double parameter;
+      Eigen::VectorXd mode, mode_multipliers;
+    };
+    std::optional<ArcSwitch> arc_switch;
+    std::size_t arc_branch_start = 0;
+    int arc_switches = 0;
+    double arc_step_start_parameter = arc_p0;  // the parameter of step_start below
     for (std::size_t i = first_step; arc_length || i < n_steps; ++i) {
       const auto ts = Clock::now();
+      if (arc_switch) {
+        // Keller's branch switching (arc_length.h): the first predictor moves along the mode
+        // by `branch_amplitude` mean edge lengths (largest control-point component).
+        const double umax =
+            solver::mode_displacement(scene.assembler(), arc_switch->mode).cwiseAbs().maxCoeff();
+        const double step = c.continuation.branch_amplitude * scene.edge_length() *
+                            arc_switch->mode.norm() / (arc->scale() * umax);
+        state = arc_switch->state;
+        scene.apply(arc_parameters(arc_switch->parameter));
+        arc->switch_branch(state, arc_switch->parameter, arc_switch->mode,
+                           arc_switch->mode_multipliers, step);
+        arc_step_start_parameter = arc_switch->parameter;
+        arc_branch_start = i;
+        ++arc_switches;
+        arc_switch.reset();
+      }
       const assembly::State step_start = state;  // re-solves inside the step start here
       progress.step = i + 1;
       progress.parameter = arc_length ? arc->parameter() : c.continuation.values[i];
@@ -666,16 +695,26 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         if (c.solver.eigenvalues > 0 && !stability->pairs.ok)
           log.warning("step " + std::to_string(i) +
                       ": smallest eigenpairs not computed: " + stability->pairs.failure);
-        // (arc length: limit points come from the path's turning below, not from re-solves
-        // at fixed parameter, which are singular there)
-        if (!arc_length && previous_stability && i > 0 &&
+        // Critical points between steps: the count changed. Load stepping locates them by
+        // re-solves at fixed parameter inside the step. Arc length: where the path turns,
+        // the limit point below (re-solves at fixed p are singular there); a change of the
+        // count without a turn is a crossing of the branch (a bifurcation), located by the
+        // same re-solves between the two points, which are regular there, with the path's
+        // reference kept (arc_length.h). Not across a branch switch: the previous step is on
+        // the other branch.
+        const bool arc_turned = arc_length && i >= 2 &&
+                                arc_point.tangent_parameter * arc_previous_tangent < 0.0;
+        if (previous_stability && i > 0 && !(arc_length && (arc_turned || i <= arc_branch_start)) &&
             solver::crosses_critical(previous_stability->sample, stability->sample)) {
           const int j = std::max(0, std::min(previous_stability->sample.negative,
                                              stability->sample.negative));
+          const double p0 = arc_length ? arc_step_start_parameter : c.continuation.values[i - 1];
+          const double p1 = arc_length ? step_parameter : c.continuation.values[i];
           const StepCritical cr = analyse_crossing(
-              scene, newton, previous, target, step_start, *previous_stability, state, *stability,
-              std::max(c.solver.eigenvalues, j + 1), c.solver.locate_critical);
-          const double p0 = c.continuation.values[i - 1], p1 = c.continuation.values[i];
+              scene, newton, arc_length ? arc_parameters(p0) : previous, target, step_start,
+              *previous_stability, state, *stability, std::max(c.solver.eigenvalues, j + 1),
+              c.solver.locate_critical,
+              arc_length ? CrossingReference::keep : CrossingReference::step_start);
           critical = output::CriticalPointRecord{static_cast<int>(summary.steps.size()),
                                                  p0 + cr.t * (p1 - p0),
                                                  solver::to_string(cr.classification.type),
@@ -688,11 +727,22 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                    ", negative eigenvalues " + std::to_string(previous_stability->sample.negative) +
                    " -> " + std::to_string(stability->sample.negative) + ", " + critical->type +
                    fmt(" (cosine %.2e, %.0f re-solves)", critical->cosine, cr.samples));
-          // Branch switching: along the most unstable mode of the step's end state.
+          // Branch switching. Arc length: at the next step, along the crossing mode of the
+          // re-solve nearest the critical point. Load stepping: perturb along the most
+          // unstable mode of the step's end state and minimise.
           const auto& pairs = stability->pairs;
-          if (c.continuation.branch_switch &&
-              cr.classification.type == solver::CriticalType::bifurcation && pairs.ok &&
-              pairs.values.size() > 0 && pairs.values[0] < 0.0) {
+          const bool bifurcation = cr.classification.type == solver::CriticalType::bifurcation;
+          // One switch per run (the branch the path leaves is the one it started on; later
+          // bifurcations on the new branch are reported, not followed: a second switch at
+          // the pear branch's own bifurcation sent the path round a loop of other branches).
+          if (arc_length && c.continuation.branch_switch && arc_switches == 0 && bifurcation &&
+              cr.mode.size() > 0) {
+            arc_switch = ArcSwitch{cr.state, p0 + cr.state_t * (p1 - p0), cr.mode,
+                                   cr.mode_multipliers};
+            log.info("branch switch requested: the next point leaves the branch at parameter " +
+                     fmt("%.8g along the crossing mode", arc_switch->parameter));
+          } else if (!arc_length && c.continuation.branch_switch && bifurcation && pairs.ok &&
+                     pairs.values.size() > 0 && pairs.values[0] < 0.0) {
             const BranchSwitch bs =
                 switch_branch(newton, state, pairs.vectors.col(0),
                               c.continuation.branch_amplitude * scene.edge_length());
@@ -721,13 +771,16 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       // three points; cosine |q^T F_p| / (|q| |F_p|) with q the smallest eigenmode here and F_p
       // = dF/dp (central difference of the residual): far from 0 at a limit point
       // (docs/stability.md). The negative eigenvalue count changes there too (step records).
-      if (arc_length && i >= 2 && arc_point.tangent_parameter * arc_previous_tangent < 0.0) {
+      // After a branch switch: the tangents from the second point of the new branch on, the
+      // parabola once three points lie on it.
+      if (arc_length && i >= 2 && i > arc_branch_start &&
+          arc_point.tangent_parameter * arc_previous_tangent < 0.0) {
         const auto [s0, p0] = arc_history[i - 2];
         const auto [s1, p1] = arc_history[i - 1];
         const auto [s2, p2] = arc_history[i];
         double p_turn = p1;
         const double d1 = (p1 - p0) / (s1 - s0), a2 = ((p2 - p1) / (s2 - s1) - d1) / (s2 - s0);
-        if (a2 != 0.0 && std::isfinite(a2)) {
+        if (i - 2 >= arc_branch_start && a2 != 0.0 && std::isfinite(a2)) {
           const double sv = 0.5 * (s0 + s1) - d1 / (2.0 * a2);
           if (sv >= s0 && sv <= s2) p_turn = p0 + d1 * (sv - s0) + a2 * (sv - s0) * (sv - s1);
         }
@@ -755,7 +808,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                      "%+.3g, cosine %.3f",
                      p_turn, arc_previous_tangent, arc_point.tangent_parameter, cr.cosine));
       }
-      if (arc_length) arc_previous_tangent = arc_point.tangent_parameter;
+      if (arc_length) {
+        arc_previous_tangent = arc_point.tangent_parameter;
+        arc_step_start_parameter = step_parameter;
+      }
 
       // --- Record the step ---
       const auto& surf = scene.surface_at(state.x);
@@ -788,6 +844,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       if (arc_length) {
         rec.measures.emplace_back("arc_length", arc_point.arc_length);
         rec.measures.emplace_back("arc_dp_ds", arc_point.tangent_parameter);
+        // Branch switches done before this point (0: the branch the path started on).
+        if (c.continuation.branch_switch)
+          rec.measures.emplace_back("branch", static_cast<double>(arc_switches));
       }
       // Multipliers: L = E + lambda_A (A - A0) + lambda_V (V - V0); lambda_A is the tension,
       // the pressure (inside minus outside, work -p V) is -lambda_V.

@@ -51,7 +51,8 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
                               const SceneParameters& from, const SceneParameters& to,
                               const assembly::State& start, const StateStability& a,
                               const assembly::State& end, const StateStability& b, int count,
-                              bool locate) {
+                              bool locate, CrossingReference reference) {
+  const bool rereference = reference == CrossingReference::step_start;
   const assembly::Assembler& assembler = scene.assembler();
   StepCritical out;
   std::vector<Kept> kept = {{0.0, start, a}, {1.0, end, b}};
@@ -78,7 +79,7 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     const solver::SampleAt sample = [&](double t) -> std::optional<solver::StabilitySample> {
       assembly::State trial = start;
       scene.apply(interpolate(from, to, t));
-      scene.set_reference_configuration(start.x);
+      if (rereference) scene.set_reference_configuration(start.x);
       const solver::NewtonResult nr = newton.solve(trial);
       if (!nr.converged()) return std::nullopt;
       StateStability st =
@@ -106,7 +107,9 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     const solver::EigenResult& p = near->stability.pairs;
     out.eigenvalue = p.values[j];
     out.state = near->state;
+    out.state_t = near->t;
     out.mode = p.vectors.col(j);
+    out.mode_multipliers = p.multipliers.col(j);
     const double h = 1e-3;
     scene.apply(interpolate(from, to, near->t + h));
     const Eigen::VectorXd r_plus = extended_residual(assembler, near->state);
@@ -119,7 +122,7 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     out.state = end;
   }
   scene.apply(to);
-  scene.set_reference_configuration(end.x);
+  if (rereference) scene.set_reference_configuration(end.x);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "memshell/solver/kkt_solver.h"
 
@@ -485,6 +486,29 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
     }
     return true;
   }
+}
+
+void ArcLengthContinuation::switch_branch(const assembly::State& state, double parameter,
+                                          const Eigen::VectorXd& mode,
+                                          const Eigen::VectorXd& mode_multipliers, double step) {
+  const assembly::Assembler& a = newton_.assembler();
+  const int m = a.constraint_count();
+  const double norm = mode.norm();
+  if (!(norm > 0.0) || mode.size() != a.free_dof_count())
+    throw std::invalid_argument("ArcLengthContinuation::switch_branch: the mode must be a "
+                                "non-zero free-dof vector");
+  u_k_ = a.gather_free(state.x);
+  p_k_ = parameter;
+  // Unit tangent in the path metric |du|^2 / theta^2 + dp^2 (header comment): all of it
+  // along the mode, none along p.
+  tu_ = (theta_ / norm) * mode;
+  tl_ = m > 0 && mode_multipliers.size() == m ? Eigen::VectorXd((theta_ / norm) * mode_multipliers)
+                                               : Eigen::VectorXd::Zero(m);
+  tp_ = 0.0;
+  const double max_step = o_.max_step > 0.0 ? o_.max_step : std::abs(o_.end - o_.start);
+  ds_ = std::min(std::abs(step), max_step);
+  log_.info(fmt("arc length: branch switch at p = %.8g along the critical mode, first step ds = %.4g",
+                p_k_, ds_));
 }
 
 ArcLengthResult continue_arc_length(NewtonSolver& newton, assembly::State& state,

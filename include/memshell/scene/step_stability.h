@@ -45,22 +45,30 @@ struct StepCritical {
   solver::Classification classification;
   int samples = 0;          ///< re-solves spent on the location
   bool located = false;     ///< false: secant estimate between the two steps only
-  /// The converged state nearest the critical point and its mode (free dofs), for output
-  /// and branch switching.
+  /// The converged state nearest the critical point (at load factor state_t) and its mode
+  /// (free dofs) with the mode's multipliers, for output and branch switching.
   assembly::State state;
-  Eigen::VectorXd mode;
+  double state_t = 1.0;
+  Eigen::VectorXd mode, mode_multipliers;
 };
+
+/// The stabilisation reference of the location's re-solves. Load stepping re-references
+/// every step to the step's start (`step_start`, as its own ramp does). Arc length owns the
+/// reference (solver/arc_length.h: the path's points are equilibria of the problem as it is
+/// left), so its re-solves `keep` the reference they find, and so does the scene on return.
+enum class CrossingReference { step_start, keep };
 
 /// Locate (if `locate`) and classify the critical point between the step start (state
 /// `start`, stability a at t = 0) and its end (stability b at t = 1, state `end`).
-/// Re-solves from `start` with the stabilisation reference at start.x; on return the scene
-/// is at `to` again with its reference at end.x.
+/// Re-solves from `start`; with `step_start` their stabilisation reference is start.x and
+/// on return the scene's reference is end.x, with `keep` the reference is not touched. On
+/// return the scene is at `to` again.
 /// @param[in] count  eigenpairs per sample (>= index + 1 for the regula falsi)
 StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
                               const SceneParameters& from, const SceneParameters& to,
                               const assembly::State& start, const StateStability& a,
                               const assembly::State& end, const StateStability& b, int count,
-                              bool locate);
+                              bool locate, CrossingReference reference);
 
 /// Branch switching (continuation.branch_switch): the state x + U, U the free-dof mode as a
 /// control-point field scaled to largest displacement `amplitude` (nm), re-solved by Newton

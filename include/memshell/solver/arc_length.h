@@ -172,6 +172,23 @@ class ArcLengthContinuation {
   ///                       the new point out; unchanged on failure
   /// @return false when the run gives up (step below min_step) or is done(): message()
   bool next(assembly::State& state, ArcLengthPoint& point);
+  /// Branch switching at a bifurcation (Keller 1977, sec. 6; Seydel 2010, sec. 5.6.2): make
+  /// (state, parameter) the last converged point and leave it along the critical mode,
+  /// tangent (theta phi / |phi|, 0) with phi = `mode` (free dofs) and the multipliers'
+  /// tangent theta nu / |phi| (nu = `mode_multipliers`, empty = 0). The next() corrector then
+  /// solves on the hyperplane phi^T (u - u_c) = theta |phi| ds: the branch through the
+  /// critical point that the mode points along. Why it does not fall back onto the primary
+  /// branch: at a symmetry-breaking bifurcation the primary branch is symmetric, the mode is
+  /// not, so phi^T (u - u_c) stays ~0 along the primary branch and it never meets the
+  /// hyperplane. (At the critical point itself the bordered system is singular: the primary
+  /// tangent lies in that hyperplane; at distance ds it is regular, with a condition number
+  /// ~ 1/ds^2, so ds should be a small fraction of the mesh size, not a tiny number.)
+  /// `state` must be an equilibrium at `parameter` of the problem as it is (reference
+  /// included): a re-solve near the located critical point, or a converged point. The
+  /// secant of the following steps and the limit-point count restart from it.
+  /// @param[in] step  ds of the first step on the new branch (capped by max_step)
+  void switch_branch(const assembly::State& state, double parameter, const Eigen::VectorXd& mode,
+                     const Eigen::VectorXd& mode_multipliers, double step);
   /// True once the point at exactly p = end is reached.
   bool finished() const { return finished_; }
   /// True when no further point will be computed: finished, or max_steps points after the
