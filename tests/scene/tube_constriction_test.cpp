@@ -369,5 +369,56 @@ TEST(TubeConstriction, ImperfectTubeFoldsBeforeTheBifurcationOntoAnUnstableBroke
   EXPECT_GT(shift(steps.size() - 1), 2.0 * shift(k5));
 }
 
+
+TEST(TubeConstriction, PerfectTubeLeavesTheBifurcationOntoTheBrokenBranchByArcLength) {
+  // The perfect coarse tube (no imperfection) by arc length with branch_switch: the m = 1
+  // pair crosses at p_c (count 0 -> 2: a double eigenvalue, the cos/sin pair of the lateral
+  // buckling), located by re-solves and classified as a bifurcation; the next point leaves
+  // along one mode of the pair and the path follows the broken branch, which runs back to
+  // smaller |p| (subcritical), the neck moving off the axis. neck_radius (the mean distance
+  // of the band ring from the fixed axis) grows on it, while on the round branch it shrinks
+  // with |p|.
+  std::string text = constriction_case("0.0", "");
+  const auto c0 = text.find("[continuation]"), c1 = text.find("[output]");
+  text.replace(c0, c1 - c0,
+               "[continuation]\nparameter = \"load.0.value\"\nstart = 0.0\nstop = -3.2\n"
+               "steps = 24\nmethod = \"arc_length\"\nbranch_switch = true\n"
+               "[continuation.arc_length]\nmax_step = 0.2\nmin_step = 1e-5\nmax_steps = 30\n"
+               "[solver]\ntolerance = 1e-9\ninertia_control = false\nline_search = false\n"
+               "eigenvalues = 3\n");
+  text.replace(text.find("modes = true\n"), 13, "modes = false\n");
+  const LoadedCase lc = load_case_from_string(text, "constriction_branch.toml");
+  RunSettings rs;
+  rs.out_dir = fs::temp_directory_path() / "memshell_tube_constriction_branch_test";
+  fs::remove_all(rs.out_dir);
+  fs::create_directories(rs.out_dir);
+  rs.threads = 1;
+  rs.quiet = true;
+  const RunResult r = run_case(lc, rs, Log());
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  const auto& steps = r.summary.steps;
+  ASSERT_FALSE(r.summary.critical_points.empty());
+  const auto& cp = r.summary.critical_points.front();
+  EXPECT_EQ(cp.type, "bifurcation");
+  EXPECT_TRUE(cp.located);
+  EXPECT_NEAR(cp.parameter, -2.9498, 0.01 * 2.9498);  // p_c of this mesh (load stepping)
+  std::size_t first = steps.size();
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (measure(steps[k], "branch") > 0.5) {
+      first = k;
+      break;
+    }
+  ASSERT_EQ(first, static_cast<std::size_t>(cp.step) + 1);  // left at the next point
+  ASSERT_LT(first + 8, steps.size());
+  const double round_neck = measure(steps[first - 2], "neck_radius");
+  for (std::size_t k = first + 1; k < steps.size(); ++k) {
+    EXPECT_GT(steps[k].parameter, steps[k - 1].parameter) << "step " << k;  // |p| decreasing
+    EXPECT_GT(measure(steps[k], "neck_radius"), measure(steps[k - 1], "neck_radius")) << "step " << k;
+    EXPECT_GE(steps[k].negative_eigenvalues.value_or(1), 1) << "step " << k;  // unstable
+  }
+  EXPECT_GT(steps.back().parameter, cp.parameter + 0.2);
+  EXPECT_GT(measure(steps.back(), "neck_radius"), round_neck + 0.1);
+}
+
 }  // namespace
 }  // namespace memshell::scene
