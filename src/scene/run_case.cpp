@@ -695,6 +695,20 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         if (c.solver.eigenvalues > 0 && !stability->pairs.ok)
           log.warning("step " + std::to_string(i) +
                       ": smallest eigenpairs not computed: " + stability->pairs.failure);
+        // The count of the eigenpairs' Hessian against Newton's (step_stability.h): a
+        // difference means a mode within the stabilisation's prestress of zero, so the
+        // verdict "stable" or "unstable" of that mode is not the membrane's but the
+        // stabilisation's (docs/stability.md §7).
+        if (c.solver.eigenvalues > 0 && stability->negative_here >= 0 &&
+            stability->sample.negative >= 0 && stability->negative_here != stability->sample.negative)
+          log.warning("step " + std::to_string(i) + ": " +
+                      std::to_string(stability->sample.negative) +
+                      " negative eigenvalues at convergence, " +
+                      std::to_string(stability->negative_here) +
+                      " after the stabilisation's re-reference (the smallest eigenvalues are "
+                      "those of the latter; history column negative_rereferenced): a mode lies "
+                      "within the in-plane stabilisation's prestress of zero, so its sign is the "
+                      "stabilisation's, not the membrane's (docs/stability.md §7)");
         // Critical points between steps: the count changed. Load stepping locates them by
         // re-solves at fixed parameter inside the step. Arc length: where the path turns,
         // the limit point below (re-solves at fixed p are singular there); a change of the
@@ -839,6 +853,12 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       }
       if (critical) summary.critical_points.push_back(*critical);
       rec.measures = compute_measures(scene, state, measures);
+      // The negative count of the Hessian the smallest eigenvalues come from, after the
+      // stabilisation's re-reference (load stepping; step_stability.h): equal to
+      // negative_eigenvalues unless a mode is within the stabilisation's prestress of zero.
+      if (stability && c.solver.eigenvalues > 0 && relax_stabilisation && !arc_length)
+        rec.measures.emplace_back("negative_rereferenced",
+                                  static_cast<double>(stability->negative_here));
       // Arc length: the scaled path length s (parameter units) and dp/ds of the arriving
       // secant (a sign change = a limit point).
       if (arc_length) {

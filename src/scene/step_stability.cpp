@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "memshell/solver/kkt_solver.h"
+
 namespace memshell::scene {
 
 StateStability analyse_state(const assembly::Assembler& assembler, const assembly::State& state,
@@ -17,6 +19,8 @@ StateStability analyse_state(const assembly::Assembler& assembler, const assembl
   assembler.assemble(state, assembly::AssemblyRequest{true, true}, v);
   out.pairs = solver::smallest_eigenpairs(assembler.pattern(), v.hessian, v.constraint_gradients,
                                           {.count = count});
+  solver::KktSolver kkt(assembler.pattern());
+  out.negative_here = kkt.constrained_inertia(v.hessian, v.constraint_gradients).negative;
   if (out.pairs.ok) out.sample.eigenvalues = out.pairs.values;
   return out;
 }

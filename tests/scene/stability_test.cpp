@@ -31,6 +31,12 @@ TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
   EXPECT_EQ(steps[0].negative_eigenvalues, 0);
   EXPECT_EQ(steps[1].negative_eigenvalues, 0);
   EXPECT_EQ(steps[2].negative_eigenvalues, 5);  // the l = 2 quintet, degenerate on the icosphere
+  // The count of the Hessian the eigenvalues come from (after the stabilisation's
+  // re-reference) is computed on its own and agrees here: no mode is near zero.
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    EXPECT_EQ(test::measure(steps[k], "negative_rereferenced"),
+              static_cast<double>(steps[k].negative_eigenvalues.value_or(-2)))
+        << "step " << k;
   for (const auto& s : steps) {
     ASSERT_EQ(s.smallest_eigenvalues.size(), 3u);
     EXPECT_EQ(s.min_eigenvalue, s.smallest_eigenvalues.front());

@@ -24,6 +24,12 @@ namespace memshell::scene {
 struct StateStability {
   solver::StabilitySample sample;  ///< parameter, eigenvalues, negative count
   solver::EigenResult pairs;       ///< empty (ok = false) when no eigenpairs were asked
+  /// The negative count of the Hessian the eigenpairs come from (-1: not computed or
+  /// unknown). sample.negative is the caller's (Newton's, at convergence). They differ when
+  /// the problem changed in between: the previous-step stabilisation is re-referenced to the
+  /// converged state after each load step, which drops its in-plane prestress from the
+  /// Hessian, so a mode within that prestress's effect of zero changes sign.
+  int negative_here = -1;
 };
 
 /// Assemble the Hessian at state (the scene as currently applied) and compute `count`
