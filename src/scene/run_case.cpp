@@ -235,12 +235,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       throw InputError("--resume is not supported with continuation.method = \"arc_length\" "
                        "(the checkpoint does not hold the path's tangent and step)",
                        c.file, "continuation.method", c.line("continuation.method"));
-    if (c.constraints.area == Constraints::Area::local)
-      throw InputError("constraints.area = \"local\" (Uzawa updates between steps) is not "
-                       "supported with continuation.method = \"arc_length\"",
-                       c.file, "continuation.method", c.line("continuation.method"));
-    // The same for the rim multipliers: their re-solves are at fixed parameter, singular
-    // at the limit points arc length is for.
+    // (constraints.area = "local": its Uzawa updates run inside each arc-length point, on
+    // its hyperplane.) The rim multipliers' updates do not yet: their re-solves would be at
+    // fixed parameter, singular at the limit points arc length is for.
     for (std::size_t bi = 0; bi < c.boundaries.size(); ++bi)
       if (c.boundaries[bi].augmented)
         throw InputError("boundary.enforcement = \"augmented\" (Uzawa updates between steps) "
@@ -446,12 +443,23 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     double eigen_seconds = 0.0;
     bool warned_inactive = false;
     // Arc length: the path object (one point per step) and, for the limit-point estimate, the
-    // (arc length, parameter) of the last points. The previous-step stabilisation's passes
-    // run inside the arc-length step, on its hyperplane (arc_length.h: well posed at a limit
-    // point, where a re-solve at fixed parameter is singular); relax_passes as for load steps.
+    // (arc length, parameter) of the last points. The relaxation after a point runs inside
+    // the arc-length step, on its hyperplane (arc_length.h: well posed at a limit point, where
+    // a re-solve at fixed parameter is singular): the previous-step stabilisation's passes
+    // (relax_passes as for load steps) and, with area = "local", the Uzawa updates of the
+    // multiplier field, both in the same passes as in the load-stepping loop below.
     std::optional<solver::ArcLengthContinuation> arc;
     std::vector<std::pair<double, double>> arc_history;
     double arc_previous_tangent = 0.0;
+    // Per arc-length point (reset at its pass 0): passes of each kind that the point is in
+    // equilibrium with, and what the pass being run changed (for undo).
+    struct ArcRelaxCount {
+      int stabilisation = 0, uzawa = 0;
+      bool stab_now = false, area_now = false;
+      bool stab_capped = false;  // the stabilisation ran out of passes still moving
+      std::optional<Eigen::MatrixX3d> reference, previous_reference;  // unset: state.X at start
+      std::vector<double> lambda_before;
+    } arc_relax;
     if (arc_length) {
       const auto& k = c.continuation.arc_length;
       solver::ArcLengthOptions ao;
@@ -464,14 +472,60 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       ao.scale = k.scale;
       const bool relax = scene.stabilisation_follows_steps() && scene.stabilisation_modulus() > 0.0;
       const int asked = c.material.stabilisation ? c.material.stabilisation->passes : 0;
-      ao.relax_passes = relax ? (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1 : 0;
+      const int stab_max =
+          relax ? (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1 : 0;
+      const bool local = scene.has_local_area();
+      ao.relax_passes = local ? std::max(stab_max, kUzawaMax) : stab_max;
+      const auto rereference = [&](assembly::State& s) {
+        scene.set_reference_configuration(s.x);
+        if (scene.rereferences_state()) assembly::Assembler::rereference(s);
+      };
+      solver::ArcRelaxation relaxation;
+      if (local) {
+        const double tol = c.constraints.area_tolerance;
+        relaxation.pending = [&, stab_max, tol](const assembly::State& s, int pass, bool settled) {
+          if (pass == 0) arc_relax.stabilisation = arc_relax.uzawa = 0;
+          arc_relax.stab_now = arc_relax.stabilisation < stab_max && !settled;
+          arc_relax.stab_capped = stab_max > 0 && arc_relax.stabilisation == stab_max && !settled;
+          // (the weak form takes at least one update per point, as per load step below)
+          arc_relax.area_now = arc_relax.uzawa < kUzawaMax &&
+                               (scene.local_area_error(s) > tol ||
+                                (pass == 0 && scene.has_weak_local_area()));
+          return arc_relax.stab_now || arc_relax.area_now;
+        };
+        relaxation.apply = [&, rereference](assembly::State& s) {
+          if (arc_relax.stab_now) {
+            arc_relax.previous_reference = arc_relax.reference ? *arc_relax.reference : s.X;
+            arc_relax.reference = s.x;
+            rereference(s);
+            ++arc_relax.stabilisation;
+          }
+          if (arc_relax.area_now) {
+            arc_relax.lambda_before = scene.local_multiplier_values();
+            scene.update_local_area(s);
+            ++arc_relax.uzawa;
+          }
+        };
+        relaxation.undo = [&, rereference](assembly::State& s) {
+          if (arc_relax.stab_now) {
+            assembly::State back = s;
+            back.x = *arc_relax.previous_reference;
+            rereference(back);
+            s.X = back.X;
+            arc_relax.reference = arc_relax.previous_reference;
+            --arc_relax.stabilisation;
+          }
+          if (arc_relax.area_now) {
+            scene.set_local_multiplier_values(arc_relax.lambda_before);
+            --arc_relax.uzawa;
+          }
+        };
+      } else if (stab_max > 0) {
+        relaxation = solver::ArcRelaxation(solver::ArcRelax(rereference));
+      }
       arc.emplace(
           newton, ao, [&](double p, assembly::State&) { scene.apply(arc_parameters(p)); },
-          [&](assembly::State& s) {
-            scene.set_reference_configuration(s.x);
-            if (scene.rereferences_state()) assembly::Assembler::rereference(s);
-          },
-          newton_log);
+          std::move(relaxation), newton_log);
     }
     for (std::size_t i = first_step; arc_length || i < n_steps; ++i) {
       const auto ts = Clock::now();
@@ -500,7 +554,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         iterations = arc_point.newton.iterations;
         arc_history.emplace_back(arc_point.arc_length, step_parameter);
         if (!arc_point.relaxed)
-          unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation: " +
+          unrelaxed.push_back("step " + std::to_string(i) + ": " +
+                              (scene.has_local_area() ? "the relaxation passes (stabilisation, "
+                                                        "local area): "
+                                                      : "the in-plane stabilisation: ") +
                               arc_point.relax_note);
       } else {
         const solver::LoadSteppingResult lr = solver::ramp_parameter(
@@ -530,7 +587,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       // lambda <- lambda + K_a (J - 1) of the multiplier field, each followed by one Newton
       // re-solve, until both are done (scene.h; docs/solver.md "Local area
       // incompressibility").
-      int passes = arc_length ? arc_point.passes : 0, uzawa = 0;
+      // (arc length: both ran inside the arc-length point, its counts are arc_relax's)
+      int passes = arc_length ? arc_point.passes : 0;
+      int uzawa = arc_length && scene.has_local_area() ? arc_relax.uzawa : 0;
       const int asked = c.material.stabilisation ? c.material.stabilisation->passes : 0;
       const int max_passes =
           (asked > 0 ? asked : (scene.loops().empty() ? kPassesClosed : kPassesOpen)) - 1;
@@ -543,8 +602,23 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       // tolerance (K_a g_a / m_a carries the tension, lambda_a may still be 0), and lambda_a
       // is what the step reports as the local tension.
       bool area_pending =
-          scene.has_local_area() &&
+          scene.has_local_area() && !arc_length &&
           (area_error > c.constraints.area_tolerance || scene.has_weak_local_area());
+      if (arc_length && scene.has_local_area()) {
+        passes = arc_relax.stabilisation;
+        if (arc_relax.stab_capped)
+          unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
+                              "still moving after the last of " + std::to_string(passes + 1) +
+                              " passes (raise material.stabilisation.passes)");
+        if (area_error > c.constraints.area_tolerance) {
+          const std::string note =
+              "step " + std::to_string(i) + ": local area J = 1 not reached after " +
+              std::to_string(uzawa) + fmt(" Uzawa updates (max |J - 1| = %.3e > ", area_error) +
+              fmt("%.1e; raise constraints.area_modulus)", c.constraints.area_tolerance);
+          log.warning(note);
+          unrelaxed.push_back(note);
+        }
+      }
       // Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): the same loop
       // updates their multipliers l <- l + k mismatch (Scene::update_rim_multipliers).
       Scene::RimConditionError rim_error = scene.rim_condition_error(state);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "memshell/solver/kkt_solver.h"
@@ -250,52 +251,74 @@ struct PassOutcome {
   std::optional<Correction> last;  // the last converged pass
 };
 
-/// Relaxation passes for the converged point (s, p) on `plane` (header comment): relax,
-/// correct again, stop once a pass starts in equilibrium to sqrt(tolerance). A pass that
-/// fails restores the point and, through relax(reference), the reference it is in
-/// equilibrium with. `reference` holds the configuration of the last re-reference.
-PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelax& relax, int max_passes,
+/// Relaxation passes for the converged point (s, p) on `plane` (header comment): while
+/// relax.pending, relax.apply and correct again. A pass that fails restores the point and,
+/// through relax.undo, the problem it is in equilibrium with.
+PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelaxation& relax, int max_passes,
                         int max_iterations, double sqrt_tol, const Hyperplane& plane,
-                        assembly::State& reference, assembly::State& s, double& p, const Log& log) {
+                        assembly::State& s, double& p, const Log& log) {
   PassOutcome out;
   if (!relax || max_passes <= 0) return out;
-  out.relaxed = false;
-  for (int pass = 0; pass < max_passes; ++pass) {
-    const assembly::State before = s;  // in equilibrium with `reference`
+  bool settled = false;
+  for (int pass = 0;; ++pass) {
+    if (!relax.pending(s, pass, settled)) return out;  // relaxed
+    if (pass >= max_passes) {
+      out.relaxed = false;
+      out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
+      return out;
+    }
+    const assembly::State before = s;  // in equilibrium with the problem before apply()
     const double p_before = p;
-    relax(s);
+    relax.apply(s);
     Correction again = corrector.correct(s, p, plane, max_iterations);
     if (!again.ok) {
+      out.relaxed = false;
       out.note = "relaxation pass " + std::to_string(pass + 1) + fmt(" at p = %.8g", p_before) +
                  " did not converge (" + again.message +
-                 "); the point and the reference are those before it";
+                 "); the point and the problem are those before it";
       log.warning("arc length: " + out.note);
-      assembly::State back = reference;
-      relax(back);  // the reference back where `before` is in equilibrium
       s = before;
-      s.X = back.X;
+      relax.undo(s);
       p = p_before;
       corrector.at(p, s);
       return out;
     }
-    reference = before;  // relax() just referenced to before.x
     ++out.passes;
     out.iterations += again.iterations;
-    const bool done = again.iterations == 0 || again.start_relative <= sqrt_tol;
+    settled = again.iterations == 0 || again.start_relative <= sqrt_tol;
     out.last = std::move(again);
-    if (done) {
-      out.relaxed = true;
-      return out;
-    }
   }
-  out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
-  return out;
 }
 
 }  // namespace
 
+ArcRelaxation::ArcRelaxation(ArcRelax rereference) {
+  if (!rereference) return;
+  // The configurations of the last two re-references: the one the point is in equilibrium
+  // with (unset: the initial reference, state.X) and the one before, for undo.
+  struct References {
+    std::optional<Eigen::MatrixX3d> current, previous;
+  };
+  auto refs = std::make_shared<References>();
+  auto f = std::make_shared<ArcRelax>(std::move(rereference));
+  pending = [](const assembly::State&, int, bool settled) { return !settled; };
+  apply = [refs, f](assembly::State& s) {
+    refs->previous = refs->current ? *refs->current : s.X;
+    refs->current = s.x;
+    (*f)(s);
+  };
+  undo = [refs, f](assembly::State& s) {
+    assembly::State back = s;
+    back.x = *refs->previous;
+    (*f)(back);  // the reference back where s is in equilibrium
+    s.X = back.X;
+    refs->current = refs->previous;
+  };
+}
+
 ArcLengthContinuation::ArcLengthContinuation(NewtonSolver& newton, ArcLengthOptions options,
-                                             SetParameter set_parameter, ArcRelax relax, Log log)
+                                             SetParameter set_parameter, ArcRelaxation relax,
+                                             Log log)
     : newton_(newton),
       o_(std::move(options)),
       set_(std::move(set_parameter)),
@@ -330,10 +353,7 @@ bool ArcLengthContinuation::start(assembly::State& state, ArcLengthPoint& point)
   point.tangent_parameter = dir;
   point.newton = std::move(nr);
   // The start's relaxation passes, at fixed p = start (header comment: without them the
-  // first re-reference would leave the start off the path). The reference before them is
-  // the initial one, state.X.
-  reference_ = state;
-  reference_.x = state.X;
+  // first re-reference would leave the start off the path).
   {
     Hyperplane at_start;
     at_start.fixed_p = true;
@@ -341,7 +361,7 @@ bool ArcLengthContinuation::start(assembly::State& state, ArcLengthPoint& point)
     double p = o_.start;
     const PassOutcome passes =
         relax_point(*corrector_, relax_, o_.relax_passes, newton_.options().max_iterations,
-                    std::sqrt(newton_.options().tolerance), at_start, reference_, state, p, log_);
+                    std::sqrt(newton_.options().tolerance), at_start, state, p, log_);
     point.passes = passes.passes;
     point.relaxed = passes.relaxed;
     point.relax_note = passes.note;
@@ -434,7 +454,7 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
     const int corrector_iterations = corr.iterations;  // the step's own difficulty
     // Relaxation passes on the same hyperplane (header comment).
     const PassOutcome relaxation = relax_point(*corrector_, relax_, o_.relax_passes, max_iterations,
-                                               sqrt_tol, plane, reference_, trial, p, log_);
+                                               sqrt_tol, plane, trial, p, log_);
     const int iterations = corr.iterations + relaxation.iterations;
     if (relaxation.last) corr = *relaxation.last;
     // Secant tangent through the last two points (the direction of the step taken).
@@ -489,7 +509,7 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
 
 ArcLengthResult continue_arc_length(NewtonSolver& newton, assembly::State& state,
                                     const ArcLengthOptions& o, const SetParameter& set_parameter,
-                                    const OnArcPoint& on_point, const ArcRelax& relax,
+                                    const OnArcPoint& on_point, const ArcRelaxation& relax,
                                     const Log& log) {
   ArcLengthResult result;
   result.parameter = o.start;

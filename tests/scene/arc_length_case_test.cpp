@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
@@ -244,6 +245,63 @@ TEST(ArcLengthCase, ClosedVesicleWithAreaAndVolumeConstraintsReachesTheLoadStepp
   EXPECT_NEAR(a.area, b.area, 1e-8 * b.area);
   ASSERT_TRUE(a.volume && b.volume);
   EXPECT_NEAR(*a.volume, *b.volume, 1e-8 * *b.volume);
+}
+
+// The budding model (local area J = 1 by Uzawa updates of the multiplier field, a sliding
+// rim pulled by the reservoir's tension) on a very coarse disk, H0 = 0 -> 0.01 in the Monge
+// regime: arc length runs the Uzawa updates inside each point, on its hyperplane
+// (arc_length.h), and must reach the same end point as load stepping, every point meeting
+// J = 1 to the area tolerance. Before, constraints.area = "local" was refused under arc
+// length; without the updates inside the point the path would be that of the penalty alone
+// (lambda = 0), J = 1 met only to K_a's accuracy. The shear stabilisation against the initial disk
+// in both runs: the same problem (against the previous step, load stepping's end point
+// would be in equilibrium against the step before, the path's against its own points).
+const std::vector<std::string> kCoarseBud = {
+    "mesh.edge_length=40.0", "mesh.edge_length_outer=100.0", "material.H0_field.width=20.0",
+    "material.stabilisation.reference=\"initial\"",
+    "solver.stability=false", "output.formats=[]", "output.every=100", "continuation.stop=0.01"};
+
+TEST(ArcLengthCase, LocalAreaPathReachesTheLoadSteppingPointWithJEqualToOneAtEveryPoint) {
+  std::vector<std::string> arc_sets = kCoarseBud;
+  arc_sets.insert(arc_sets.end(), {"continuation.arc_length.initial_step=0.004",
+                                   "continuation.arc_length.max_step=0.004"});
+  const RunResult arc = test::run_source_case("budding_snap_arc.toml", arc_sets, "arc", "bud_arc");
+  ASSERT_TRUE(arc.converged);
+  EXPECT_EQ(arc.summary.status, "converged") << arc.summary.reason;
+  EXPECT_TRUE(arc.summary.reason.empty()) << arc.summary.reason;  // every point relaxed
+  const auto& path = arc.summary.steps;
+  ASSERT_GE(path.size(), 3u);  // the start, a corrected point, p = stop
+  EXPECT_EQ(path.back().parameter, 0.01);
+  int updates = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_LE(measure(path[i], "local_area_error"), 1e-6) << "point " << i;
+    updates += static_cast<int>(measure(path[i], "local_area_updates"));
+    if (i > 0) {
+      EXPECT_GT(path[i].parameter, path[i - 1].parameter) << "point " << i;  // no fold here
+      EXPECT_GE(measure(path[i], "local_area_updates"), 1.0) << "point " << i;  // weak form
+    }
+  }
+  std::vector<std::string> load_sets = kCoarseBud;
+  load_sets.push_back("continuation.steps=2");
+  const RunResult load = test::run_source_case("budding_h0.toml", load_sets, "arc", "bud_load");
+  ASSERT_TRUE(load.converged);
+  const auto& a = path.back();
+  const auto& b = load.summary.steps.back();
+  ASSERT_EQ(b.parameter, 0.01);
+  std::printf("local-area bud: %zu arc points, %d Uzawa updates; E %.12g (arc) %.12g (load), "
+              "relative %.2e; height %.9g / %.9g nm; max |J - 1| %.2e / %.2e\n",
+              path.size(), updates, a.energy.total, b.energy.total,
+              std::abs(a.energy.total - b.energy.total) / std::abs(b.energy.total),
+              measure(a, "bud_height"), measure(b, "bud_height"), measure(a, "local_area_error"),
+              measure(b, "local_area_error"));
+  // The same equilibrium: both are Uzawa iterates converged to max |J - 1| <= 1e-6, from
+  // different multiplier histories (measured: energy equal to 2.4e-12 relative, height to
+  // 1e-7 nm, on the 40 -> 100 nm disk).
+  EXPECT_NEAR(a.energy.total, b.energy.total, 1e-8 * std::abs(b.energy.total));
+  EXPECT_NEAR(measure(a, "bud_height"), measure(b, "bud_height"),
+              1e-6 * std::abs(measure(b, "bud_height")));
+  EXPECT_NEAR(measure(a, "coat_area"), measure(b, "coat_area"), 1e-6 * measure(b, "coat_area"));
+  EXPECT_NEAR(a.area, b.area, 1e-8 * b.area);
 }
 
 }  // namespace

@@ -56,31 +56,37 @@
 // p = end (the bordered row becomes dp = 0: Newton at fixed p from the point predicted along
 // the tangent); if that fails the step is cut back like any failure.
 //
-// Relaxation passes (e.g. the previous-step stabilisation, which moves the equilibrium
-// slightly when its reference is reset): after a point converges, relax(state) is called and
-// the point is corrected again on the *same* hyperplane N = 0, up to relax_passes times,
-// stopping early once a pass starts in equilibrium to sqrt(tolerance) (as the load-control
-// relaxation in run_case). Keeping the arc-length equation, not p, fixed in these re-solves
-// keeps them well posed at a limit point, where a solve at fixed p is singular. The start
-// point gets the same passes at fixed p = start (a regular point: the path starts there).
+// Relaxation passes (ArcRelaxation: e.g. the previous-step stabilisation, which moves the
+// equilibrium slightly when its reference is reset, or the Uzawa updates of a multiplier
+// field, lambda <- lambda + K_a (J - 1), that an augmented Lagrangian imposes J = 1 with):
+// after a point converges, relax.pending(state, pass, settled) says whether the problem is to
+// change again; if so relax.apply(state) changes it (re-reference, multiplier update) and the
+// point is corrected again on the *same* hyperplane N = 0, up to relax_passes times. `settled`
+// is true when the last pass started in equilibrium to sqrt(tolerance) (nothing left to
+// relax for a re-reference; the load-control relaxation in run_case stops on the same test).
+// Keeping the arc-length equation, not p, fixed in these re-solves keeps them well posed at a
+// limit point, where a solve at fixed p is singular. The start point gets the same passes at
+// fixed p = start (a regular point: the path starts there).
 //
 // Invariant: every point handed back is an equilibrium (to tolerance) of the problem as it
-// is left, reference included; the caller must not re-reference behind this object's back.
-// Why: the path is continued from that point (hyperplane, secant, the next predictor). A
-// point that is re-referenced without a converged re-solve is not on the path of the
-// re-referenced problem, and every corrector from it must first do that re-solve. Measured
-// (issue 7, the pear case of docs/stability.md with a pole force, level 2): re-referencing
-// the start point, solved in one Newton solve from a mesh relaxed at another H0, left
-// |F| = 5.6e-3 pN (1.4e-4 relative) along soft in-plane modes; the corrector's full steps
-// (|du| = 1.5 nm, dp = -0.017) were all cut to 1/64 and no step down to ds = 6e-6 converged
-// in 60 iterations, while the un-re-referenced start converged in 3 to 5. So a pass that
-// fails restores the state *and* the reference it was in equilibrium with: relax() is then
-// called with a state whose x is the configuration of the previous re-reference (at the
-// start: state.X as passed to start(), the initial reference configuration).
+// is left, reference and multiplier fields included; the caller must not change the problem
+// behind this object's back. Why: the path is continued from that point (hyperplane, secant,
+// the next predictor). A point that is re-referenced without a converged re-solve is not on
+// the path of the re-referenced problem, and every corrector from it must first do that
+// re-solve. Measured (issue 7, the pear case of docs/stability.md with a pole force, level 2):
+// re-referencing the start point, solved in one Newton solve from a mesh relaxed at another
+// H0, left |F| = 5.6e-3 pN (1.4e-4 relative) along soft in-plane modes; the corrector's full
+// steps (|du| = 1.5 nm, dp = -0.017) were all cut to 1/64 and no step down to ds = 6e-6
+// converged in 60 iterations, while the un-re-referenced start converged in 3 to 5. So a
+// pass that fails restores the state *and* the problem it was in equilibrium with:
+// relax.undo(state) is called with the point before the pass and must take back the last
+// apply() (the reference, the multipliers).
 
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "memshell/assembly/state.h"
@@ -99,7 +105,7 @@ struct ArcLengthOptions : StepControl {
   double scale = 0.0;
   /// h of the central difference for dF/dp (parameter units); 0 = the default above.
   double parameter_step = 0.0;
-  /// Re-corrections on the same hyperplane after relax() (0 = none).
+  /// Re-corrections on the same hyperplane after relax.apply() per point (0 = none).
   int relax_passes = 0;
 };
 
@@ -139,9 +145,34 @@ struct ArcLengthResult {
   double scale = 0.0;  ///< theta used (nm per parameter unit)
 };
 
-/// Called before each relaxation pass (e.g. re-reference the stabilisation to state.x), and
-/// after a failed pass with the previous reference configuration as state.x (to restore it).
+/// A re-reference of the problem to state.x (e.g. the previous-step stabilisation's); state.X
+/// may change with it (Assembler::rereference).
 using ArcRelax = std::function<void(assembly::State& state)>;
+
+/// The relaxation passes of each point (header comment). All three are set, or none.
+struct ArcRelaxation {
+  /// Whether the converged point `state` needs another pass. pass: passes already run at this
+  /// point (0: a new point; reset per-point counts there); settled: the last pass started in
+  /// equilibrium to sqrt(tolerance) (false for pass 0).
+  std::function<bool(const assembly::State& state, int pass, bool settled)> pending;
+  /// Change the problem for the pass that the pending() just before asked for.
+  std::function<void(assembly::State& state)> apply;
+  /// After that pass failed: take back the last apply(); `state` is the point before it
+  /// (its X may be set back too).
+  std::function<void(assembly::State& state)> undo;
+
+  ArcRelaxation() = default;
+  /// The re-referencing passes of the previous-step stabilisation (what every pass does:
+  /// re-reference to state.x; pending until settled; undo re-references to the
+  /// configuration of the re-reference before, the initial state.X at first).
+  explicit ArcRelaxation(ArcRelax rereference);
+  /// (a re-reference callback given directly, as before ArcRelaxation)
+  template <class F, class = std::enable_if_t<std::is_invocable_r_v<void, F&, assembly::State&> &&
+                                              !std::is_same_v<std::decay_t<F>, ArcRelaxation>>>
+  ArcRelaxation(F rereference)  // NOLINT(google-explicit-constructor)
+      : ArcRelaxation(ArcRelax(std::move(rereference))) {}
+  explicit operator bool() const { return pending && apply && undo; }
+};
 /// Called after each converged point (output, re-referencing for the next step).
 using OnArcPoint = std::function<void(const ArcLengthPoint& point, assembly::State& state)>;
 
@@ -158,7 +189,7 @@ class ArcLengthContinuation {
   /// newton (and the callbacks) must outlive this object; tolerances, iteration limits and
   /// the residual scale are newton.options().
   ArcLengthContinuation(NewtonSolver& newton, ArcLengthOptions options,
-                        SetParameter set_parameter, ArcRelax relax = {}, Log log = {});
+                        SetParameter set_parameter, ArcRelaxation relax = {}, Log log = {});
   ~ArcLengthContinuation();
   ArcLengthContinuation(const ArcLengthContinuation&) = delete;
   ArcLengthContinuation& operator=(const ArcLengthContinuation&) = delete;
@@ -189,12 +220,9 @@ class ArcLengthContinuation {
   NewtonSolver& newton_;
   ArcLengthOptions o_;
   SetParameter set_;
-  ArcRelax relax_;
+  ArcRelaxation relax_;
   Log log_;
   std::unique_ptr<ArcLengthCorrector> corrector_;
-  // The configuration of the last re-reference (relax) that the current point is in
-  // equilibrium with, to restore after a failed pass (header comment).
-  assembly::State reference_;
   Eigen::VectorXd u_k_, tu_, tl_;  // last point's free dofs, tangent (u and multipliers)
   double p_k_ = 0.0, tp_ = 0.0, theta_ = 1.0, ds_ = 0.0, s_total_ = 0.0;
   int count_ = 0, limit_points_ = 0, failed_attempts_ = 0;
@@ -209,6 +237,6 @@ ArcLengthResult continue_arc_length(NewtonSolver& newton, assembly::State& state
                                     const ArcLengthOptions& options,
                                     const SetParameter& set_parameter,
                                     const OnArcPoint& on_point = {},
-                                    const ArcRelax& relax = {}, const Log& log = {});
+                                    const ArcRelaxation& relax = {}, const Log& log = {});
 
 }  // namespace memshell::solver
