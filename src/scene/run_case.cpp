@@ -457,6 +457,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       int stabilisation = 0, uzawa = 0;
       bool stab_now = false, area_now = false;
       bool stab_capped = false;  // the stabilisation ran out of passes still moving
+      // After a failed pass (undo): no more re-referencing at this point, and the Uzawa step
+      // lambda <- lambda + damping K_a (J - 1) halved (doubled again after a converged pass).
+      bool stab_blocked = false, just_failed = false;
+      double damping = 1.0;
       std::optional<Eigen::MatrixX3d> reference, previous_reference;  // unset: state.X at start
       std::vector<double> lambda_before;
     } arc_relax;
@@ -484,8 +488,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       if (local) {
         const double tol = c.constraints.area_tolerance;
         relaxation.pending = [&, stab_max, tol](const assembly::State& s, int pass, bool settled) {
-          if (pass == 0) arc_relax.stabilisation = arc_relax.uzawa = 0;
-          arc_relax.stab_now = arc_relax.stabilisation < stab_max && !settled;
+          if (pass == 0) {
+            arc_relax.stabilisation = arc_relax.uzawa = 0;
+            arc_relax.stab_blocked = arc_relax.just_failed = false;
+            arc_relax.damping = 1.0;
+          }
+          arc_relax.stab_now =
+              !arc_relax.stab_blocked && arc_relax.stabilisation < stab_max && !settled;
           arc_relax.stab_capped = stab_max > 0 && arc_relax.stabilisation == stab_max && !settled;
           // (the weak form takes at least one update per point, as per load step below)
           arc_relax.area_now = arc_relax.uzawa < kUzawaMax &&
@@ -501,10 +510,19 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
             ++arc_relax.stabilisation;
           }
           if (arc_relax.area_now) {
+            if (!arc_relax.just_failed) arc_relax.damping = std::min(1.0, 2.0 * arc_relax.damping);
             arc_relax.lambda_before = scene.local_multiplier_values();
             scene.update_local_area(s);
+            if (arc_relax.damping < 1.0) {
+              std::vector<double> lambda = scene.local_multiplier_values();
+              for (std::size_t q = 0; q < lambda.size(); ++q)
+                lambda[q] = arc_relax.lambda_before[q] +
+                            arc_relax.damping * (lambda[q] - arc_relax.lambda_before[q]);
+              scene.set_local_multiplier_values(lambda);
+            }
             ++arc_relax.uzawa;
           }
+          arc_relax.just_failed = false;
         };
         relaxation.undo = [&, rereference](assembly::State& s) {
           if (arc_relax.stab_now) {
@@ -519,7 +537,16 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
             scene.set_local_multiplier_values(arc_relax.lambda_before);
             --arc_relax.uzawa;
           }
+          // Try again with less: without the re-reference, with half the Uzawa step (measured
+          // on cases/budding_snap_arc.toml where the neck closes: max |J - 1| jumps to 1e-4 in
+          // one corrector, and the full update lambda += K_a (J - 1) leaves a residual the
+          // corrector cannot reduce at any step length down to 1/64).
+          arc_relax.stab_blocked = arc_relax.stab_blocked || arc_relax.stab_now;
+          if (arc_relax.area_now) arc_relax.damping *= 0.5;
+          arc_relax.just_failed = true;
+          return arc_relax.damping >= 1.0 / 64.0;
         };
+        relaxation.secant_before_passes = true;
       } else if (stab_max > 0) {
         relaxation = solver::ArcRelaxation(solver::ArcRelax(rereference));
       }
@@ -606,6 +633,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           (area_error > c.constraints.area_tolerance || scene.has_weak_local_area());
       if (arc_length && scene.has_local_area()) {
         passes = arc_relax.stabilisation;
+        if (arc_relax.stab_blocked)
+          unrelaxed.push_back("step " + std::to_string(i) + ": a stabilisation pass did not "
+                              "converge; the point keeps the reference before it");
         if (arc_relax.stab_capped)
           unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
                               "still moving after the last of " + std::to_string(passes + 1) +

@@ -246,6 +246,7 @@ NewtonResult as_newton_result(const Correction& c) {
 struct PassOutcome {
   int passes = 0;      // converged passes
   int iterations = 0;  // their corrector iterations
+  int failed = 0;      // passes that did not converge (undone)
   bool relaxed = true;
   std::string note;    // why not relaxed
   std::optional<Correction> last;  // the last converged pass
@@ -276,12 +277,16 @@ PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelaxation& rela
       out.note = "relaxation pass " + std::to_string(pass + 1) + fmt(" at p = %.8g", p_before) +
                  " did not converge (" + again.message +
                  "); the point and the problem are those before it";
+      ++out.failed;
       log.warning("arc length: " + out.note);
       s = before;
-      relax.undo(s);
+      const bool retry = relax.undo(s);
       p = p_before;
       corrector.at(p, s);
-      return out;
+      if (!retry) return out;
+      out.note.clear();  // a smaller change is tried (ArcRelaxation::undo)
+      out.relaxed = true;
+      continue;
     }
     ++out.passes;
     out.iterations += again.iterations;
@@ -313,6 +318,7 @@ ArcRelaxation::ArcRelaxation(ArcRelax rereference) {
     (*f)(back);  // the reference back where s is in equilibrium
     s.X = back.X;
     refs->current = refs->previous;
+    return false;  // the point keeps the reference before the pass (as before ArcRelaxation)
   };
 }
 
@@ -452,25 +458,33 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
       continue;
     }
     const int corrector_iterations = corr.iterations;  // the step's own difficulty
+    // The corrected point before the passes: on the path of the problem that the last point
+    // is an equilibrium of (ArcRelaxation::secant_before_passes).
+    const Eigen::VectorXd u_corrected = a.gather_free(trial.x);
+    const double p_corrected = p;
+    const Eigen::VectorXd l_corrected = trial.multipliers;
     // Relaxation passes on the same hyperplane (header comment).
     const PassOutcome relaxation = relax_point(*corrector_, relax_, o_.relax_passes, max_iterations,
                                                sqrt_tol, plane, trial, p, log_);
     const int iterations = corr.iterations + relaxation.iterations;
     if (relaxation.last) corr = *relaxation.last;
-    // Secant tangent through the last two points (the direction of the step taken).
+    // Secant tangent through the last two points (the direction of the step taken), or to
+    // the point before the passes.
     const Eigen::VectorXd u = a.gather_free(trial.x);
-    const Eigen::VectorXd du = u - u_k_;
-    const double dpk = p - p_k_;
-    const double len = std::sqrt(du.squaredNorm() / theta2 + dpk * dpk);
-    const double tp_new = len > 0.0 ? dpk / len : tp_;
+    const double len = std::sqrt((u - u_k_).squaredNorm() / theta2 + (p - p_k_) * (p - p_k_));
+    const bool before = relax_.secant_before_passes && relaxation.passes > 0;
+    const Eigen::VectorXd du = (before ? u_corrected : u) - u_k_;
+    const double dpk = (before ? p_corrected : p) - p_k_;
+    const double len_secant = before ? std::sqrt(du.squaredNorm() / theta2 + dpk * dpk) : len;
+    const double tp_new = len_secant > 0.0 ? dpk / len_secant : tp_;
     if (tp_new * tp_ < 0.0) {
       ++limit_points_;
       log_.info(fmt("arc length: limit point passed between p = %.8g and p = %.8g (dp/ds %+.3g -> %+.3g)",
                     p_k_, p, tp_, tp_new));
     }
-    if (len > 0.0) {
-      tu_ = du / len;
-      if (m > 0) tl_ = (trial.multipliers - state.multipliers) / len;
+    if (len_secant > 0.0) {
+      tu_ = du / len_secant;
+      if (m > 0) tl_ = ((before ? l_corrected : trial.multipliers) - state.multipliers) / len_secant;
       tp_ = tp_new;
     }
     s_total_ += len;

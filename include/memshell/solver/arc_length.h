@@ -80,7 +80,7 @@
 // converged in 60 iterations, while the un-re-referenced start converged in 3 to 5. So a
 // pass that fails restores the state *and* the problem it was in equilibrium with:
 // relax.undo(state) is called with the point before the pass and must take back the last
-// apply() (the reference, the multipliers).
+// apply() (the reference, the multipliers); it may ask for another, smaller change.
 
 #include <functional>
 #include <memory>
@@ -158,8 +158,17 @@ struct ArcRelaxation {
   /// Change the problem for the pass that the pending() just before asked for.
   std::function<void(assembly::State& state)> apply;
   /// After that pass failed: take back the last apply(); `state` is the point before it
-  /// (its X may be set back too).
-  std::function<void(assembly::State& state)> undo;
+  /// (its X may be set back too). Return true to go on with pending()/apply() (e.g. a smaller
+  /// multiplier update; the attempt counts as a pass), false to keep the point as it is.
+  std::function<bool(assembly::State& state)> undo;
+  /// Take the secant (the next tangent and dp/ds) from the last point to the corrected point
+  /// *before* this point's passes, not after: both ends then lie on the path of one problem
+  /// (the one the last point is an equilibrium of), while the passes change the problem and
+  /// move the point along the hyperplane by their drift. Where the path is steep in u (dp/ds
+  /// small) that drift can flip the sign of dp/ds: a false limit point (docs/cases/budding.md,
+  /// "The snap-through by arc length": stable on both sides, a 0.3 pN nm gap between the two
+  /// "branches"). Off for the re-referencing adapter (its behaviour as before).
+  bool secant_before_passes = false;
 
   ArcRelaxation() = default;
   /// The re-referencing passes of the previous-step stabilisation (what every pass does:
