@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -246,57 +247,85 @@ NewtonResult as_newton_result(const Correction& c) {
 struct PassOutcome {
   int passes = 0;      // converged passes
   int iterations = 0;  // their corrector iterations
+  int failed = 0;      // passes that did not converge (undone)
   bool relaxed = true;
   std::string note;    // why not relaxed
   std::optional<Correction> last;  // the last converged pass
 };
 
-/// Relaxation passes for the converged point (s, p) on `plane` (header comment): relax,
-/// correct again, stop once a pass starts in equilibrium to sqrt(tolerance). A pass that
-/// fails restores the point and, through relax(reference), the reference it is in
-/// equilibrium with. `reference` holds the configuration of the last re-reference.
-PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelax& relax, int max_passes,
+/// Relaxation passes for the converged point (s, p) on `plane` (header comment): while
+/// relax.pending, relax.apply and correct again. A pass that fails restores the point and,
+/// through relax.undo, the problem it is in equilibrium with.
+PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelaxation& relax, int max_passes,
                         int max_iterations, double sqrt_tol, const Hyperplane& plane,
-                        assembly::State& reference, assembly::State& s, double& p, const Log& log) {
+                        assembly::State& s, double& p, const Log& log) {
   PassOutcome out;
   if (!relax || max_passes <= 0) return out;
-  out.relaxed = false;
-  for (int pass = 0; pass < max_passes; ++pass) {
-    const assembly::State before = s;  // in equilibrium with `reference`
+  bool settled = false;
+  for (int pass = 0;; ++pass) {
+    if (!relax.pending(s, pass, settled)) return out;  // relaxed
+    if (pass >= max_passes) {
+      out.relaxed = false;
+      out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
+      return out;
+    }
+    const assembly::State before = s;  // in equilibrium with the problem before apply()
     const double p_before = p;
-    relax(s);
+    relax.apply(s);
     Correction again = corrector.correct(s, p, plane, max_iterations);
     if (!again.ok) {
+      out.relaxed = false;
       out.note = "relaxation pass " + std::to_string(pass + 1) + fmt(" at p = %.8g", p_before) +
                  " did not converge (" + again.message +
-                 "); the point and the reference are those before it";
+                 "); the point and the problem are those before it";
+      ++out.failed;
       log.warning("arc length: " + out.note);
-      assembly::State back = reference;
-      relax(back);  // the reference back where `before` is in equilibrium
       s = before;
-      s.X = back.X;
+      const bool retry = relax.undo(s);
       p = p_before;
       corrector.at(p, s);
-      return out;
+      if (!retry) return out;
+      out.note.clear();  // a smaller change is tried (ArcRelaxation::undo)
+      out.relaxed = true;
+      continue;
     }
-    reference = before;  // relax() just referenced to before.x
     ++out.passes;
     out.iterations += again.iterations;
-    const bool done = again.iterations == 0 || again.start_relative <= sqrt_tol;
+    settled = again.iterations == 0 || again.start_relative <= sqrt_tol;
     out.last = std::move(again);
-    if (done) {
-      out.relaxed = true;
-      return out;
-    }
   }
-  out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
-  return out;
 }
 
 }  // namespace
 
+ArcRelaxation::ArcRelaxation(ArcRelax rereference) {
+  if (!rereference) return;
+  // The configurations of the last two re-references: the one the point is in equilibrium
+  // with (unset: the initial reference, state.X) and the one before, for undo.
+  struct References {
+    std::optional<Eigen::MatrixX3d> current, previous;
+  };
+  auto refs = std::make_shared<References>();
+  auto f = std::make_shared<ArcRelax>(std::move(rereference));
+  pending = [](const assembly::State&, int, bool settled) { return !settled; };
+  apply = [refs, f](assembly::State& s) {
+    refs->previous = refs->current ? *refs->current : s.X;
+    refs->current = s.x;
+    (*f)(s);
+  };
+  undo = [refs, f](assembly::State& s) {
+    assembly::State back = s;
+    back.x = *refs->previous;
+    (*f)(back);  // the reference back where s is in equilibrium
+    s.X = back.X;
+    refs->current = refs->previous;
+    return false;  // the point keeps the reference before the pass (as before ArcRelaxation)
+  };
+}
+
 ArcLengthContinuation::ArcLengthContinuation(NewtonSolver& newton, ArcLengthOptions options,
-                                             SetParameter set_parameter, ArcRelax relax, Log log)
+                                             SetParameter set_parameter, ArcRelaxation relax,
+                                             Log log)
     : newton_(newton),
       o_(std::move(options)),
       set_(std::move(set_parameter)),
@@ -331,10 +360,7 @@ bool ArcLengthContinuation::start(assembly::State& state, ArcLengthPoint& point)
   point.tangent_parameter = dir;
   point.newton = std::move(nr);
   // The start's relaxation passes, at fixed p = start (header comment: without them the
-  // first re-reference would leave the start off the path). The reference before them is
-  // the initial one, state.X.
-  reference_ = state;
-  reference_.x = state.X;
+  // first re-reference would leave the start off the path).
   {
     Hyperplane at_start;
     at_start.fixed_p = true;
@@ -342,7 +368,7 @@ bool ArcLengthContinuation::start(assembly::State& state, ArcLengthPoint& point)
     double p = o_.start;
     const PassOutcome passes =
         relax_point(*corrector_, relax_, o_.relax_passes, newton_.options().max_iterations,
-                    std::sqrt(newton_.options().tolerance), at_start, reference_, state, p, log_);
+                    std::sqrt(newton_.options().tolerance), at_start, state, p, log_);
     point.passes = passes.passes;
     point.relaxed = passes.relaxed;
     point.relax_note = passes.note;
@@ -433,25 +459,33 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
       continue;
     }
     const int corrector_iterations = corr.iterations;  // the step's own difficulty
+    // The corrected point before the passes: on the path of the problem that the last point
+    // is an equilibrium of (ArcRelaxation::secant_before_passes).
+    const Eigen::VectorXd u_corrected = a.gather_free(trial.x);
+    const double p_corrected = p;
+    const Eigen::VectorXd l_corrected = trial.multipliers;
     // Relaxation passes on the same hyperplane (header comment).
     const PassOutcome relaxation = relax_point(*corrector_, relax_, o_.relax_passes, max_iterations,
-                                               sqrt_tol, plane, reference_, trial, p, log_);
+                                               sqrt_tol, plane, trial, p, log_);
     const int iterations = corr.iterations + relaxation.iterations;
     if (relaxation.last) corr = *relaxation.last;
-    // Secant tangent through the last two points (the direction of the step taken).
+    // Secant tangent through the last two points (the direction of the step taken), or to
+    // the point before the passes.
     const Eigen::VectorXd u = a.gather_free(trial.x);
-    const Eigen::VectorXd du = u - u_k_;
-    const double dpk = p - p_k_;
-    const double len = std::sqrt(du.squaredNorm() / theta2 + dpk * dpk);
-    const double tp_new = len > 0.0 ? dpk / len : tp_;
+    const double len = std::sqrt((u - u_k_).squaredNorm() / theta2 + (p - p_k_) * (p - p_k_));
+    const bool before = relax_.secant_before_passes && relaxation.passes > 0;
+    const Eigen::VectorXd du = (before ? u_corrected : u) - u_k_;
+    const double dpk = (before ? p_corrected : p) - p_k_;
+    const double len_secant = before ? std::sqrt(du.squaredNorm() / theta2 + dpk * dpk) : len;
+    const double tp_new = len_secant > 0.0 ? dpk / len_secant : tp_;
     if (tp_new * tp_ < 0.0) {
       ++limit_points_;
       log_.info(fmt("arc length: limit point passed between p = %.8g and p = %.8g (dp/ds %+.3g -> %+.3g)",
                     p_k_, p, tp_, tp_new));
     }
-    if (len > 0.0) {
-      tu_ = du / len;
-      if (m > 0) tl_ = (trial.multipliers - state.multipliers) / len;
+    if (len_secant > 0.0) {
+      tu_ = du / len_secant;
+      if (m > 0) tl_ = ((before ? l_corrected : trial.multipliers) - state.multipliers) / len_secant;
       tp_ = tp_new;
     }
     s_total_ += len;
@@ -513,7 +547,7 @@ void ArcLengthContinuation::switch_branch(const assembly::State& state, double p
 
 ArcLengthResult continue_arc_length(NewtonSolver& newton, assembly::State& state,
                                     const ArcLengthOptions& o, const SetParameter& set_parameter,
-                                    const OnArcPoint& on_point, const ArcRelax& relax,
+                                    const OnArcPoint& on_point, const ArcRelaxation& relax,
                                     const Log& log) {
   ArcLengthResult result;
   result.parameter = o.start;
