@@ -440,6 +440,15 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     // Stability of the previous converged step (critical points between steps).
     std::optional<StateStability> previous_stability;
     std::vector<std::string> unrelaxed;  // steps whose stabilisation passes did not finish
+    // A step whose Uzawa updates ended above constraints.area_tolerance (a note, not a failure).
+    const auto area_not_met = [&](std::size_t i, int updates, double error) {
+      const std::string note =
+          "step " + std::to_string(i) + ": local area J = 1 not reached after " +
+          std::to_string(updates) + fmt(" Uzawa updates (max |J - 1| = %.3e > ", error) +
+          fmt("%.1e; raise constraints.area_modulus)", c.constraints.area_tolerance);
+      log.warning(note);
+      unrelaxed.push_back(note);
+    };
     double eigen_seconds = 0.0;
     bool warned_inactive = false;
     // Arc length: the path object (one point per step) and, for the limit-point estimate, the
@@ -640,14 +649,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           unrelaxed.push_back("step " + std::to_string(i) + ": the in-plane stabilisation was "
                               "still moving after the last of " + std::to_string(passes + 1) +
                               " passes (raise material.stabilisation.passes)");
-        if (area_error > c.constraints.area_tolerance) {
-          const std::string note =
-              "step " + std::to_string(i) + ": local area J = 1 not reached after " +
-              std::to_string(uzawa) + fmt(" Uzawa updates (max |J - 1| = %.3e > ", area_error) +
-              fmt("%.1e; raise constraints.area_modulus)", c.constraints.area_tolerance);
-          log.warning(note);
-          unrelaxed.push_back(note);
-        }
+        if (area_error > c.constraints.area_tolerance) area_not_met(i, uzawa, area_error);
       }
       // Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): the same loop
       // updates their multipliers l <- l + k mismatch (Scene::update_rim_multipliers).
@@ -715,12 +717,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           area_pending = area_error > c.constraints.area_tolerance;
           if (area_pending && uzawa == kUzawaMax) {
             area_pending = false;
-            const std::string note =
-                "step " + std::to_string(i) + ": local area J = 1 not reached after " +
-                std::to_string(kUzawaMax) + fmt(" Uzawa updates (max |J - 1| = %.3e > ", area_error) +
-                fmt("%.1e; raise constraints.area_modulus)", c.constraints.area_tolerance);
-            log.warning(note);
-            unrelaxed.push_back(note);
+            area_not_met(i, kUzawaMax, area_error);
           }
         }
         if (scene.has_rim_multipliers()) {

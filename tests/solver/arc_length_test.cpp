@@ -252,6 +252,38 @@ TEST(ArcLength, EveryPointIsAnEquilibriumOfTheProblemAsLeftWhenAPassFails) {
   EXPECT_LT(t.residual(s, r.parameter), 1e-9);
 }
 
+TEST(ArcLength, SecantBeforeThePassesHasNoFalseLimitPoints) {
+  // The anchored apex again: each problem of the sequence (one reference X) has a monotonic
+  // path (C slides down its circle as p grows), but every pass moves C further down the
+  // hyperplane. The secant through the points after their passes carries that drift and
+  // reports limit points where none is (measured: 18 before the barrier); the secant to the
+  // corrected point before the passes (both ends on one problem's path) reports none.
+  auto run = [](bool before) {
+    AnchoredApex t;
+    NewtonSolver newton(*t.assembler);
+    State s = t.assembler->make_state(t.x0);
+    ArcLengthOptions o;
+    o.start = 0.02;
+    o.end = 0.2;
+    o.initial_step = 0.01;
+    o.max_step = 0.01;
+    o.min_step = 1e-4;
+    o.relax_passes = 2;
+    ArcRelaxation relax([](State& st) { Assembler::rereference(st); });
+    relax.secant_before_passes = before;
+    return continue_arc_length(newton, s, o, t.setter(), {}, relax);
+  };
+  const ArcLengthResult after = run(false), before = run(true);
+  std::printf("anchored apex: limit points %d (secant after the passes), %d (before), %zu / %zu "
+              "points\n",
+              after.limit_points, before.limit_points, after.points.size(), before.points.size());
+  EXPECT_GT(after.limit_points, 0);
+  EXPECT_EQ(before.limit_points, 0);
+  ASSERT_GE(before.points.size(), 3u) << before.message;
+  for (std::size_t i = 1; i < before.points.size(); ++i)
+    EXPECT_GT(before.points[i].tangent_parameter, 0.0) << "point " << i;
+}
+
 TEST(ArcLength, MultiColumnKktSolveMatchesSingleSolves) {
   // Indefinite K with one constraint: solve_columns (one factorisation, 2 right-hand sides)
   // against KktSolver::solve without inertia control, column by column.
