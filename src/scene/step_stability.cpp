@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "memshell/solver/kkt_solver.h"
+
 namespace memshell::scene {
 
 StateStability analyse_state(const assembly::Assembler& assembler, const assembly::State& state,
@@ -17,6 +19,8 @@ StateStability analyse_state(const assembly::Assembler& assembler, const assembl
   assembler.assemble(state, assembly::AssemblyRequest{true, true}, v);
   out.pairs = solver::smallest_eigenpairs(assembler.pattern(), v.hessian, v.constraint_gradients,
                                           {.count = count});
+  solver::KktSolver kkt(assembler.pattern());
+  out.negative_here = kkt.constrained_inertia(v.hessian, v.constraint_gradients).negative;
   if (out.pairs.ok) out.sample.eigenvalues = out.pairs.values;
   return out;
 }
@@ -51,7 +55,8 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
                               const SceneParameters& from, const SceneParameters& to,
                               const assembly::State& start, const StateStability& a,
                               const assembly::State& end, const StateStability& b, int count,
-                              bool locate) {
+                              bool locate, CrossingReference reference) {
+  const bool rereference = reference == CrossingReference::step_start;
   const assembly::Assembler& assembler = scene.assembler();
   StepCritical out;
   std::vector<Kept> kept = {{0.0, start, a}, {1.0, end, b}};
@@ -78,7 +83,7 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     const solver::SampleAt sample = [&](double t) -> std::optional<solver::StabilitySample> {
       assembly::State trial = start;
       scene.apply(interpolate(from, to, t));
-      scene.set_reference_configuration(start.x);
+      if (rereference) scene.set_reference_configuration(start.x);
       const solver::NewtonResult nr = newton.solve(trial);
       if (!nr.converged()) return std::nullopt;
       StateStability st =
@@ -106,7 +111,9 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     const solver::EigenResult& p = near->stability.pairs;
     out.eigenvalue = p.values[j];
     out.state = near->state;
+    out.state_t = near->t;
     out.mode = p.vectors.col(j);
+    out.mode_multipliers = p.multipliers.col(j);
     const double h = 1e-3;
     scene.apply(interpolate(from, to, near->t + h));
     const Eigen::VectorXd r_plus = extended_residual(assembler, near->state);
@@ -119,7 +126,7 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
     out.state = end;
   }
   scene.apply(to);
-  scene.set_reference_configuration(end.x);
+  if (rereference) scene.set_reference_configuration(end.x);
   return out;
 }
 
