@@ -842,6 +842,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                    ", negative eigenvalues " + std::to_string(previous_stability->sample.negative) +
                    " -> " + std::to_string(stability->sample.negative) + ", " + critical->type +
                    fmt(" (cosine %.2e, %.0f re-solves)", critical->cosine, cr.samples));
+          // Arc length: a crossing classified as a fold is the path's own turn one point
+          // before or after this one (the count and dp/ds change a step apart near a
+          // fold); it is recorded where the path turns (below), not twice.
+          if (arc_length && cr.classification.type == solver::CriticalType::limit_point) {
+            log.info("  (a fold: recorded where the path turns)");
+            critical.reset();
+          }
           // Branch switching. Arc length: at the next step, along the crossing mode of the
           // re-solve nearest the critical point. Load stepping: perturb along the most
           // unstable mode of the step's end state and minimise.

@@ -421,6 +421,10 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
   if (done()) return false;
   int cutbacks = 0;
   std::string last_failure;
+  // Set when a corrector lands beyond p = end although its predictor did not: the step is
+  // then redone as the end step. Without it the path went past `end` and the end step came
+  // back to it, a turn of dp/ds reported as a (false) limit point (the budding fold runs).
+  bool overshot = false;
   while (true) {
     // Predictor and hyperplane (or the end point at exactly p = end).
     Hyperplane plane;
@@ -431,7 +435,8 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
     plane.theta2 = theta2;
     plane.p0 = p_k_;
     double sigma = ds_;  // distance along the tangent of the predictor
-    const bool end_step = dir * tp_ > 0.0 && dir * (p_k_ + ds_ * tp_ - o_.end) >= 0.0;
+    const bool end_step =
+        dir * tp_ > 0.0 && (overshot || dir * (p_k_ + ds_ * tp_ - o_.end) >= 0.0);
     if (end_step) {
       plane.fixed_p = true;
       plane.p0 = o_.end;
@@ -456,6 +461,11 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
         corrector_->at(p_k_, state);  // the problem back at the last converged point
         return false;
       }
+      continue;
+    }
+    if (!end_step && !overshot && dir * tp_ > 0.0 && dir * (p - o_.end) > 0.0) {
+      overshot = true;
+      log_.info(fmt("arc length: the corrector passed p = end (%.8g); solving the end point", p));
       continue;
     }
     const int corrector_iterations = corr.iterations;  // the step's own difficulty
