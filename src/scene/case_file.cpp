@@ -186,6 +186,29 @@ SectionSchema mesh_schema() {
        .help = "Global Loop subdivisions of the control mesh before solving",
        .min = 0.0,
        .max = 6.0},
+      // Distortion on purpose (tools/stress, docs/stability.md section 8): the same
+      // operations and seeds as the generator specs of `memshell energy` / `mesh info`.
+      {.name = "flips",
+       .kinds = kind_real,
+       .default_value = "0.0",
+       .help = "Distort the mesh: try to flip this fraction of the interior edges at random "
+               "(safe flips only: valence >= 4, new angles >= 20 deg, no fold), before "
+               "`jitter` and `scale`",
+       .min = 0.0,
+       .max = 1.0},
+      {.name = "jitter",
+       .kinds = kind_real,
+       .default_value = "0.0",
+       .help = "Distort the mesh: move every interior vertex in its tangent plane by a random "
+               "amount up to this fraction of its shortest edge (< 0.5: no triangle inverts; "
+               "icosphere: kept on the sphere), after `flips`, before `scale`",
+       .min = 0.0},
+      {.name = "seed",
+       .kinds = kind_integer,
+       .default_value = "1",
+       .help = "Random seed of `flips` (seed) and `jitter` (seed + 1)",
+       .min = 0.0,
+       .max = 2000000000.0},
   };
   s.notes =
       "Give exactly one of `file` and `generator`. Each generator takes exactly its own keys: "
@@ -193,7 +216,9 @@ SectionSchema mesh_schema() {
       "regular_rims]} (rim loop \"outer\"); annulus {inner, outer, edge_length [, "
       "edge_length_outer, regular_rims]} (loops \"inner\", "
       "\"outer\"); tube {radius, length, "
-      "edge_length} (loops \"bottom\", \"top\"); torus {R, r, n_major, n_minor}.";
+      "edge_length} (loops \"bottom\", \"top\"); torus {R, r, n_major, n_minor}. "
+      "`flips`, `jitter` and `seed` distort any mesh, generated or read (the stress suite's "
+      "distorted-mesh rows, docs/stability.md section 8).";
   return s;
 }
 
@@ -947,6 +972,13 @@ MeshSpec parse_mesh(const Section& s, const std::string& file) {
           : fit == "interpolate" ? MeshSpec::Fit::interpolate
                                  : MeshSpec::Fit::normal;
   m.refine = static_cast<int>(s.integer("refine"));
+  m.flips = s.real("flips");
+  m.jitter = s.real("jitter");
+  // The bound keeps every vertex inside its star (mesh/jitter_vertices.cpp); the schema's
+  // max is inclusive, so the open end is checked here.
+  if (!(m.jitter < 0.5))
+    s.fail("jitter", "jitter must be < 0.5 (a larger move can invert a triangle)");
+  m.seed = static_cast<int>(s.integer("seed"));
   return m;
 }
 

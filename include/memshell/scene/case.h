@@ -40,6 +40,12 @@ struct MeshSpec {
   /// control points (discretisation/loop_surface.h).
   Fit fit = Fit::normal;
   int refine = 0;              ///< global Loop subdivision levels of the control mesh
+  /// Deliberate distortion (tools/stress, mesh/generators.h): the fraction of interior
+  /// edges to try flipping (valence spread), then a random in-plane vertex move of up to
+  /// `jitter` times the shortest incident edge (icosphere: kept on the sphere).
+  double flips = 0.0;
+  double jitter = 0.0;
+  int seed = 1;  ///< seed of flips (seed) and jitter (seed + 1), as the generator specs
 };
 
 /// [material.H0_field]: spontaneous curvature varying over the surface,
