@@ -4,6 +4,8 @@
 // a valence-12 vertex next to a valence-3 one, a cap and needles) still converges under the
 // demo's load, close to the undistorted hex disk (docs/stability.md section 8).
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -71,6 +73,49 @@ TEST(DistortedMeshCase, BadValuesNameTheKey) {
   EXPECT_EQ(error_key("seed = -1\n"), "mesh.seed");
   EXPECT_EQ(error_key("seed = 1.5\n"), "mesh.seed");
   EXPECT_EQ(error_key("jitter = 0.3\nflips = 0.5\nseed = 7\n"), "no error");
+}
+
+// cases/demo.toml with its [mesh] section replaced by a mesh file of meshes/ (fit = control:
+// on a flat disk the limit surface is then flat whatever the triangles; the demo's
+// fit = interpolate folds on an irregular mesh, docs/stability.md section 8).
+RunResult run_demo_on(const std::string& mesh_file, const std::string& name) {
+  const auto demo = std::filesystem::path(MEMSHELL_SOURCE_DIR) / "cases" / "demo.toml";
+  std::ifstream in(demo);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto begin = text.find("[mesh]");
+  const auto end = text.find("\n[", begin);
+  EXPECT_NE(begin, std::string::npos);
+  text.replace(begin, end - begin,
+               "[mesh]\nfile = \"../meshes/" + mesh_file + "\"\nfit = \"control\"\n");
+  // A mesh file's rim is loop 0 (the name "outer" is the generator's).
+  const LoadedCase lc =
+      load_case_from_string(text, demo.string(), {"boundary.0.loop=0", "measure.1.loop=0"});
+  RunSettings settings;
+  settings.out_dir = test::fresh_dir("distorted", name);
+  settings.threads = 1;
+  return run_case(lc, settings, Log());
+}
+
+// tools/stress rows mesh_hex and mesh_v3_v12 (measured: 17 and 56 Newton iterations in all,
+// w/R 0.1051 and 0.1140, +8 %, about the spread between the undistorted generated and hex
+// disks at this h = 20 nm). A valence-12 vertex next to a valence-3 one under the point force,
+// a 168-degree cap and 0.9-degree needles must not stop the solve, and must not move the tip
+// by more than the discretisation error does.
+TEST(DistortedMeshCase, ValenceTwelveNextToThreeStillConverges) {
+  const RunResult hex = run_demo_on("stress_disk_hex.obj", "hex");
+  const RunResult bad = run_demo_on("stress_disk_v3_v12.obj", "v3_v12");
+  ASSERT_TRUE(hex.converged);
+  ASSERT_TRUE(bad.converged);
+  ASSERT_EQ(bad.summary.steps.size(), 6u);
+  int iterations = 0;
+  for (const auto& s : bad.summary.steps) iterations += s.newton_iterations;
+  EXPECT_LE(iterations, 80);
+  const double w_hex = test::measure(hex.summary.steps.back(), "tip");
+  const double w_bad = test::measure(bad.summary.steps.back(), "tip");
+  EXPECT_GT(w_hex, 0.09 * 80.0);  // the demo's tip, w/R ~ 0.1 (not a trivial solve)
+  EXPECT_NEAR(w_bad / w_hex, 1.0, 0.12);
 }
 
 }  // namespace
