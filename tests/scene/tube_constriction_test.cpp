@@ -313,6 +313,25 @@ double neck_shift(const fs::path& vtp) {
   return n > 0 ? std::hypot(x, y) / n : 0.0;
 }
 
+/// The coarse constriction case with its [continuation] and [solver] sections replaced by
+/// `sections` and `modes = true` by `output` (the lines after [output]), run with one thread
+/// into <tmp>/memshell_<dir> (also returned in out_dir).
+RunResult run_constriction(const std::string& sections, const std::string& output,
+                           const std::string& dir, fs::path& out_dir) {
+  std::string text = constriction_case("0.0", "");
+  const auto c0 = text.find("[continuation]"), c1 = text.find("[output]");
+  text.replace(c0, c1 - c0, sections);
+  text.replace(text.find("modes = true\n"), 13, output);
+  const LoadedCase lc = load_case_from_string(text, dir + ".toml");
+  RunSettings rs;
+  rs.out_dir = out_dir = fs::temp_directory_path() / ("memshell_" + dir);
+  fs::remove_all(rs.out_dir);
+  fs::create_directories(rs.out_dir);
+  rs.threads = 1;
+  rs.quiet = true;
+  return run_case(lc, rs, Log());
+}
+
 TEST(TubeConstriction, ImperfectTubeFoldsBeforeTheBifurcationOntoAnUnstableBrokenBranch) {
   // The same coarse tube with a small lateral force on the band (0.01 pN along x, on the
   // vertices within 8 nm of the band centre: an imperfection of the m = 1 mode), followed by
@@ -321,24 +340,15 @@ TEST(TubeConstriction, ImperfectTubeFoldsBeforeTheBifurcationOntoAnUnstableBroke
   // after which the path returns along the broken-symmetry branch towards smaller |p|, with
   // one negative eigenvalue (a saddle: the barrier between the round and the buckled neck)
   // and a growing lateral shift of the neck.
-  std::string text = constriction_case("0.0", "");
-  const auto c0 = text.find("[continuation]"), c1 = text.find("[output]");
-  text.replace(c0, c1 - c0,
-               "[[load]]\ntype = \"patch_force\"\ncenter = [0.0, 0.0, 25.0]\nradius = 8.0\n"
-               "direction = [1.0, 0.0, 0.0]\nvalue = 0.01\n"
-               "[continuation]\nparameter = \"load.0.value\"\nstart = 0.0\nstop = -3.2\n"
-               "steps = 24\nmethod = \"arc_length\"\n"
-               "[continuation.arc_length]\nmax_step = 0.15\nmin_step = 1e-5\nmax_steps = 45\n"
-               "[solver]\ninertia_control = false\nline_search = false\neigenvalues = 2\n");
-  text.replace(text.find("modes = true\n"), 13, "modes = false\nevery = 5\n");
-  const LoadedCase lc = load_case_from_string(text, "constriction_imperfect.toml");
-  RunSettings rs;
-  rs.out_dir = fs::temp_directory_path() / "memshell_tube_constriction_imperfect_test";
-  fs::remove_all(rs.out_dir);
-  fs::create_directories(rs.out_dir);
-  rs.threads = 1;
-  rs.quiet = true;
-  const RunResult r = run_case(lc, rs, Log());
+  fs::path out_dir;
+  const RunResult r = run_constriction(
+      "[[load]]\ntype = \"patch_force\"\ncenter = [0.0, 0.0, 25.0]\nradius = 8.0\n"
+      "direction = [1.0, 0.0, 0.0]\nvalue = 0.01\n"
+      "[continuation]\nparameter = \"load.0.value\"\nstart = 0.0\nstop = -3.2\n"
+      "steps = 24\nmethod = \"arc_length\"\n"
+      "[continuation.arc_length]\nmax_step = 0.15\nmin_step = 1e-5\nmax_steps = 45\n"
+      "[solver]\ninertia_control = false\nline_search = false\neigenvalues = 2\n",
+      "modes = false\nevery = 5\n", "tube_constriction_imperfect_test", out_dir);
   ASSERT_TRUE(r.converged) << r.summary.reason;
   const auto& steps = r.summary.steps;
   ASSERT_EQ(steps.size(), 46u);  // max_steps after the start
@@ -359,7 +369,7 @@ TEST(TubeConstriction, ImperfectTubeFoldsBeforeTheBifurcationOntoAnUnstableBroke
   // 5 steps): measured shifts 0.011 nm at step 10 (p = -0.85), 0.41 at step 30 (just past
   // the fold), 1.02 nm at the last step (p = -2.711).
   const auto shift = [&](std::size_t k) {
-    return neck_shift(rs.out_dir / "steps" / ("step_" + std::string(4 - std::to_string(k).size(), '0') +
+    return neck_shift(out_dir / "steps" / ("step_" + std::string(4 - std::to_string(k).size(), '0') +
                                               std::to_string(k) + ".vtp"));
   };
   EXPECT_GT(steps.back().parameter, fold.parameter + 0.1);  // back to |p| < |p_fold| - 0.1
@@ -378,23 +388,14 @@ TEST(TubeConstriction, PerfectTubeLeavesTheBifurcationOntoTheBrokenBranchByArcLe
   // smaller |p| (subcritical), the neck moving off the axis. neck_radius (the mean distance
   // of the band ring from the fixed axis) grows on it, while on the round branch it shrinks
   // with |p|.
-  std::string text = constriction_case("0.0", "");
-  const auto c0 = text.find("[continuation]"), c1 = text.find("[output]");
-  text.replace(c0, c1 - c0,
-               "[continuation]\nparameter = \"load.0.value\"\nstart = 0.0\nstop = -3.2\n"
-               "steps = 24\nmethod = \"arc_length\"\nbranch_switch = true\n"
-               "[continuation.arc_length]\nmax_step = 0.2\nmin_step = 1e-5\nmax_steps = 30\n"
-               "[solver]\ntolerance = 1e-9\ninertia_control = false\nline_search = false\n"
-               "eigenvalues = 3\n");
-  text.replace(text.find("modes = true\n"), 13, "modes = false\n");
-  const LoadedCase lc = load_case_from_string(text, "constriction_branch.toml");
-  RunSettings rs;
-  rs.out_dir = fs::temp_directory_path() / "memshell_tube_constriction_branch_test";
-  fs::remove_all(rs.out_dir);
-  fs::create_directories(rs.out_dir);
-  rs.threads = 1;
-  rs.quiet = true;
-  const RunResult r = run_case(lc, rs, Log());
+  fs::path out_dir;
+  const RunResult r = run_constriction(
+      "[continuation]\nparameter = \"load.0.value\"\nstart = 0.0\nstop = -3.2\n"
+      "steps = 24\nmethod = \"arc_length\"\nbranch_switch = true\n"
+      "[continuation.arc_length]\nmax_step = 0.2\nmin_step = 1e-5\nmax_steps = 30\n"
+      "[solver]\ntolerance = 1e-9\ninertia_control = false\nline_search = false\n"
+      "eigenvalues = 3\n",
+      "modes = false\n", "tube_constriction_branch_test", out_dir);
   ASSERT_TRUE(r.converged) << r.summary.reason;
   const auto& steps = r.summary.steps;
   ASSERT_FALSE(r.summary.critical_points.empty());
