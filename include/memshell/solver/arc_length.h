@@ -212,7 +212,7 @@ class ArcLengthContinuation {
   ///                       the new point out; unchanged on failure
   /// @return false when the run gives up (step below min_step) or is done(): message()
   bool next(assembly::State& state, ArcLengthPoint& point);
-  /// Branch switching at a bifurcation (Keller 1977, sec. 6; Seydel 2010, sec. 5.6.2): make
+  /// Branch switching at a bifurcation (Keller 1977; Seydel 2010, ch. 5, "branch switching"): make
   /// (state, parameter) the last converged point and leave it along the critical mode,
   /// tangent (theta phi / |phi|, 0) with phi = `mode` (free dofs) and the multipliers'
   /// tangent theta nu / |phi| (nu = `mode_multipliers`, empty = 0). The next() corrector then
