@@ -289,26 +289,33 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         },
         LogLevel::debug);
     solver::NewtonSolver newton(scene.assembler(), nopt, newton_log);
-    // Arc length: the scene's numbers at parameter p, interpolated between the start and stop
-    // cases. Exact when they depend linearly on the parameter (loads, tension, kB, pressure,
-    // H0 values, constraint targets), checked here at the midpoint: a nonlinear one (e.g. a
-    // coat radius) would make the continued path differ from the case's problem in between.
+    // Arc length: the scene's numbers at parameter p. Interpolated between the start and stop
+    // cases where they depend linearly on the parameter (loads, tension, kB, pressure, H0
+    // values, constraint targets; checked at the midpoint), else rebuilt from the case at p
+    // (a coat radius, issue 7's "coat size": H0 at a point is a tanh of it). Rebuilding parses
+    // the case and evaluates the fields, ~ms, three times per corrector iteration (p, p +- h
+    // for dF/dp), so it is kept for the parameters that need it.
     const SceneParameters arc_from = scene.parameters(step_cases.front());
     const SceneParameters arc_to = scene.parameters(step_cases.back());
     const double arc_p0 = c.continuation.values.front(), arc_p1 = c.continuation.values.back();
-    const auto arc_parameters = [&](double p) {
-      return interpolate(arc_from, arc_to, (p - arc_p0) / (arc_p1 - arc_p0));
-    };
+    bool arc_linear = true;
     if (arc_length) {
-      const double mismatch = parameter_mismatch(
-          scene.parameters(case_at_parameter(loaded, 0.5 * (arc_p0 + arc_p1))), arc_parameters(0.5 * (arc_p0 + arc_p1)));
-      if (mismatch > 1e-9)
-        throw InputError("continuation.method = \"arc_length\" needs a parameter that enters the "
-                         "problem linearly; '" + c.continuation.parameter +
-                             fmt("' does not (the midpoint case differs from the interpolation "
-                                 "by %.3g relative)", mismatch),
-                         c.file, "continuation.parameter", c.line("continuation.parameter"));
+      const double mid = 0.5 * (arc_p0 + arc_p1);
+      const double mismatch =
+          parameter_mismatch(scene.parameters(case_at_parameter(loaded, mid)),
+                             interpolate(arc_from, arc_to, (mid - arc_p0) / (arc_p1 - arc_p0)));
+      arc_linear = !(mismatch > 1e-9);
+      if (!arc_linear)
+        log.info("arc length: '" + c.continuation.parameter +
+                 fmt("' enters the problem nonlinearly (the midpoint case differs from the "
+                     "interpolation by %.3g relative): the scene's numbers are rebuilt from "
+                     "the case at each parameter value",
+                     mismatch));
     }
+    const auto arc_parameters = [&](double p) {
+      return arc_linear ? interpolate(arc_from, arc_to, (p - arc_p0) / (arc_p1 - arc_p0))
+                        : scene.parameters(case_at_parameter(loaded, p));
+    };
     if (c.solver.update == SolverSettings::Update::normal)
       newton.set_subspace(make_normal_update(
           scene,

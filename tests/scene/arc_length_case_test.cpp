@@ -98,24 +98,43 @@ TEST(ArcLengthCase, KeysAreValidatedWithFileLineAndKey) {
   EXPECT_DOUBLE_EQ(ok.model.continuation.arc_length.max_step, 2.0);
 }
 
-TEST(ArcLengthCase, NonlinearParameterIsRefused) {
-  // A coat radius enters H0 at every point nonlinearly: the interpolation between the start
-  // and stop cases would not be the case's problem in between.
-  const std::string text = kBase +
-                           "[material.H0_field]\ntype = \"disk_tanh\"\nradius = 3.0\nwidth = 1.0\n"
-                           "value_inside = 0.05\n"
-                           "[continuation]\nmethod = \"arc_length\"\n"
-                           "parameter = \"material.H0_field.radius\"\nstart = 3.0\nstop = 6.0\n";
-  const LoadedCase lc = load_case_from_string(text, "arc.toml");
+TEST(ArcLengthCase, NonlinearParameterFollowsTheCaseAtEveryPoint) {
+  // A coat radius enters H0 at every point nonlinearly (a tanh of it): interpolating the
+  // scene's numbers between the start and stop cases would not be the case's problem in
+  // between, so they are rebuilt from the case at each p. Every arc point must then be the
+  // equilibrium that load stepping finds at exactly that radius (the stabilisation against
+  // the initial disk, so that both paths solve the same problem).
+  const std::string coat = "[material.H0_field]\ntype = \"disk_tanh\"\nradius = 3.0\nwidth = 1.0\n"
+                           "value_inside = 0.05\n[material.stabilisation]\nreference = \"initial\"\n"
+                           "[output]\nformats = []\n";
+  const LoadedCase arc_case = load_case_from_string(
+      kBase + coat +
+          "[continuation]\nmethod = \"arc_length\"\nparameter = \"material.H0_field.radius\"\n"
+          "start = 3.0\nstop = 6.0\nsteps = 4\n",
+      "arc.toml");
   RunSettings rs;
   rs.out_dir = fresh_dir("arc", "nonlinear");
   rs.threads = 1;
-  try {
-    run_case(lc, rs, Log{});
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "continuation.parameter");
-    EXPECT_NE(std::string(e.what()).find("linearly"), std::string::npos) << e.what();
+  rs.quiet = true;
+  const RunResult arc = run_case(arc_case, rs, Log{});
+  ASSERT_EQ(arc.summary.status, "converged") << arc.summary.reason;
+  const auto& pts = arc.summary.steps;
+  ASSERT_GE(pts.size(), 3u);
+  EXPECT_DOUBLE_EQ(pts.back().parameter, 6.0);
+  // Load stepping to an interior point's radius and to the end, in one step each from 3.
+  for (const std::size_t k : {pts.size() / 2, pts.size() - 1}) {
+    const double radius = pts[k].parameter;
+    char values[96];
+    std::snprintf(values, sizeof values, "values = [3.0, %.17g]\n", radius);
+    const LoadedCase load_case = load_case_from_string(
+        kBase + coat + "[continuation]\nparameter = \"material.H0_field.radius\"\n" + values,
+        "load.toml");
+    rs.out_dir = fresh_dir("arc", "nonlinear_load");
+    const RunResult load = run_case(load_case, rs, Log{});
+    ASSERT_TRUE(load.converged) << load.summary.reason;
+    EXPECT_NEAR(pts[k].energy.total, load.summary.steps.back().energy.total,
+                1e-8 * std::abs(load.summary.steps.back().energy.total))
+        << "radius " << radius;
   }
 }
 
