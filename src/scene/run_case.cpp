@@ -807,7 +807,10 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         // difference means a mode within the stabilisation's prestress of zero, so the
         // verdict "stable" or "unstable" of that mode is not the membrane's but the
         // stabilisation's (docs/stability.md §7).
-        if (c.solver.eigenvalues > 0 && stability->negative_here >= 0 &&
+        // (Not with normal-only updates: Newton's count is then that of the reduced, normal
+        // problem, the eigenpairs' that of the full one.)
+        const bool comparable_counts = c.solver.update != SolverSettings::Update::normal;
+        if (comparable_counts && c.solver.eigenvalues > 0 && stability->negative_here >= 0 &&
             stability->sample.negative >= 0 && stability->negative_here != stability->sample.negative)
           log.warning("step " + std::to_string(i) + ": " +
                       std::to_string(stability->sample.negative) +
@@ -971,7 +974,8 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       // The negative count of the Hessian the smallest eigenvalues come from, after the
       // stabilisation's re-reference (load stepping; step_stability.h): equal to
       // negative_eigenvalues unless a mode is within the stabilisation's prestress of zero.
-      if (stability && c.solver.eigenvalues > 0 && relax_stabilisation && !arc_length)
+      if (stability && c.solver.eigenvalues > 0 && relax_stabilisation && !arc_length &&
+          c.solver.update != SolverSettings::Update::normal)
         rec.measures.emplace_back("negative_rereferenced",
                                   static_cast<double>(stability->negative_here));
       // Arc length: the scaled path length s (parameter units) and dp/ds of the arriving
