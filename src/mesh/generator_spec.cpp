@@ -154,10 +154,7 @@ TriangleMesh generate_mesh(const GeneratorSpec& spec) {
   } else {
     throw InputError("unknown mesh generator '" + name + "'", spec.text, name);
   }
-  if (flips > 0) random_edge_flips(out, flips, seed);
-  if (jitter > 0)
-    jitter_vertices(out, jitter, seed + 1,
-                    sphere ? JitterMode::keep_radius : JitterMode::tangential);
+  distort_mesh(out, flips, jitter, seed, sphere ? JitterMode::keep_radius : JitterMode::tangential);
   out.source = spec.text;
   return out;
 }

@@ -31,13 +31,11 @@ mesh::TriangleMesh build_case_mesh(const Case& c, const Log& log) {
       out = mesh::torus(m.R, m.r, m.n_major, m.n_minor);
       break;
   }
-  // Flips before jitter, seeds as in mesh/generator_spec.cpp, so that a case and the spec
+  // The generator specs' distortion (mesh::distort_mesh), so that a case and the spec
   // "disk:...,flips=F,jitter=J,seed=S" of `memshell mesh info` give the same mesh.
-  if (m.flips > 0) mesh::random_edge_flips(out, m.flips, static_cast<std::uint64_t>(m.seed));
-  if (m.jitter > 0)
-    mesh::jitter_vertices(
-        out, m.jitter, static_cast<std::uint64_t>(m.seed) + 1,
-        m.generator == G::icosphere ? mesh::JitterMode::keep_radius : mesh::JitterMode::tangential);
+  mesh::distort_mesh(
+      out, m.flips, m.jitter, static_cast<std::uint64_t>(m.seed),
+      m.generator == G::icosphere ? mesh::JitterMode::keep_radius : mesh::JitterMode::tangential);
   // Scaling keeps the orientation (all factors > 0, checked by the parser).
   if (m.scale != Eigen::Vector3d::Ones())
     for (auto& x : out.positions) x = x.cwiseProduct(m.scale);

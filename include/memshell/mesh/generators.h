@@ -109,4 +109,10 @@ void jitter_vertices(TriangleMesh& mesh, double relative_amplitude, std::uint64_
 /// @return number of flips made
 int random_edge_flips(TriangleMesh& mesh, double fraction, std::uint64_t seed);
 
+/// The deliberate distortion of the generator specs and of a case's [mesh] flips / jitter /
+/// seed (one convention, so that both give the same mesh): random_edge_flips(fraction
+/// `flips`, `seed`), then jitter_vertices(`jitter`, seed + 1, mode); each skipped when 0.
+void distort_mesh(TriangleMesh& mesh, double flips, double jitter, std::uint64_t seed,
+                  JitterMode mode);
+
 }  // namespace memshell::mesh
