@@ -223,17 +223,21 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
                           .radius;
         break;
       }
-      case T::neck_axis_ratio: {
+      case T::neck_axis_ratio:
+      case T::neck_offset: {
         // The band of tube_radius (same keys), as the slab of the neck_shape moments.
         const bool cyl = m.where.kind == RegionSelector::Kind::cylinder;
         const Eigen::Vector3d p0 = cyl ? m.where.point : Eigen::Vector3d::Zero();
         const Eigen::Vector3d ax = cyl ? m.where.axis : Eigen::Vector3d::UnitZ();
         const TubeRadius t = tube_radius(surf, p0, ax, m.above_base, m.below_tip);
-        value = t.band_high > t.band_low
-                    ? neck_shape(surf, p0, ax, 0.5 * (t.band_low + t.band_high),
-                                 0.5 * (t.band_high - t.band_low))
-                          .axis_ratio
-                    : 1.0;
+        const bool ratio = m.type == T::neck_axis_ratio;
+        if (t.band_high > t.band_low) {
+          const NeckShape n = neck_shape(surf, p0, ax, 0.5 * (t.band_low + t.band_high),
+                                         0.5 * (t.band_high - t.band_low));
+          value = ratio ? n.axis_ratio : n.offset;
+        } else {
+          value = ratio ? 1.0 : 0.0;  // an empty band: nothing off the axis
+        }
         break;
       }
       case T::footprint_radius:

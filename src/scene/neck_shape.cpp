@@ -42,6 +42,7 @@ NeckShape neck_shape(const discretisation::LoopSurface& surface,
   out.band_area = area;
   if (V == 0.0) return out;
   const Eigen::Vector2d c(Su / V, Sv / V);
+  out.offset = c.norm();
   Eigen::Matrix2d J;
   J << Iuu / V, Iuv / V, Iuv / V, Ivv / V;
   J -= c * c.transpose();

@@ -71,6 +71,29 @@ TEST(NeckShape, EllipticCylinderGivesItsAxisRatio) {
   }
 }
 
+TEST(NeckShape, ShiftedCylinderGivesItsOffset) {
+  // A round and an elliptic cylinder moved off the axis by (3, -1.5) nm: the centroid's
+  // distance from the axis is the shift (the divergence-theorem moments are exact for any
+  // closed section; the limit surface's sag is symmetric about the centre).
+  const double R = 7.0, L = 56.0, dx = 3.0, dy = -1.5;
+  for (const double ratio : {1.0, 1.4}) {
+    mesh::TriangleMesh m = mesh::tube(R, L, 0.35 * R);
+    for (auto& p : m.positions) {
+      p.x() = p.x() * ratio + dx;
+      p.y() += dy;
+    }
+    const discretisation::LoopSurface s(m);
+    const NeckShape n =
+        neck_shape(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.5 * L, 0.5 * R);
+    EXPECT_NEAR(n.offset, std::hypot(dx, dy), 1e-6 * R) << "a/b = " << ratio;
+    EXPECT_NEAR(n.axis_ratio / ratio, 1.0, 2e-3) << "a/b = " << ratio;
+  }
+  const discretisation::LoopSurface round(mesh::tube(R, L, 0.35 * R));
+  EXPECT_NEAR(neck_shape(round, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.5 * L, 0.5 * R)
+                  .offset,
+              0.0, 1e-9 * R);
+}
+
 // ---------------------------------------------------------------------------------------
 // The axial band keys of band_pressure: contradictory or incomplete keys are InputErrors
 // naming the key.
@@ -170,6 +193,8 @@ std::string constriction_case(const std::string& values, const std::string& extr
          "[[measure]]\nname = \"neck_radius\"\ntype = \"tube_radius\"\naxis = [0.0, 0.0, 1.0]\n"
          "radius = 30.0\nabove_base = 24.5\nbelow_tip = 24.5\n"
          "[[measure]]\nname = \"neck_axes\"\ntype = \"neck_axis_ratio\"\naxis = [0.0, 0.0, 1.0]\n"
+         "radius = 30.0\nabove_base = 21.4644661\nbelow_tip = 21.4644661\n"
+         "[[measure]]\nname = \"neck_offset\"\ntype = \"neck_offset\"\naxis = [0.0, 0.0, 1.0]\n"
          "radius = 30.0\nabove_base = 21.4644661\nbelow_tip = 21.4644661\n";
 }
 
@@ -412,13 +437,21 @@ TEST(TubeConstriction, PerfectTubeLeavesTheBifurcationOntoTheBrokenBranchByArcLe
   ASSERT_EQ(first, static_cast<std::size_t>(cp.step) + 1);  // left at the next point
   ASSERT_LT(first + 8, steps.size());
   const double round_neck = measure(steps[first - 2], "neck_radius");
+  // The neck's centroid (neck_offset): on the axis to round-off on the round branch
+  // (measured <= 7e-13 nm), off it and moving away on the broken one (measured 0.28 nm at
+  // the first point, 1.27 nm at p = -2.598, the last).
+  for (std::size_t k = 0; k < first; ++k)
+    EXPECT_LT(measure(steps[k], "neck_offset"), 1e-9) << "step " << k;
+  EXPECT_GT(measure(steps[first], "neck_offset"), 0.05);
   for (std::size_t k = first + 1; k < steps.size(); ++k) {
     EXPECT_GT(steps[k].parameter, steps[k - 1].parameter) << "step " << k;  // |p| decreasing
     EXPECT_GT(measure(steps[k], "neck_radius"), measure(steps[k - 1], "neck_radius")) << "step " << k;
+    EXPECT_GT(measure(steps[k], "neck_offset"), measure(steps[k - 1], "neck_offset")) << "step " << k;
     EXPECT_GE(steps[k].negative_eigenvalues.value_or(1), 1) << "step " << k;  // unstable
   }
   EXPECT_GT(steps.back().parameter, cp.parameter + 0.2);
   EXPECT_GT(measure(steps.back(), "neck_radius"), round_neck + 0.1);
+  EXPECT_GT(measure(steps.back(), "neck_offset"), 1.0);
 }
 
 }  // namespace

@@ -240,6 +240,7 @@ struct Measure {
     delta_h_median,
     coat_area,
     neck_axis_ratio,
+    neck_offset,
     axial_skewness
   };
   Type type = Type::displacement;

@@ -14,7 +14,9 @@
 //   axis_ratio = √(λ_max(J) / λ_min(J))   (= a/b exactly for an elliptic section a, b;
 //                                          1 when axisymmetric),
 //   radius     = 2V / ∫ n·ρ̂ dA   (ρ̂ the unit vector away from the axis; R for a round
-//                                  section, between b and a for an ellipse).
+//                                  section, between b and a for an ellipse),
+//   offset     = |c|              (the centroid's distance from the axis: the lateral shift
+//                                  of a buckled neck; 0 when axisymmetric).
 // All are ratios of integrals over the same quadrature points: the band's effective height
 // (points are kept by height, so it is not exactly 2w) cancels.
 
@@ -29,6 +31,7 @@ struct NeckShape {
   double axis_ratio = 1.0;  ///< √(λ_max/λ_min) of the section's second area moments (>= 1)
   double major = 0.0;       ///< nm: semi-axis 2√λ_max (a for an ellipse)
   double minor = 0.0;       ///< nm: semi-axis 2√λ_min (b for an ellipse)
+  double offset = 0.0;      ///< nm: distance of the section's centroid from the axis
   double band_area = 0.0;   ///< nm^2: surface area of the band
 };
 
