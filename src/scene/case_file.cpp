@@ -482,6 +482,17 @@ SectionSchema boundary_schema() {
                "length); default 1e3 kB/h³ (slope 1e3 kB/h)",
        .min = 0.0,
        .min_exclusive = true},
+      {.name = "position_penalty",
+       .kinds = kind_real,
+       .unit = "pN/nm",
+       .help = "Penalty stiffness of the position alone, overriding `penalty` for it (the "
+               "slope keeps `penalty` h²). A stiff position penalty beside a soft slope "
+               "penalty: the slope penalty must stay soft to keep the tangent definite at "
+               "steep rims, the position penalty need not, and with `augmented` its Uzawa "
+               "updates then converge in a few steps (docs/cases/piezo_footprint.md); "
+               "default: `penalty`, or 1e3 kB/h³",
+       .min = 0.0,
+       .min_exclusive = true},
       {.name = "enforcement",
        .kinds = kind_string,
        .default_value = "\"penalty\"",
@@ -1128,9 +1139,11 @@ std::vector<BoundaryCondition> parse_boundaries(const std::vector<Section>& entr
     }
     if (b.condition == T::free) {
       s.forbid("penalty", "has no meaning for a free edge");
+      s.forbid("position_penalty", "has no meaning for a free edge");
       s.forbid("enforcement", "has no meaning for a free edge");
     } else {
       b.penalty = s.optional_real("penalty");
+      b.position_penalty = s.optional_real("position_penalty");
       b.augmented = s.string("enforcement") == "augmented";
     }
     if (!b.augmented)

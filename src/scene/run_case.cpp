@@ -769,7 +769,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                 "step " + std::to_string(i) + ": rim conditions not met after " +
                 std::to_string(kUzawaMax) +
                 fmt(" multiplier updates (max |<s>| = %.3e, max |<x - x*>| = %.3e nm; "
-                    "raise boundary.N.penalty or boundary.N.tolerance)",
+                    "raise boundary.N.position_penalty, boundary.N.penalty or boundary.N.tolerance)",
                     rim_error.slope, rim_error.position);
             log.warning(note);
             unrelaxed.push_back(note);

@@ -278,7 +278,9 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     for (std::size_t i = 0; i < bedges.size(); ++i)
       if (edge_loop[i] == rb.loop) rb.edges.push_back(static_cast<int>(i));
     using T = BoundaryCondition::Type;
-    const double k_pos = bc.penalty && *bc.penalty > 0.0 ? *bc.penalty : k_pos_default;
+    const double k_pos = bc.position_penalty ? *bc.position_penalty
+                         : bc.penalty && *bc.penalty > 0.0 ? *bc.penalty
+                                                           : k_pos_default;
     const double k_slope =
         bc.penalty && *bc.penalty > 0.0 ? *bc.penalty * h_ * h_ : k_slope_default;
     // Augmented rims: multiplier fields on every boundary edge, three values per quadrature

@@ -273,6 +273,21 @@ TEST(CaseFile, RimEnforcement) {
                              "tolerance = 0.0"))
                 .key,
             "boundary[0].tolerance");
+  // position_penalty: the position's stiffness alone; positive; not on a free edge.
+  EXPECT_FALSE(plain.boundaries[0].position_penalty.has_value());
+  EXPECT_EQ(load_case_from_string(kGood, "test.toml", {"boundary.0.position_penalty=1000.0"})
+                .model.boundaries[0]
+                .position_penalty.value_or(0.0),
+            1000.0);
+  EXPECT_EQ(error_of(replace(kGood, "condition = \"clamped\"",
+                             "condition = \"clamped\"\nposition_penalty = -1.0"))
+                .key,
+            "boundary[0].position_penalty");
+  EXPECT_EQ(error_of(replace(kGood, "condition = \"clamped\"",
+                             "condition = \"free\"\nposition_penalty = 10.0"),
+                     "free edge")
+                .key,
+            "boundary[0].position_penalty");
 }
 
 TEST(CaseFile, StabilisationKeys) {

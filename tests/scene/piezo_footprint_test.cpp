@@ -320,6 +320,46 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
 }
 
 
+TEST(PiezoFootprintCase, StiffPositionPenaltyMeetsTheRimInFewerUzawaUpdates) {
+  // The augmented rim with a soft penalty (10 pN/nm: the slope's k h² must stay soft to keep
+  // the tangent definite, section 5b) holds the position softly too, and its multipliers
+  // converge slowly (contraction ~0.99 per update on the larger meshes: 30 updates, 88-107
+  // Newton iterations per step on the R = 60 nm mesh). boundary.0.position_penalty = 1000
+  // stiffens the position alone. Measured on this fast mesh (default previous-step
+  // reference, 25 -> 50 -> 70 degrees): updates 2/7/5 -> 2/2/2, the edge-mean position
+  // error 6.4-6.6e-4 -> 1.5-4.8e-5 nm, u(a) at 70 degrees 9.740 -> 9.695 nm (-0.46 %; on the
+  // R = 60 nm, edge 3 mesh -0.14 %, with 3 x less run time). Fails if the key is ignored
+  // (the position error stays at the soft penalty's).
+  auto run = [&](const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> o = extra;
+    o.push_back("continuation.values=[25.0, 50.0, 70.0]");
+    const RunResult r = run_piezo(fast_steep_rim(o), name);
+    EXPECT_TRUE(r.converged) << r.summary.reason;
+    return r;
+  };
+  const RunResult soft = run({}, "position_soft");
+  const RunResult stiff = run({"boundary.0.position_penalty=1000.0"}, "position_stiff");
+  ASSERT_EQ(soft.summary.steps.size(), 3u);
+  ASSERT_EQ(stiff.summary.steps.size(), 3u);
+  double soft_updates = 0.0, stiff_updates = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    SCOPED_TRACE("step " + std::to_string(i));
+    const auto& a = soft.summary.steps[i];
+    const auto& b = stiff.summary.steps[i];
+    soft_updates += test::measure(a, "rim_multiplier_updates");
+    stiff_updates += test::measure(b, "rim_multiplier_updates");
+    EXPECT_LE(test::measure(b, "rim_slope_error"), 1e-4);
+    EXPECT_LT(test::measure(b, "rim_position_error"), 1e-4);
+    EXPECT_GT(test::measure(a, "rim_position_error"), 5.0 * test::measure(b, "rim_position_error"));
+    ASSERT_TRUE(b.negative_eigenvalues.has_value());
+    EXPECT_EQ(*b.negative_eigenvalues, 0);
+  }
+  EXPECT_LT(stiff_updates, soft_updates);
+  const double u_soft = -test::measure(soft.summary.steps[2], "z_outer");
+  const double u_stiff = -test::measure(stiff.summary.steps[2], "z_outer");
+  EXPECT_NEAR(u_stiff / u_soft, 1.0, 0.008);
+}
+
 TEST(PiezoFootprintCase, TangentialProjectionMakesSeventyDegreesIndependentOfMu) {
   // Issue 4: the in-plane stabilisation must change the converged shape little, and less
   // for smaller mu. The fast 70-degree set-up above, with the `initial` shear reference:

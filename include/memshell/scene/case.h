@@ -124,6 +124,11 @@ struct BoundaryCondition {
   Eigen::Vector3d direction =
       Eigen::Vector3d::UnitZ();   ///< slope: reference normal; roller: the free direction
   std::optional<double> penalty;  ///< pN/nm (0/absent = the solver's default enforcement)
+  /// pN/nm: the position's penalty alone, overriding `penalty` for it (the slope keeps
+  /// penalty h²). A soft slope penalty keeps the tangent definite (piezo_footprint.md 5b);
+  /// the position penalty does not need to be soft, and a stiff one lets the position's
+  /// Uzawa updates converge in a few steps.
+  std::optional<double> position_penalty;
   /// enforcement = "augmented": multipliers per rim edge for the position and slope
   /// conditions, updated by Uzawa between Newton solves (slope_penalty.h).
   bool augmented = false;
