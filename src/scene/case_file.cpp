@@ -825,13 +825,15 @@ SectionSchema measure_schema() {
                "between `above_base` and `below_tip` around `axis`; 1 when axisymmetric, a/b "
                "for an elliptic section); `neck_offset` (distance of the centroid of that cross-section "
                "from `axis`, nm: the lateral shift of a buckled neck; 0 when axisymmetric); "
-               "`axial_skewness` (skewness <s³>/<s²>^{3/2} of the "
+               "`neck_ring_radius` (radius of that cross-section about its own centroid, 2V / "
+               "∫ n·ρ̂ dA with ρ̂ from the centroid, nm: the ring radius of a neck that moved "
+               "off the axis); `axial_skewness` (skewness <s³>/<s²>^{3/2} of the "
                "limit vertices along the long principal axis: 0 when up-down symmetric, "
                "nonzero for a pear)",
        .allowed = {"reaction_force", "displacement", "max_H", "min_H", "footprint_radius",
                    "symmetry", "area", "volume", "tube_radius", "rim_asymmetry",
                    "delta_h_median", "coat_area", "neck_axis_ratio", "neck_offset",
-                   "axial_skewness"}},
+                   "neck_ring_radius", "axial_skewness"}},
       {.name = "name",
        .kinds = kind_string,
        .help = "Column name (letters, digits, `_`; default: the type)"},
@@ -1401,13 +1403,15 @@ std::vector<Measure> parse_measures(const std::vector<Section>& entries, Case& c
                                {"coat_area", T::coat_area},
                                {"neck_axis_ratio", T::neck_axis_ratio},
                                {"neck_offset", T::neck_offset},
+                               {"neck_ring_radius", T::neck_ring_radius},
                                {"axial_skewness", T::axial_skewness}});
     const bool needs_region = m.type == T::reaction_force || m.type == T::displacement;
     m.where = parse_selector(s, !needs_region);
     if (m.type == T::displacement && m.where.kind != K::nearest_vertex)
       throw InputError("a displacement measure is taken at one vertex: give point = [x, y, z]",
                        m.where.file, m.where.key, m.where.line);
-    if ((m.type == T::tube_radius || m.type == T::neck_axis_ratio || m.type == T::neck_offset) &&
+    if ((m.type == T::tube_radius || m.type == T::neck_axis_ratio || m.type == T::neck_offset ||
+         m.type == T::neck_ring_radius) &&
         m.where.kind != K::all &&
         m.where.kind != K::cylinder)
       throw InputError("a tube_radius measure takes its axis from axis = [x, y, z] (+ axis_point)",
@@ -1657,6 +1661,8 @@ std::string to_string(Measure::Type t) {
       return "neck_axis_ratio";
     case Measure::Type::neck_offset:
       return "neck_offset";
+    case Measure::Type::neck_ring_radius:
+      return "neck_ring_radius";
     case Measure::Type::axial_skewness:
       return "axial_skewness";
   }

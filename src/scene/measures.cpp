@@ -224,19 +224,21 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         break;
       }
       case T::neck_axis_ratio:
-      case T::neck_offset: {
+      case T::neck_offset:
+      case T::neck_ring_radius: {
         // The band of tube_radius (same keys), as the slab of the neck_shape moments.
         const bool cyl = m.where.kind == RegionSelector::Kind::cylinder;
         const Eigen::Vector3d p0 = cyl ? m.where.point : Eigen::Vector3d::Zero();
         const Eigen::Vector3d ax = cyl ? m.where.axis : Eigen::Vector3d::UnitZ();
         const TubeRadius t = tube_radius(surf, p0, ax, m.above_base, m.below_tip);
-        const bool ratio = m.type == T::neck_axis_ratio;
         if (t.band_high > t.band_low) {
           const NeckShape n = neck_shape(surf, p0, ax, 0.5 * (t.band_low + t.band_high),
                                          0.5 * (t.band_high - t.band_low));
-          value = ratio ? n.axis_ratio : n.offset;
+          value = m.type == T::neck_axis_ratio ? n.axis_ratio
+                  : m.type == T::neck_offset   ? n.offset
+                                               : n.centred_radius;
         } else {
-          value = ratio ? 1.0 : 0.0;  // an empty band: nothing off the axis
+          value = m.type == T::neck_axis_ratio ? 1.0 : 0.0;  // an empty band
         }
         break;
       }

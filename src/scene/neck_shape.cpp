@@ -1,7 +1,9 @@
 #include "memshell/scene/neck_shape.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -17,6 +19,8 @@ NeckShape neck_shape(const discretisation::LoopSurface& surface,
   Eigen::Vector3d eu = d.unitOrthogonal();
   const Eigen::Vector3d ev = d.cross(eu);
   double V = 0, Su = 0, Sv = 0, Iuu = 0, Ivv = 0, Iuv = 0, area = 0, flux = 0;
+  // The band's points (u, v, n_u, n_v, dA), kept for the second pass about the centroid.
+  std::vector<std::array<double, 5>> band;
   Eigen::MatrixX3d pts;
   for (const auto& e : surface.elements()) {
     pts = surface.element_points(e);
@@ -28,6 +32,7 @@ NeckShape neck_shape(const discretisation::LoopSurface& surface,
       const double u = r.dot(eu), v = r.dot(ev);
       const double nu = sp.normal.dot(eu), nv = sp.normal.dot(ev);
       area += dA;
+      band.push_back({u, v, nu, nv, dA});
       const double rho = std::hypot(u, v);
       if (rho > 0.0) flux += (u * nu + v * nv) / rho * dA;
       V += 0.5 * (u * nu + v * nv) * dA;
@@ -43,6 +48,14 @@ NeckShape neck_shape(const discretisation::LoopSurface& surface,
   if (V == 0.0) return out;
   const Eigen::Vector2d c(Su / V, Sv / V);
   out.offset = c.norm();
+  // The same radius about the centroid: ρ̂ from c instead of the axis (V is unchanged: the
+  // divergence of ½(u − c_u, v − c_v) is 1 as well, and the caps carry no flux).
+  double flux_c = 0.0;
+  for (const auto& [u, v, nu, nv, dA] : band) {
+    const double du = u - c[0], dv = v - c[1], rho = std::hypot(du, dv);
+    if (rho > 0.0) flux_c += (du * nu + dv * nv) / rho * dA;
+  }
+  out.centred_radius = flux_c != 0.0 ? 2.0 * V / flux_c : 0.0;
   Eigen::Matrix2d J;
   J << Iuu / V, Iuv / V, Iuv / V, Ivv / V;
   J -= c * c.transpose();

@@ -71,7 +71,7 @@ TEST(NeckShape, EllipticCylinderGivesItsAxisRatio) {
   }
 }
 
-TEST(NeckShape, ShiftedCylinderGivesItsOffset) {
+TEST(NeckShape, ShiftedCylinderGivesItsOffsetAndItsRadiusAboutTheCentroid) {
   // A round and an elliptic cylinder moved off the axis by (3, -1.5) nm: the centroid's
   // distance from the axis is the shift (the divergence-theorem moments are exact for any
   // closed section; the limit surface's sag is symmetric about the centre).
@@ -87,11 +87,20 @@ TEST(NeckShape, ShiftedCylinderGivesItsOffset) {
         neck_shape(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.5 * L, 0.5 * R);
     EXPECT_NEAR(n.offset, std::hypot(dx, dy), 1e-6 * R) << "a/b = " << ratio;
     EXPECT_NEAR(n.axis_ratio / ratio, 1.0, 2e-3) << "a/b = " << ratio;
+    // About its own centroid the moved section has the radius of the unmoved one (the same
+    // points relative to the centre); about the axis it does not.
+    mesh::TriangleMesh m0 = mesh::tube(R, L, 0.35 * R);
+    for (auto& p : m0.positions) p.x() *= ratio;
+    const NeckShape n0 = neck_shape(discretisation::LoopSurface(m0), Eigen::Vector3d::Zero(),
+                                    Eigen::Vector3d::UnitZ(), 0.5 * L, 0.5 * R);
+    EXPECT_NEAR(n.centred_radius, n0.radius, 1e-6 * R) << "a/b = " << ratio;
+    EXPECT_GT(std::abs(n.radius - n0.radius), 1e-3 * R) << "a/b = " << ratio;
   }
   const discretisation::LoopSurface round(mesh::tube(R, L, 0.35 * R));
-  EXPECT_NEAR(neck_shape(round, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.5 * L, 0.5 * R)
-                  .offset,
-              0.0, 1e-9 * R);
+  const NeckShape r0 =
+      neck_shape(round, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.5 * L, 0.5 * R);
+  EXPECT_NEAR(r0.offset, 0.0, 1e-9 * R);
+  EXPECT_NEAR(r0.centred_radius, r0.radius, 1e-9 * R);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -195,6 +204,8 @@ std::string constriction_case(const std::string& values, const std::string& extr
          "[[measure]]\nname = \"neck_axes\"\ntype = \"neck_axis_ratio\"\naxis = [0.0, 0.0, 1.0]\n"
          "radius = 30.0\nabove_base = 21.4644661\nbelow_tip = 21.4644661\n"
          "[[measure]]\nname = \"neck_offset\"\ntype = \"neck_offset\"\naxis = [0.0, 0.0, 1.0]\n"
+         "radius = 30.0\nabove_base = 21.4644661\nbelow_tip = 21.4644661\n"
+         "[[measure]]\nname = \"neck_ring\"\ntype = \"neck_ring_radius\"\naxis = [0.0, 0.0, 1.0]\n"
          "radius = 30.0\nabove_base = 21.4644661\nbelow_tip = 21.4644661\n";
 }
 
@@ -452,6 +463,11 @@ TEST(TubeConstriction, PerfectTubeLeavesTheBifurcationOntoTheBrokenBranchByArcLe
   EXPECT_GT(steps.back().parameter, cp.parameter + 0.2);
   EXPECT_GT(measure(steps.back(), "neck_radius"), round_neck + 0.1);
   EXPECT_GT(measure(steps.back(), "neck_offset"), 1.0);
+  // Most of the growth of neck_radius (from the fixed axis) is the shift: the ring about the
+  // neck's own centre (neck_ring, over the wider band) grows by less than half as much
+  // (measured 2.615 -> 2.720 nm against 1.647 -> 2.020).
+  EXPECT_LT(measure(steps.back(), "neck_ring") - measure(steps[first], "neck_ring"),
+            0.5 * (measure(steps.back(), "neck_radius") - measure(steps[first], "neck_radius")));
 }
 
 }  // namespace

@@ -246,6 +246,7 @@ struct Measure {
     coat_area,
     neck_axis_ratio,
     neck_offset,
+    neck_ring_radius,
     axial_skewness
   };
   Type type = Type::displacement;

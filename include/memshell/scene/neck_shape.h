@@ -16,7 +16,9 @@
 //   radius     = 2V / ∫ n·ρ̂ dA   (ρ̂ the unit vector away from the axis; R for a round
 //                                  section, between b and a for an ellipse),
 //   offset     = |c|              (the centroid's distance from the axis: the lateral shift
-//                                  of a buckled neck; 0 when axisymmetric).
+//                                  of a buckled neck; 0 when axisymmetric),
+//   centred_radius = radius with ρ̂ taken from the centroid instead of the axis (the ring
+//                                  radius of a neck that has moved off the axis).
 // All are ratios of integrals over the same quadrature points: the band's effective height
 // (points are kept by height, so it is not exactly 2w) cancels.
 
@@ -32,6 +34,7 @@ struct NeckShape {
   double major = 0.0;       ///< nm: semi-axis 2√λ_max (a for an ellipse)
   double minor = 0.0;       ///< nm: semi-axis 2√λ_min (b for an ellipse)
   double offset = 0.0;      ///< nm: distance of the section's centroid from the axis
+  double centred_radius = 0.0;  ///< nm: `radius` about the centroid (header comment)
   double band_area = 0.0;   ///< nm^2: surface area of the band
 };
 
