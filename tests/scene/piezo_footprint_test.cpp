@@ -363,6 +363,38 @@ TEST(PiezoFootprintCase, StiffPositionPenaltyMeetsTheRimInFewerUzawaUpdates) {
   EXPECT_NEAR(u_stiff / u_soft, 1.0, 0.008);
 }
 
+TEST(PiezoFootprintCase, CaseFileRepeatsSeventyDegreesToTheConvergedPasses) {
+  // The case file's own ramp (plain penalty 10 rim, previous-step stabilisation with one pass
+  // per step, values 25, 50, 70, 70, 70: docs/cases/piezo_footprint.md section 5e) on the fast
+  // mesh. With one pass the last step's size biases the answer (the term resists the step's
+  // in-plane motion); the repeated 70-degree steps are passes at the final angle and must
+  // reach what 8 passes per step give. Measured: u(a) 9.378 -> 9.723 -> 9.754 nm against
+  // 9.765 with 8 passes (the first 70-degree step is 4 % low, the last 0.11 %).
+  const std::vector<std::string> mesh = {"constraints.tension=0.1", "mesh.outer=50.0",
+                                         "mesh.edge_length=4.0", "mesh.edge_length_outer=10.0",
+                                         "output.formats=[]"};
+  const RunResult r = run_piezo(mesh, "case_ramp");
+  std::vector<std::string> passes = mesh;
+  passes.insert(passes.end(), {"material.stabilisation.passes=8", "continuation.values=[25.0, 50.0, 70.0]"});
+  const RunResult p = run_piezo(passes, "case_ramp_passes");
+  ASSERT_TRUE(r.converged) << r.summary.reason;
+  ASSERT_TRUE(p.converged) << p.summary.reason;
+  ASSERT_EQ(r.summary.steps.size(), 5u);
+  ASSERT_EQ(p.summary.steps.size(), 3u);
+  for (const auto& st : r.summary.steps) {
+    ASSERT_TRUE(st.negative_eigenvalues.has_value());
+    EXPECT_EQ(*st.negative_eigenvalues, 0) << "step " << st.step;
+  }
+  const auto u = [](const output::StepRecord& st) { return -test::measure(st, "z_outer"); };
+  const double u_passes = u(p.summary.steps.back());
+  const double first = u(r.summary.steps[2]), last = u(r.summary.steps[4]);
+  EXPECT_LT(std::abs(last - u_passes), 0.05 * std::abs(first - u_passes));
+  EXPECT_NEAR(last, u_passes, 0.003 * u_passes);
+  EXPECT_NEAR(test::measure(r.summary.steps[4], "footprint"),
+              test::measure(p.summary.steps.back(), "footprint"),
+              0.003 * test::measure(p.summary.steps.back(), "footprint"));
+}
+
 TEST(PiezoFootprintCase, TangentialProjectionMakesSeventyDegreesIndependentOfMu) {
   // Issue 4: the in-plane stabilisation must change the converged shape little, and less
   // for smaller mu. The fast 70-degree set-up above, with the `initial` shear reference:
