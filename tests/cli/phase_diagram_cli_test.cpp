@@ -2,6 +2,7 @@
 // six case (ii) runs as parallel processes on a very coarse disk (40 -> 100 nm, two H0
 // steps), then the CSV that classifies every step and marks where a run lost convergence.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -11,38 +12,21 @@
 #include <string>
 #include <vector>
 
+#include "cli/csv_rows.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 using Row = std::map<std::string, std::string>;
 
-/// One CSV line split at commas outside double quotes (the eigenvalue lists are quoted).
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (const char ch : line) {
-    if (ch == '"') {
-      quoted = !quoted;
-    } else if (ch == ',' && !quoted) {
-      out.emplace_back();
-    } else {
-      out.back() += ch;
-    }
-  }
-  return out;
-}
-
+/// The rows of a CSV file with a header line, as maps from the column name to the cell.
 std::vector<Row> read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
+  const std::vector<std::vector<std::string>> cells = memshell::test::csv_rows(path);
   std::vector<Row> rows;
-  if (!std::getline(in, line)) return rows;
-  const std::vector<std::string> header = split_csv(line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split_csv(line);
+  for (std::size_t k = 1; k < cells.size(); ++k) {
     Row r;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) r[header[i]] = cells[i];
+    for (std::size_t i = 0; i < cells[0].size() && i < cells[k].size(); ++i) r[cells[0][i]] = cells[k][i];
     rows.push_back(r);
   }
   return rows;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/csv_rows.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,20 +23,6 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 TEST(StudyConvergence, SphereEnergyErrorShrinksWithRefinement) {
   const fs::path dir = fs::temp_directory_path() / "memshell_study_cli_test";
@@ -52,7 +40,7 @@ TEST(StudyConvergence, SphereEnergyErrorShrinksWithRefinement) {
                 " --levels 0:1 --reference " + std::to_string(exact) + " --out " +
                 (dir / "out").string()),
             0);
-  const auto rows = read_csv(dir / "out" / "convergence.csv");
+  const auto rows = memshell::test::csv_rows(dir / "out" / "convergence.csv");
   ASSERT_EQ(rows.size(), 3u);
   ASSERT_EQ(rows[0][0], "level");
   const double e0 = std::stod(rows[1][3]);
