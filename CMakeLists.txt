@@ -4,7 +4,8 @@ project(memshell VERSION 0.1.0 LANGUAGES CXX)
 # memshell: Kirchhoff-Love / Helfrich membrane solver on Loop subdivision surfaces.
 # One static library per stage of the pipeline (case -> scene -> discretisation ->
 # assembly -> solver -> output), linked in the direction of flow only, so a stage cannot
-# include a stage above it without the link failing. See ../shared/DESIGN.md.
+# include a stage above it without the link failing. See docs/design.md.
+
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
