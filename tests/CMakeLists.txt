@@ -32,3 +32,4 @@ memshell_stage_tests(solver solver memshell_solver)
 memshell_stage_tests(output output memshell_output)
 memshell_stage_tests(scene scene memshell_scene NEEDS_EXE)
 memshell_stage_tests(cli cli memshell_scene NEEDS_EXE)
+add_subdirectory(docs)  # scripts that check the docs and the product text

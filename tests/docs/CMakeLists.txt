@@ -1,0 +1,20 @@
+# Tests of the documentation and of the product's text (no C++: scripts in tools/).
+find_program(MEMSHELL_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+# The scanner's patterns: every line of hits.txt must match, no line of clean.txt may.
+add_test(NAME provenance_patterns_find_every_sample
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
+          --root ${PROJECT_SOURCE_DIR} --every-line tests/docs/provenance_samples/hits.txt)
+add_test(NAME provenance_patterns_leave_physics_alone
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
+          --root ${PROJECT_SOURCE_DIR} tests/docs/provenance_samples/clean.txt)
+
+# The product (src, include, tests, tools, cases, docs, README.md, CMakeLists.txt) holds no
+# account of how it was made. Disabled until the comments in src/, include/ and tests/ are
+# rewritten: `tools/check-provenance --count` prints what is left per folder.
+add_test(NAME provenance
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
+          --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(provenance PROPERTIES DISABLED TRUE)
+set_tests_properties(provenance provenance_patterns_find_every_sample
+  provenance_patterns_leave_physics_alone PROPERTIES LABELS docs)
