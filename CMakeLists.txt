@@ -6,7 +6,6 @@ project(memshell VERSION 0.1.0 LANGUAGES CXX)
 # assembly -> solver -> output), linked in the direction of flow only, so a stage cannot
 # include a stage above it without the link failing. See docs/design.md.
 
-
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
