@@ -18,3 +18,9 @@ add_test(NAME provenance
 set_tests_properties(provenance PROPERTIES DISABLED TRUE)
 set_tests_properties(provenance provenance_patterns_find_every_sample
   provenance_patterns_leave_physics_alone PROPERTIES LABELS docs)
+
+# docs/reference/command-line.md is the binary's own --help of every command.
+add_test(NAME cli_reference
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/cli-reference
+          --exe $<TARGET_FILE:memshell> --check)
+set_tests_properties(cli_reference PROPERTIES LABELS docs)
