@@ -24,3 +24,9 @@ add_test(NAME cli_reference
   COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/cli-reference
           --exe $<TARGET_FILE:memshell> --check)
 set_tests_properties(cli_reference PROPERTIES LABELS docs)
+
+# README.md's first run: every command runs and the numbers it quotes are the binary's.
+add_test(NAME readme_commands
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
+set_tests_properties(readme_commands PROPERTIES LABELS docs TIMEOUT 900)
