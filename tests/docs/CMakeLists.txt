@@ -30,3 +30,9 @@ add_test(NAME readme_commands
   COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py
           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
 set_tests_properties(readme_commands PROPERTIES LABELS docs TIMEOUT 900)
+
+# docs/reference/output-files.md names every field and file that `memshell run` writes.
+add_test(NAME output_files_reference
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/output_files_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
+set_tests_properties(output_files_reference PROPERTIES LABELS docs)
