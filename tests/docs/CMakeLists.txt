@@ -36,3 +36,9 @@ add_test(NAME output_files_reference
   COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/output_files_test.py
           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
 set_tests_properties(output_files_reference PROPERTIES LABELS docs)
+
+# docs/reference/exit-codes.md: every example's exit code and message are the binary's.
+add_test(NAME exit_codes_reference
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
+set_tests_properties(exit_codes_reference PROPERTIES LABELS docs)
