@@ -42,3 +42,8 @@ add_test(NAME exit_codes_reference
   COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
 set_tests_properties(exit_codes_reference PROPERTIES LABELS docs)
+
+# Relative links of README.md and docs/ resolve.
+add_test(NAME docs_links
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/links_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS docs)
