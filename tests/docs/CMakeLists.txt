@@ -1,0 +1,49 @@
+# Tests of the documentation and of the product's text (no C++: scripts in tools/).
+find_program(MEMSHELL_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+# The scanner's patterns: every line of hits.txt must match, no line of clean.txt may.
+add_test(NAME provenance_patterns_find_every_sample
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
+          --root ${PROJECT_SOURCE_DIR} --every-line tests/docs/provenance_samples/hits.txt)
+add_test(NAME provenance_patterns_leave_physics_alone
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
+          --root ${PROJECT_SOURCE_DIR} tests/docs/provenance_samples/clean.txt)
+
+# The product (src, include, tests, tools, cases, docs, README.md, CMakeLists.txt) holds no
+# account of how it was made. Disabled until the comments in src/, include/ and tests/ are
+# rewritten: `tools/check-provenance --count` prints what is left per folder.
+add_test(NAME provenance
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
+          --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(provenance PROPERTIES DISABLED TRUE)
+set_tests_properties(provenance provenance_patterns_find_every_sample
+  provenance_patterns_leave_physics_alone PROPERTIES LABELS docs)
+
+# docs/reference/command-line.md is the binary's own --help of every command.
+add_test(NAME cli_reference
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/cli-reference
+          --exe $<TARGET_FILE:memshell> --check)
+set_tests_properties(cli_reference PROPERTIES LABELS docs)
+
+# README.md's first run: every command runs and the numbers it quotes are the binary's.
+add_test(NAME readme_commands
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
+set_tests_properties(readme_commands PROPERTIES LABELS docs TIMEOUT 900)
+
+# docs/reference/output-files.md names every field and file that `memshell run` writes.
+add_test(NAME output_files_reference
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/output_files_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
+set_tests_properties(output_files_reference PROPERTIES LABELS docs)
+
+# docs/reference/exit-codes.md: every example's exit code and message are the binary's.
+add_test(NAME exit_codes_reference
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell>)
+set_tests_properties(exit_codes_reference PROPERTIES LABELS docs)
+
+# Relative links of README.md and docs/ resolve.
+add_test(NAME docs_links
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/links_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS docs)
