@@ -19,26 +19,49 @@
 #include <nlohmann/json.hpp>
 
 #include "memshell/cli/commands.h"
+#include "memshell/cli/mesh_argument.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/mesh/generator_spec.h"
 #include "memshell/mesh/io/read_mesh.h"
+#include "memshell/scene/resource_estimate.h"
 
 namespace memshell::cli {
 
+namespace {
+
+// The flags get the ranges of the case file's [material] keys (kB >= 0, all finite).
+void check_energy_flags(const EnergyOptions& o) {
+  auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  auto finite = [&](double v, const char* flag) {
+    if (!std::isfinite(v)) throw InputError("needs a finite number, got " + text(v), "", flag);
+  };
+  finite(o.kB, "--kB");
+  finite(o.kG, "--kG");
+  finite(o.H0, "--H0");
+  if (o.kB < 0)
+    throw InputError("the bending modulus kB = 2 kappa must be >= 0 (pN nm), got " + text(o.kB),
+                     "", "--kB");
+  if (o.quadrature < 0)
+    throw InputError("needs a number of points >= 0 (0: the default rule)", "", "--quadrature");
+}
+
+}  // namespace
+
 int energy(const EnergyOptions& o) {
   using namespace discretisation;
-  mesh::TriangleMesh m;
-  if (!std::filesystem::exists(o.mesh)) {
-    if (!mesh::is_generator_spec(o.mesh)) {
-      throw InputError("no such mesh file or generator spec: '" + o.mesh + "'", o.mesh);
-    }
-    m = mesh::generate_mesh(o.mesh);
-  } else {
-    m = mesh::io::read_mesh(o.mesh, stderr_log(LogLevel::warning));
-  }
+  check_energy_flags(o);
+  const mesh::TriangleMesh m =
+      load_mesh_argument(o.mesh, stderr_log(LogLevel::warning), {}, o.max_memory_bytes, true).mesh;
+  // The limit surface's resource estimate from the mesh itself (a file is known only now).
+  scene::require_within_budget(scene::estimate_run(scene::mesh_size(m), 0), o.max_memory_bytes,
+                               o.mesh, "MESH");
   const auto t0 = std::chrono::steady_clock::now();
   LoopSurfaceOptions lo;
   lo.fit = parse_fit_mode(o.fit);

@@ -1,37 +1,93 @@
 // memshell command line. The only file that includes CLI11 (it compiles slowly) and the
-// only place that maps exceptions to exit codes (house rule 10, DESIGN.md):
-// 0 success, 2 invalid input, 3 solver did not converge, 1 anything else.
+// only place that maps exceptions to exit codes: 0 success, 2 invalid input, 3 solver did
+// not converge, 1 anything else.
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 #include "memshell/cli/commands.h"
 #include "memshell/core/error.h"
+#include "memshell/scene/resource_estimate.h"
 #include "memshell/version.h"
 
 namespace {
 
 using namespace memshell;
 
-int dispatch(int argc, char** argv) {
+/// Every option value as text: the commands check the numbers themselves, so a bad value
+/// gets a message naming the flag (CLI11's range checks print the full double range).
+struct MemoryFlag {
+  std::string text;
+  CLI::Option* option = nullptr;
+  void add(CLI::App* app) {
+    option = app->add_option("--max-memory", text,
+                             "Memory budget of the resource estimate, e.g. 8G, 512M (default: 80 % "
+                             "of physical memory)");
+  }
+  double bytes() const {
+    return option && option->count() > 0 ? scene::parse_memory_size(text, "--max-memory") : 0.0;
+  }
+};
+
+/// An option given explicitly as "" (e.g. --out "") is an error, not the default.
+void require_non_empty(const CLI::Option* opt, const std::string& value, const char* what) {
+  if (opt->count() > 0 && value.empty())
+    throw InputError(std::string("needs ") + what + ", got an empty string", "",
+                     opt->get_name());
+}
+
+int parse_threads(const std::string& text) {
+  std::size_t used = 0;
+  int n = -1;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || n < 0)
+    throw InputError("needs a whole number of threads >= 0 (0: all cores), got '" + text + "'", "",
+                     "--threads");
+  return n;
+}
+
+double parse_edge_length(const std::string& text) {
+  std::size_t used = 0;
+  double h = 0;
+  try {
+    h = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(h) || !(h > 0))
+    throw InputError("the target edge length must be a positive number of nm, got '" + text + "'",
+                     "", "--remesh");
+  return h;
+}
+
+int dispatch(int argc, char** argv, std::string& context) {
   CLI::App app{"memshell: Helfrich membrane mechanics on Loop subdivision surfaces"};
   app.set_version_flag("--version", std::string("memshell ") + memshell::version_string);
   app.require_subcommand(1);
 
   cli::RunOptions run;
+  MemoryFlag run_memory, info_memory, repair_memory, convert_memory, energy_memory, conv_memory;
   auto* run_cmd = app.add_subcommand("run", "Solve the scene described by a case file");
   run_cmd->add_option("case", run.case_file, "Case file (TOML)")->required();
-  run_cmd->add_option("--out", run.out_dir, "Output directory (default out/<case name>)");
+  auto* run_out =
+      run_cmd->add_option("--out", run.out_dir, "Output directory (default out/<case name>)");
   run_cmd->add_option("--set", run.set, "Override a case key: --set solver.tolerance=1e-9")
       ->take_all();
-  run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  std::string threads;
+  auto* threads_opt = run_cmd->add_option("--threads", threads, "Threads (default: all cores)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only errors");
   run_cmd->add_flag("--verbose", run.verbose,
                     "Also print every Newton iteration (residual, energy, step, linear-solve time)");
   run_cmd->add_option("--resume", run.resume, "Continue the run in this directory");
+  run_memory.add(run_cmd);
 
   auto* mesh_cmd = app.add_subcommand("mesh", "Inspect, repair and convert meshes");
   mesh_cmd->require_subcommand(1);
@@ -40,24 +96,27 @@ int dispatch(int argc, char** argv) {
   info_cmd->add_option("mesh", info.mesh, "Mesh file (stl, obj, ply, off) or generator spec")
       ->required();
   info_cmd->add_flag("--json", info.json, "Print JSON instead of text");
+  info_memory.add(info_cmd);
   cli::MeshRepairOptions repair;
   auto* repair_cmd = mesh_cmd->add_subcommand("repair", "Repair (and optionally remesh) a mesh");
-  repair_cmd->add_option("mesh", repair.mesh, "Input mesh file")->required();
+  repair_cmd->add_option("mesh", repair.mesh, "Input mesh file or generator spec")->required();
   repair_cmd->add_option("-o,--output", repair.output, "Output mesh file")->required();
-  repair_cmd->add_option("--remesh", repair.remesh_edge_length,
-                         "Isotropic remeshing to this target edge length (nm)")
-      ->check(CLI::PositiveNumber);
+  std::string remesh;
+  auto* remesh_opt = repair_cmd->add_option(
+      "--remesh", remesh, "Isotropic remeshing to this target edge length (nm, > 0)");
+  repair_memory.add(repair_cmd);
   cli::MeshConvertOptions convert;
   auto* convert_cmd = mesh_cmd->add_subcommand("convert", "Convert between mesh formats");
-  convert_cmd->add_option("mesh", convert.mesh, "Input mesh file")->required();
+  convert_cmd->add_option("mesh", convert.mesh, "Input mesh file or generator spec")->required();
   convert_cmd->add_option("-o,--output", convert.output, "Output file (format from extension)")
       ->required();
+  convert_memory.add(convert_cmd);
 
   cli::EnergyOptions energy;
   auto* energy_cmd =
       app.add_subcommand("energy", "Area, volume, Willmore and Helfrich energy of a limit surface");
-  energy_cmd->add_option("mesh", energy.mesh, "Mesh file")->required();
-  energy_cmd->add_option("--kB", energy.kB, "Bending modulus kB = 2 kappa (pN nm)");
+  energy_cmd->add_option("mesh", energy.mesh, "Mesh file or generator spec")->required();
+  energy_cmd->add_option("--kB", energy.kB, "Bending modulus kB = 2 kappa (pN nm, >= 0)");
   energy_cmd->add_option("--kG", energy.kG, "Gaussian modulus (pN nm)");
   energy_cmd->add_option("--H0", energy.H0, "Spontaneous mean curvature (1/nm)");
   energy_cmd
@@ -69,6 +128,7 @@ int dispatch(int argc, char** argv) {
       ->check(CLI::IsMember({"normal", "interpolate", "control", "quasi"}));
   energy_cmd->add_option("--quadrature", energy.quadrature, "Points of the triangle rule (default: recommended)");
   energy_cmd->add_flag("--json", energy.json, "Print JSON");
+  energy_memory.add(energy_cmd);
 
   auto* study_cmd = app.add_subcommand("study", "Parameter and convergence studies");
   study_cmd->require_subcommand(1);
@@ -78,7 +138,8 @@ int dispatch(int argc, char** argv) {
   conv_cmd->add_option("case", conv.case_file, "Case file")->required();
   conv_cmd->add_option("--levels", levels, "Refinement levels A:B");
   conv_cmd->add_option("--reference", conv.reference, "Exact value of the measured quantity");
-  conv_cmd->add_option("--out", conv.out_dir, "Output directory")->required();
+  auto* conv_out = conv_cmd->add_option("--out", conv.out_dir, "Output directory")->required();
+  conv_memory.add(conv_cmd);
 
   try {
     app.parse(argc, argv);
@@ -87,12 +148,37 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  if (run_cmd->parsed()) return cli::run(run);
-  if (info_cmd->parsed()) return cli::mesh_info(info);
-  if (repair_cmd->parsed()) return cli::mesh_repair(repair);
-  if (convert_cmd->parsed()) return cli::mesh_convert(convert);
-  if (energy_cmd->parsed()) return cli::energy(energy);
+  if (run_cmd->parsed()) {
+    context = "run " + run.case_file;
+    require_non_empty(run_out, run.out_dir, "a directory");
+    if (threads_opt->count() > 0) run.threads = parse_threads(threads);
+    run.max_memory_bytes = run_memory.bytes();
+    return cli::run(run);
+  }
+  if (info_cmd->parsed()) {
+    context = "mesh info " + info.mesh;
+    info.max_memory_bytes = info_memory.bytes();
+    return cli::mesh_info(info);
+  }
+  if (repair_cmd->parsed()) {
+    context = "mesh repair " + repair.mesh;
+    if (remesh_opt->count() > 0) repair.remesh_edge_length = parse_edge_length(remesh);
+    repair.max_memory_bytes = repair_memory.bytes();
+    return cli::mesh_repair(repair);
+  }
+  if (convert_cmd->parsed()) {
+    context = "mesh convert " + convert.mesh;
+    convert.max_memory_bytes = convert_memory.bytes();
+    return cli::mesh_convert(convert);
+  }
+  if (energy_cmd->parsed()) {
+    context = "energy " + energy.mesh;
+    energy.max_memory_bytes = energy_memory.bytes();
+    return cli::energy(energy);
+  }
   if (conv_cmd->parsed()) {
+    context = "study convergence " + conv.case_file;
+    require_non_empty(conv_out, conv.out_dir, "a directory");
     char colon = 0;
     std::istringstream is(levels);
     if (!(is >> conv.level_min >> colon >> conv.level_max) || colon != ':' ||
@@ -100,6 +186,7 @@ int dispatch(int argc, char** argv) {
       throw InputError("--levels must be A:B with 0 <= A <= B, got '" + levels + "'", "",
                        "--levels");
     }
+    conv.max_memory_bytes = conv_memory.bytes();
     return cli::study_convergence(conv);
   }
   return 1;
@@ -108,8 +195,9 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string context = "memshell";
   try {
-    return dispatch(argc, argv);
+    return dispatch(argc, argv, context);
   } catch (const memshell::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
@@ -119,8 +207,23 @@ int main(int argc, char** argv) {
   } catch (const memshell::ConvergenceError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 3;
-  } catch (const std::exception& e) {
+  } catch (const memshell::Error& e) {
     std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: " << context
+              << ": out of memory (the input is larger than this machine holds; --max-memory "
+                 "sets the budget the resource estimate refuses inputs against)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    // Exceptions of the libraries (standard library, Eigen, Spectra, CHOLMOD, assimp, CGAL)
+    // are not messages for the user: say which command failed and keep their text as detail.
+    std::cerr << "error: " << context
+              << ": internal failure in a numerical or file library (detail: " << e.what()
+              << "); the input may be outside the range the solver handles\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "error: " << context << ": internal failure (unknown exception)\n";
     return 1;
   }
 }

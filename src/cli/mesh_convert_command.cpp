@@ -1,9 +1,11 @@
-// `memshell mesh convert MESH -o OUT`: import (weld, validate, orient) and write in the
-// format given by OUT's extension (obj, ply, stl).
+// `memshell mesh convert MESH -o OUT`: import (weld, validate, orient) a mesh file, or
+// generate a spec (memshell/mesh/generator_spec.h), and write in the format given by OUT's
+// extension (obj, ply, stl).
 
 #include <iostream>
 
 #include "memshell/cli/commands.h"
+#include "memshell/cli/mesh_argument.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/mesh/io/read_mesh.h"
@@ -16,7 +18,7 @@ int mesh_convert(const MeshConvertOptions& o) {
   if (!mesh::io::is_writable_mesh_extension(o.output))
     throw InputError("unknown output mesh format (expected .obj, .ply or .stl)", o.output, "-o");
   const Log log = stderr_log();
-  const mesh::TriangleMesh m = mesh::io::read_mesh(o.mesh, log);
+  const mesh::TriangleMesh m = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes).mesh;
   mesh::io::write_mesh(o.output, m);
   std::cout << "wrote " << o.output << ": " << m.vertex_count() << " vertices, " << m.face_count()
             << " faces\n";

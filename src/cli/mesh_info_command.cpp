@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "memshell/cli/commands.h"
+#include "memshell/cli/mesh_argument.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/discretisation/control_mesh.h"
@@ -67,12 +68,7 @@ nlohmann::json loop_facts(const mesh::TriangleMesh& m) {
 
 int mesh_info(const MeshInfoOptions& o) {
   const Log log = stderr_log();
-  mesh::io::ImportResult imported;
-  if (!std::filesystem::exists(o.mesh) && mesh::is_generator_spec(o.mesh)) {
-    imported.mesh = mesh::generate_mesh(o.mesh);
-  } else {
-    imported = mesh::io::import_mesh(o.mesh, log);
-  }
+  const mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
   const mesh::TriangleMesh& m = imported.mesh;
   std::optional<mesh::Connectivity> conn;
   try {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "memshell/cli/commands.h"
+#include "memshell/cli/mesh_argument.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/mesh/connectivity.h"
@@ -14,6 +15,7 @@
 #include "memshell/mesh/io/write_mesh.h"
 #include "memshell/mesh/quality.h"
 #include "memshell/mesh/topology.h"
+#include "memshell/scene/resource_estimate.h"
 
 namespace memshell::cli {
 
@@ -23,7 +25,7 @@ int mesh_repair(const MeshRepairOptions& o) {
   const Log log = stderr_log();
   mesh::io::CleanOptions clean;
   clean.remove_degenerate = true;
-  mesh::TriangleMesh m = mesh::io::import_mesh(o.mesh, log, clean).mesh;
+  mesh::TriangleMesh m = load_mesh_argument(o.mesh, log, clean, o.max_memory_bytes).mesh;
 
   auto topology_of = [&](const mesh::TriangleMesh& mm) {
     try {
@@ -50,6 +52,9 @@ int mesh_repair(const MeshRepairOptions& o) {
     mesh::io::RemeshOptions r;
     r.target_edge_length = *o.remesh_edge_length;
     const mesh::Quality before = mesh::compute_quality(m, false);
+    // Faces of the remeshed surface predicted from its area before CGAL builds them.
+    scene::require_within_budget(scene::estimate_remesh(before.area, r.target_edge_length),
+                                 o.max_memory_bytes, o.mesh, "--remesh");
     m = mesh::io::remesh_isotropic(m, r);
     const mesh::Quality after = mesh::compute_quality(m, false);
     std::cout << "remeshed to edge length " << r.target_edge_length << " nm: mean edge "

@@ -1,11 +1,13 @@
 #include "memshell/mesh/generator_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <set>
 #include <sstream>
 
 #include "memshell/core/error.h"
+#include "memshell/mesh/generator_face_count.h"
 #include "memshell/mesh/generators.h"
 #include "memshell/mesh/random_sphere.h"
 
@@ -157,6 +159,43 @@ TriangleMesh generate_mesh(const GeneratorSpec& spec) {
   distort_mesh(out, flips, jitter, seed, sphere ? JitterMode::keep_radius : JitterMode::tangential);
   out.source = spec.text;
   return out;
+}
+
+double predicted_face_count(const GeneratorSpec& spec, std::string* size_key) {
+  auto get = [&](const std::string& key, double fallback) {
+    const auto it = spec.options.find(key);
+    return it == spec.options.end() ? fallback : it->second;
+  };
+  // Integer options are clamped to an int only for the formula; generate_mesh range-checks.
+  auto count = [&](const std::string& key, double fallback) {
+    return static_cast<int>(std::clamp(get(key, fallback), 0.0, 1e9));
+  };
+  std::string key = "h";
+  double faces = 0;
+  const std::string& n = spec.name;
+  const double h = get("h", n == "tube" ? 0.25 : 0.1), h_outer = get("h_outer", 0.0);
+  if (h_outer > 0 && h_outer < h) key = "h_outer";
+  if (n == "icosphere") {
+    key = "level";
+    faces = icosphere_face_count(std::min(count("level", 3), 40));
+  } else if (n == "cube_sphere") {
+    key = "n";
+    faces = cube_sphere_face_count(count("n", 8));
+  } else if (n == "torus") {
+    key = get("n", 32) >= get("m", 16) ? "n" : "m";
+    faces = torus_face_count(count("n", 32), count("m", 16));
+  } else if (n == "tube") {
+    faces = tube_face_count(get("R", 1.0), get("L", 4.0), h);
+  } else if (n == "disk") {
+    faces = disk_face_count(get("R", 1.0), h, h_outer);
+  } else if (n == "annulus") {
+    faces = annulus_face_count(get("r", 0.5), get("R", 1.0), h, h_outer);
+  } else if (n == "random_sphere") {
+    key = "n";
+    faces = 2.0 * get("n", 500) - 4.0;
+  }
+  if (size_key) *size_key = key;
+  return faces;
 }
 
 TriangleMesh generate_mesh(const std::string& spec) {

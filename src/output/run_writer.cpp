@@ -1,5 +1,7 @@
 #include "memshell/output/run_writer.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -53,10 +55,11 @@ ordered_json step_json(const StepRecord& s) {
   return j;
 }
 
+/// Shortest text that reads back to the same double (0.4, not 0.40000000000000002).
 std::string number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::string csv_field(const std::string& s) {
@@ -120,6 +123,12 @@ const std::vector<std::string>& history_columns() {
   return columns;
 }
 
+std::string history_measure_column(const std::string& measure) {
+  const auto& fixed = history_columns();
+  const bool taken = std::find(fixed.begin(), fixed.end(), measure) != fixed.end();
+  return taken ? "measure_" + measure : measure;
+}
+
 std::string history_csv(const std::vector<StepRecord>& steps) {
   std::vector<std::string> measure_names;
   if (!steps.empty())
@@ -130,7 +139,7 @@ std::string history_csv(const std::vector<StepRecord>& steps) {
     os << (first ? "" : ",") << c;
     first = false;
   }
-  for (const auto& n : measure_names) os << ',' << csv_field(n);
+  for (const auto& n : measure_names) os << ',' << csv_field(history_measure_column(n));
   os << '\n';
   for (const auto& s : steps) {
     const std::string at = "history.csv step " + std::to_string(s.step) + " ";

@@ -214,7 +214,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
   }
 
   // Mesh and the checks that need it, before any work.
-  const mesh::TriangleMesh m = build_case_mesh(c, log);
+  const mesh::TriangleMesh m = build_case_mesh(c, log, settings.max_memory_bytes);
   std::vector<std::vector<mesh::VertexId>> loops;
   {
     const mesh::Connectivity conn(m);

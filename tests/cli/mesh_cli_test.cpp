@@ -195,7 +195,7 @@ TEST_F(MeshCli, BrokenMeshesExitWithTwoAndNameFileAndElement) {
       {"sliver.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0 0\nf 1 2 3\nf 1 3 4\nf 1 5 2\n",
        "face 2: ", "zero area"},
       {"empty.stl", "", "", "file is empty"},
-      {"truncated.stl", truncated, "", "cannot read the mesh"},
+      {"truncated.stl", truncated, "triangle count: ", "declares"},
       {"mesh.xyz", "hello\n", "", "unknown mesh format"},
   };
   for (const BadCase& c : cases) {

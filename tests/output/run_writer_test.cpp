@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -148,6 +149,30 @@ TEST(RunWriter, HistoryColumnsAreConsistent) {
   EXPECT_THROW(history_csv(bad), Error);
   // No steps: just the header.
   EXPECT_EQ(history_csv({}).find('\n'), history_csv({}).size() - 1);
+}
+
+TEST(RunWriter, HistoryNamesEachColumnOnceAndWritesShortestRoundTripNumbers) {
+  auto steps = summary().steps;
+  for (auto& s : steps) {
+    s.measures = {{"area", s.area}, {"volume", 1.5}, {"tip", 0.1 + 0.2}};
+    s.parameter = 0.4 * s.step;
+  }
+  std::istringstream in(history_csv(steps));
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line, ',');
+  std::set<std::string> unique(header.begin(), header.end());
+  EXPECT_EQ(unique.size(), header.size()) << line;
+  EXPECT_EQ(header[header.size() - 3], "measure_area");
+  EXPECT_EQ(header[header.size() - 2], "measure_volume");
+  EXPECT_EQ(header.back(), "tip");
+  EXPECT_EQ(history_measure_column("tip"), "tip");
+  std::getline(in, line);
+  std::getline(in, line);  // step 1: parameter 0.4
+  const auto cells = split(line, ',');
+  EXPECT_EQ(cells[1], "0.4");
+  EXPECT_EQ(cells.back(), "0.30000000000000004");  // 0.1 + 0.2 is not 0.3: kept exact
+  EXPECT_EQ(std::stod(cells.back()), 0.1 + 0.2);
 }
 
 TEST(RunWriter, WritesFilesAtomically) {

@@ -2,8 +2,9 @@
 // The commands of the memshell executable. src/cli/main.cpp parses the command line
 // with CLI11 (kept in that one file: it compiles slowly) into these option structs and
 // calls the matching function; each function returns the process exit code and may
-// throw memshell::Error subclasses, which main() maps to exit codes (DESIGN.md):
-// 2 invalid input, 3 no convergence, 1 anything else.
+// throw memshell::Error subclasses, which main() maps to exit codes: 2 invalid input,
+// 3 no convergence, 1 anything else. max_memory_bytes is the --max-memory budget of the
+// resource estimates (memshell/scene/resource_estimate.h; 0 = 80 % of physical memory).
 
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@ namespace memshell::cli {
 struct MeshInfoOptions {
   std::string mesh;
   bool json = false;
+  double max_memory_bytes = 0;
 };
 int mesh_info(const MeshInfoOptions& o);
 
@@ -21,12 +23,14 @@ struct MeshRepairOptions {
   std::string mesh;
   std::string output;
   std::optional<double> remesh_edge_length;
+  double max_memory_bytes = 0;
 };
 int mesh_repair(const MeshRepairOptions& o);
 
 struct MeshConvertOptions {
   std::string mesh;
   std::string output;
+  double max_memory_bytes = 0;
 };
 int mesh_convert(const MeshConvertOptions& o);
 
@@ -38,6 +42,7 @@ struct EnergyOptions {
   std::string fit = "normal";
   int quadrature = 0;  ///< 0 = the default rule
   bool json = false;
+  double max_memory_bytes = 0;
 };
 int energy(const EnergyOptions& o);
 
@@ -49,6 +54,7 @@ struct RunOptions {
   bool quiet = false;
   bool verbose = false;  ///< Newton iterations too (debug level)
   std::string resume;  ///< directory of an earlier run to continue
+  double max_memory_bytes = 0;
 };
 int run(const RunOptions& o);
 
@@ -58,6 +64,7 @@ struct ConvergenceStudyOptions {
   int level_max = 3;
   std::optional<double> reference;
   std::string out_dir;
+  double max_memory_bytes = 0;
 };
 int study_convergence(const ConvergenceStudyOptions& o);
 

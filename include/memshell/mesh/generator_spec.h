@@ -39,6 +39,11 @@ GeneratorSpec parse_generator_spec(const std::string& text);
 /// Throws InputError (key named) for out-of-range values (e.g. level=-1, n=2).
 TriangleMesh generate_mesh(const GeneratorSpec& spec);
 
+/// Faces generate_mesh(spec) will produce, predicted from the options alone
+/// (generator_face_count.h; +inf for options generate_mesh rejects), and the option that
+/// sets the size (level, n, h, ...), written to `size_key` if not null.
+double predicted_face_count(const GeneratorSpec& spec, std::string* size_key = nullptr);
+
 /// parse_generator_spec + generate_mesh.
 TriangleMesh generate_mesh(const std::string& spec);
 

@@ -85,7 +85,11 @@ std::string summary_json(const RunSummary& summary);
 /// The fixed columns of history.csv, before the measure columns.
 const std::vector<std::string>& history_columns();
 
-/// history.csv text: header (history_columns() then the measure names) and one row per
+/// The history.csv column of a measure: its name, or "measure_<name>" when a fixed column
+/// has that name (a measure named area or volume; one header never names a column twice).
+std::string history_measure_column(const std::string& measure);
+
+/// history.csv text: header (history_columns() then the measure columns) and one row per
 /// step; optional values that were not computed are empty cells. Throws Error if the
 /// steps carry different measure names or a number is not finite.
 std::string history_csv(const std::vector<StepRecord>& steps);

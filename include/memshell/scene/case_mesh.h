@@ -10,9 +10,14 @@
 
 namespace memshell::scene {
 
-/// @param[in] c    validated case
-/// @param[in] log  receives the importer's repair warnings
+/// @param[in] c                 validated case
+/// @param[in] log               receives the importer's repair warnings
+/// @param[in] max_memory_bytes  memory budget of the run (0: 80 % of the physical memory)
 /// @throws MeshError / InputError from the importer (naming the file and element)
-mesh::TriangleMesh build_case_mesh(const Case& c, const Log& log);
+/// @throws InputError  the run's resource estimate (resource_estimate.h) exceeds the budget:
+///                     checked from a generator's parameters before the mesh is built and
+///                     from the mesh itself after; names the key that makes it too large
+///                     (mesh.level, mesh.edge_length, mesh.refine, mesh.file, ...)
+mesh::TriangleMesh build_case_mesh(const Case& c, const Log& log, double max_memory_bytes = 0);
 
 }  // namespace memshell::scene

@@ -52,6 +52,9 @@ struct RunSettings {
   /// Test hook: stop after this many converged steps in total (0 = no limit), as an
   /// interruption would: status "failed", converged = false, checkpoint written.
   std::size_t max_steps = 0;
+  /// Memory budget in bytes (0: 80 % of the physical memory); a larger resource estimate
+  /// (resource_estimate.h) refuses the run before any work with InputError.
+  double max_memory_bytes = 0;
 };
 
 struct RunResult {

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <map>
 #include <sstream>
 
@@ -28,6 +29,27 @@ namespace {
   throw MeshError(os.str(), path, "face " + std::to_string(face));
 }
 
+// assimp's number parser (fast_atof) accumulates the integer part of a coordinate in a
+// 64-bit integer and returns 0 when it overflows: 120000000000000000000000000000.0 (1.2e29
+// written without an exponent) would silently become 0. Such a coordinate is refused,
+// naming the line; written with an exponent it is read right.
+void check_obj_coordinates(const std::string& path, const std::string& line, std::size_t line_no,
+                           std::size_t vertex) {
+  std::istringstream is(line.substr(2));
+  std::string token;
+  for (int k = 0; k < 3 && is >> token; ++k) {
+    std::size_t i = (token[0] == '-' || token[0] == '+') ? 1 : 0;
+    std::size_t digits = 0;
+    while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i]))) ++i, ++digits;
+    if (digits > 19)
+      throw MeshError("coordinate '" + token + "' has " + std::to_string(digits) +
+                          " digits before the decimal point, more than the reader holds (19); "
+                          "write it with an exponent, e.g. 1.2e29 (line " +
+                          std::to_string(line_no) + ")",
+                      path, "vertex " + std::to_string(vertex));
+  }
+}
+
 // assimp's OBJ reader stops at an out-of-range index with a message that names no face,
 // and its OFF reader silently replaces such an index by the last vertex. These light
 // text scans name the face before assimp reads the file.
@@ -43,7 +65,10 @@ void prescan_obj(const std::string& path) {
   std::size_t line_no = 0, face = 0, seen_vertices = 0;
   while (std::getline(in, line)) {
     ++line_no;
-    if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++seen_vertices;
+    if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) {
+      check_obj_coordinates(path, line, line_no, seen_vertices);
+      ++seen_vertices;
+    }
     if (line.size() < 2 || line[0] != 'f' || (line[1] != ' ' && line[1] != '\t')) continue;
     std::istringstream is(line.substr(2));
     std::string token;
@@ -207,6 +232,38 @@ void prescan_ply(const std::string& path) {
   }
 }
 
+// assimp tells a binary STL from an ASCII one by its size (84 + 50 n bytes for the n
+// triangles its header declares); a binary file whose count does not match is refused with
+// "Failed to determine STL storage representation", naming neither the count nor the size.
+void prescan_stl(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[512] = {};
+  in.read(head, sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  std::size_t i = 0;
+  while (i < got && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  bool text = got >= i + 5 && std::string(head + i, 5) == "solid";
+  for (std::size_t k = 0; text && k < got; ++k)
+    text = head[k] != '\0';
+  if (text) return;  // ASCII STL: assimp's parser reports its own errors
+  const auto size = static_cast<unsigned long long>(std::filesystem::file_size(path));
+  if (size < 84)
+    throw MeshError("the file has " + std::to_string(size) +
+                        " bytes, fewer than the 84-byte header of a binary STL (and it does not "
+                        "start with 'solid' as an ASCII STL does)",
+                    path, "header");
+  std::uint32_t count = 0;
+  for (int b = 3; b >= 0; --b) count = count << 8 | static_cast<unsigned char>(head[80 + b]);
+  const unsigned long long expected = 84ULL + 50ULL * count;
+  if (size != expected)
+    throw MeshError("the binary STL header declares " + std::to_string(count) +
+                        " triangles (84 + 50 x " + std::to_string(count) + " = " +
+                        std::to_string(expected) + " bytes), but the file holds " +
+                        std::to_string(size) + " bytes (" + std::to_string((size - 84) / 50) +
+                        " whole triangles)",
+                    path, "triangle count");
+}
+
 std::string material_name(const aiScene* scene, const aiMesh* mesh) {
   if (mesh->mMaterialIndex >= scene->mNumMaterials) return {};
   aiString name;
@@ -228,7 +285,9 @@ PolygonSoup read_polygon_soup(const std::string& path) {
                          "' (expected .stl, .obj, .ply or .off)",
                      path);
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError("no such file", path);
+  if (fs::is_directory(path, ec)) throw InputError("is a directory, not a mesh file", path);
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(fs::exists(path, ec) ? "is not a regular file" : "no such file", path);
   if (fs::file_size(path, ec) == 0) throw InputError("file is empty", path);
   if (!std::ifstream(path)) throw InputError("cannot open the file for reading", path);
 
@@ -236,6 +295,7 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   if (ext == ".obj") prescan_obj(path);
   if (ext == ".off") prescan_off(path);
   if (ext == ".ply") prescan_ply(path);
+  if (ext == ".stl") prescan_stl(path);
 
   // No post-processing flags: assimp must not weld, triangulate or drop anything that we
   // have to report ourselves.

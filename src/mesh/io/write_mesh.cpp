@@ -5,6 +5,8 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <charconv>
+#include <string>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,57 @@
 namespace memshell::mesh::io {
 
 namespace {
+
+/// Shortest text that reads back to the same double.
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+// OBJ is written here rather than by assimp's exporter: that one writes one vertex per face
+// corner (a re-read must weld them back, with a tolerance) and rounds positions to float.
+// This writes each vertex once, in full double precision, and a "g" line per group.
+std::string obj_text(const TriangleMesh& mesh, const std::vector<std::vector<std::size_t>>& group_faces,
+                     const std::vector<std::string>& names, bool grouped) {
+  std::string out = "# memshell\n";
+  out.reserve(64 * (mesh.vertex_count() + mesh.face_count()));
+  for (const Eigen::Vector3d& p : mesh.positions) {
+    out += "v ";
+    append_number(out, p.x());
+    out += ' ';
+    append_number(out, p.y());
+    out += ' ';
+    append_number(out, p.z());
+    out += '\n';
+  }
+  for (std::size_t g = 0; g < group_faces.size(); ++g) {
+    if (grouped) out += "g " + names[g] + "\n";
+    for (std::size_t f : group_faces[g]) {
+      const Face& face = mesh.faces.raw()[f];
+      out += "f " + std::to_string(face[0].index() + 1) + ' ' + std::to_string(face[1].index() + 1) +
+             ' ' + std::to_string(face[2].index() + 1) + '\n';
+    }
+  }
+  return out;
+}
+
+/// Temporary file + rename: a reader never sees a half-written mesh.
+void write_atomically(const std::string& path, const char* data, std::size_t size) {
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("cannot open the file for writing", path);
+    out.write(data, static_cast<std::streamsize>(size));
+    if (!out) throw InputError("writing the file failed", path);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError("cannot move the written file into place", path);
+  }
+}
 
 
 /// One assimp mesh holding the faces `fs` of `mesh`, with only the vertices they use.
@@ -96,6 +149,12 @@ void write_mesh(const std::string& path, const TriangleMesh& mesh, MeshEncoding 
     names.push_back("membrane");
   }
 
+  if (ext == ".obj") {
+    const std::string text = obj_text(mesh, group_faces, names, grouped);
+    write_atomically(path, text.data(), text.size());
+    return;
+  }
+
   aiScene scene;
   scene.mNumMaterials = 1;
   scene.mMaterials = new aiMaterial*[1];
@@ -121,20 +180,7 @@ void write_mesh(const std::string& path, const TriangleMesh& mesh, MeshEncoding 
   const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format.c_str());
   if (!blob) throw InputError(std::string("cannot export the mesh: ") + exporter.GetErrorString(), path);
 
-  // Temporary file + rename: a reader never sees a half-written mesh.
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot open the file for writing", path);
-    out.write(static_cast<const char*>(blob->data), static_cast<std::streamsize>(blob->size));
-    if (!out) throw InputError("writing the file failed", path);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError("cannot move the written file into place", path);
-  }
+  write_atomically(path, static_cast<const char*>(blob->data), blob->size);
 }
 
 }  // namespace memshell::mesh::io

@@ -238,7 +238,8 @@ TEST(BadInput, UnreadableFilesAreInputErrors) {
   const std::uint32_t n = 10;
   truncated.append(reinterpret_cast<const char*>(&n), 4);
   truncated.append(60, '\0');
-  expect_input_error("truncated.stl", truncated, "cannot read the mesh");
+  expect_mesh_error("truncated.stl", truncated, "triangle count",
+                    "declares 10 triangles (84 + 50 x 10 = 584 bytes), but the file holds 144");
   expect_input_error("garbage.ply", "this is not a ply file\n", "cannot read the mesh");
   try {
     read_mesh("/nonexistent/dir/mesh.obj");

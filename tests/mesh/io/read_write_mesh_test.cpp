@@ -179,3 +179,27 @@ TEST(WriteMesh, UnknownExtensionIsInputErrorNamingFile) {
 
 }  // namespace
 }  // namespace memshell::mesh::io
+
+namespace memshell::mesh::io::test {
+
+TEST(WriteMesh, ObjWritesEachVertexOnceAndFacesByIndex) {
+  // A repaired or converted mesh re-read must not have to weld its own corners back.
+  const TempDir dir;
+  const TriangleMesh m = annulus(0.5, 1.0, 0.1);
+  const std::string path = dir.file("a.obj");
+  write_mesh(path, m);
+  std::ifstream in(path);
+  std::size_t v = 0, f = 0;
+  for (std::string line; std::getline(in, line);) {
+    v += line.rfind("v ", 0) == 0 ? 1 : 0;
+    f += line.rfind("f ", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(v, m.vertex_count());
+  EXPECT_EQ(f, m.face_count());
+  const ImportResult back = import_mesh(path, Log());
+  EXPECT_EQ(back.mesh.vertex_count(), m.vertex_count());
+  EXPECT_EQ(back.mesh.face_count(), m.face_count());
+  EXPECT_TRUE(back.report.problems.empty());
+}
+
+}  // namespace memshell::mesh::io::test
