@@ -32,3 +32,10 @@ memshell_stage_tests(solver solver memshell_solver)
 memshell_stage_tests(output output memshell_output)
 memshell_stage_tests(scene scene memshell_scene NEEDS_EXE)
 memshell_stage_tests(cli cli memshell_scene NEEDS_EXE)
+
+# The fuzz corpus (tests/fuzz/corpus, written by tools/make-fuzz-corpus): each bad input must
+# give its exit code and name its key, flag or element, within 10 s and 2 GiB.
+add_test(NAME fuzz_corpus
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_corpus.py
+                 $<TARGET_FILE:memshell> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(fuzz_corpus PROPERTIES LABELS fuzz TIMEOUT 1800)

@@ -68,7 +68,29 @@ double parse_edge_length(const std::string& text) {
   return h;
 }
 
+/// CLI11 answers an unknown command word with "A subcommand is required", naming neither the
+/// word nor the commands: name both.
+void check_command_words(int argc, char** argv) {
+  auto known = [](const std::string& word, std::initializer_list<const char*> names) {
+    if (!word.empty() && word[0] == '-') return true;  // options (--help, --version) pass
+    for (const char* n : names)
+      if (word == n) return true;
+    return false;
+  };
+  if (argc > 1 && !known(argv[1], {"run", "mesh", "energy", "study"}))
+    throw InputError(std::string("unknown command '") + argv[1] +
+                     "' (commands: run, mesh, energy, study; --help lists them)");
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (argc > 2 && first == "mesh" && !known(argv[2], {"info", "repair", "convert"}))
+    throw InputError(std::string("unknown command 'mesh ") + argv[2] +
+                     "' (mesh commands: info, repair, convert)");
+  if (argc > 2 && first == "study" && !known(argv[2], {"convergence"}))
+    throw InputError(std::string("unknown command 'study ") + argv[2] +
+                     "' (study commands: convergence)");
+}
+
 int dispatch(int argc, char** argv, std::string& context) {
+  check_command_words(argc, argv);
   CLI::App app{"memshell: Helfrich membrane mechanics on Loop subdivision surfaces"};
   app.set_version_flag("--version", std::string("memshell ") + memshell::version_string);
   app.require_subcommand(1);

@@ -30,6 +30,7 @@ int run(const RunOptions& o) {
   settings.threads = o.threads > 0 ? o.threads : c.solver.threads;
   settings.quiet = o.quiet;
   settings.resume = o.resume;
+  settings.max_memory_bytes = o.max_memory_bytes;
   if (!o.resume.empty() && !std::filesystem::is_directory(o.resume))
     throw InputError("no run directory to resume", o.resume, "--resume");
 

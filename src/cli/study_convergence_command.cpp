@@ -44,6 +44,11 @@ std::string number(double v) {
 
 int study_convergence(const ConvergenceStudyOptions& o) {
   const Log log = stderr_log(LogLevel::warning);
+  // Every level's case is validated before the first one runs (a bad mesh.refine at the
+  // last level must not wait for the runs before it).
+  for (int level = o.level_min; level <= o.level_max; ++level)
+    scene::load_case(o.case_file, {"mesh.refine=" + std::to_string(level)});
+
   const std::filesystem::path out(o.out_dir);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -57,6 +62,7 @@ int study_convergence(const ConvergenceStudyOptions& o) {
     settings.out_dir = out / ("level_" + std::to_string(level));
     std::filesystem::create_directories(settings.out_dir, ec);
     settings.quiet = true;
+    settings.max_memory_bytes = o.max_memory_bytes;
     std::cerr << "study convergence: level " << level << " -> " << settings.out_dir.string()
               << '\n';
     // A level that does not converge throws ConvergenceError (exit 3) with its own summary
