@@ -206,4 +206,38 @@ TEST_F(InputErrors, ThreadsAndMemoryFlagsNameThemselves) {
   EXPECT_TRUE(contains(m.err, "--max-memory")) << m.err;
 }
 
+TEST_F(InputErrors, RunsBeyondTheMemoryBudgetAreRefusedNamingTheKeyAndTheEstimate) {
+  const std::string sphere = q(std::string(MEMSHELL_SOURCE_DIR) + "/cases/sphere_relax.toml");
+  struct Row {
+    std::string args, key;
+  };
+  for (const Row& r : {Row{demo() + " --set mesh.edge_length=0.5", "mesh.edge_length"},
+                       Row{sphere + " --set mesh.level=8", "mesh.level"},
+                       Row{sphere + " --set mesh.refine=6", "mesh.refine"},
+                       Row{demo() + " --set continuation.steps=1000000", "continuation.steps"}}) {
+    const Result res = run("run " + r.args + " --out o --quiet --max-memory 2G");
+    EXPECT_EQ(res.code, 2) << r.args << ": " << res.err;
+    EXPECT_TRUE(contains(res.err, r.key + ": ")) << res.err;
+    EXPECT_TRUE(contains(res.err, "predicted peak memory")) << res.err;
+    EXPECT_TRUE(contains(res.err, "control points")) << res.err;
+    EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+  }
+  // An imported mesh is estimated from its size once read.
+  ASSERT_EQ(run("mesh convert icosphere:R=10,level=5 -o ball.ply").code, 0);
+  write("ball.toml", "[case]\nname = \"ball\"\n[mesh]\nfile = \"ball.ply\"\n[material]\nkB = 20.0\n");
+  const Result file = run("run ball.toml --out o --quiet --max-memory 100M");
+  EXPECT_EQ(file.code, 2) << file.err;
+  EXPECT_TRUE(contains(file.err, "ball.toml:4: mesh.file: ")) << file.err;
+  // Remeshing to a tiny edge length: faces from the area over the edge length squared.
+  const Result remesh = run("mesh repair icosphere:R=1,level=2 -o x.obj --remesh 1e-6");
+  EXPECT_EQ(remesh.code, 2);
+  EXPECT_TRUE(contains(remesh.err, "--remesh: ")) << remesh.err;
+  EXPECT_TRUE(contains(remesh.err, "faces, predicted peak memory")) << remesh.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.obj"));
+  // A generator spec is refused before it is built.
+  const Result spec = run("energy icosphere:R=1,level=8 --max-memory 64M");
+  EXPECT_EQ(spec.code, 2);
+  EXPECT_TRUE(contains(spec.err, "level: ")) << spec.err;
+}
+
 }  // namespace

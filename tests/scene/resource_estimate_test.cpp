@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -75,6 +76,8 @@ TEST(ResourceEstimate, PredictedPeakIsWithinAFactorTwoOfTheMeasuredPeak) {
     }
     const double measured = peak_rss_of_run(args);
     ASSERT_GT(measured, 0) << "the run failed (edge length " << h << ")";
+    std::printf("edge length %s nm: %s; measured peak %s\n", h, e.describe().c_str(),
+                format_bytes(measured).c_str());
     EXPECT_GT(e.peak_bytes, 0.5 * measured) << h << ": " << e.describe() << ", measured "
                                             << format_bytes(measured);
     EXPECT_LT(e.peak_bytes, 2.0 * measured) << h << ": " << e.describe() << ", measured "
