@@ -20,6 +20,10 @@ mesh::io::ImportResult load_mesh_argument(const std::string& argument, const Log
   if (fs::exists(argument, ec) || !mesh::is_generator_spec(argument)) {
     if (!fs::exists(argument, ec) && !mesh::io::is_readable_mesh_extension(argument))
       throw InputError("no such mesh file or generator spec", argument);
+    const auto bytes = fs::file_size(argument, ec);
+    if (!ec)
+      scene::require_within_budget(scene::estimate_import(static_cast<double>(bytes)),
+                                   max_memory_bytes, argument, "");
     out = mesh::io::import_mesh(argument, log, clean);
     return out;
   }

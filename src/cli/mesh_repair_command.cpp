@@ -55,7 +55,14 @@ int mesh_repair(const MeshRepairOptions& o) {
     // Faces of the remeshed surface predicted from its area before CGAL builds them.
     scene::require_within_budget(scene::estimate_remesh(before.area, r.target_edge_length),
                                  o.max_memory_bytes, o.mesh, "--remesh");
-    m = mesh::io::remesh_isotropic(m, r);
+    try {
+      m = mesh::io::remesh_isotropic(m, r);
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      // CGAL's precondition failures (std::logic_error) on meshes it cannot remesh.
+      throw MeshError(std::string("remeshing failed (") + e.what() + ")", o.mesh, "--remesh");
+    }
     const mesh::Quality after = mesh::compute_quality(m, false);
     std::cout << "remeshed to edge length " << r.target_edge_length << " nm: mean edge "
               << before.mean_edge_length << " -> " << after.mean_edge_length << " nm, min angle "

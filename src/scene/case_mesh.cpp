@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 
 #include "memshell/mesh/generator_face_count.h"
 #include "memshell/mesh/generators.h"
@@ -88,9 +89,15 @@ mesh::TriangleMesh build_case_mesh(const Case& c, const Log& log, double max_mem
   }
   mesh::TriangleMesh out;
   switch (m.generator) {
-    case G::none:
+    case G::none: {
+      std::error_code ec;
+      const auto bytes = std::filesystem::file_size(m.resolved_file, ec);
+      if (!ec)
+        require_within_budget(estimate_import(static_cast<double>(bytes)), max_memory_bytes,
+                              c.file, "mesh.file", c.line("mesh.file"));
       out = mesh::io::read_mesh(m.resolved_file, log);
       break;
+    }
     case G::icosphere:
       out = mesh::icosphere(m.radius, m.level);
       break;

@@ -26,8 +26,11 @@ std::string ResourceEstimate::describe() const {
     std::snprintf(buf, sizeof buf,
                   "%.3g control points, %.3g Hessian nonzeros, predicted peak memory %s",
                   control_points, hessian_nonzeros, format_bytes(peak_bytes).c_str());
-  else
+  else if (faces > 0)
     std::snprintf(buf, sizeof buf, "%.3g faces, predicted peak memory %s", faces,
+                  format_bytes(peak_bytes).c_str());
+  else
+    std::snprintf(buf, sizeof buf, "reading the file: predicted peak memory %s",
                   format_bytes(peak_bytes).c_str());
   return buf;
 }
@@ -88,6 +91,12 @@ ResourceEstimate estimate_mesh(double faces) {
   r.faces = faces;
   r.control_points = faces / 2.0;
   r.peak_bytes = base_bytes + bytes_per_mesh_face * faces;
+  return r;
+}
+
+ResourceEstimate estimate_import(double file_bytes) {
+  ResourceEstimate r;
+  r.peak_bytes = base_bytes + import_bytes_per_file_byte * std::max(file_bytes, 0.0);
   return r;
 }
 

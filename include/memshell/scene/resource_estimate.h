@@ -74,6 +74,13 @@ inline constexpr double bytes_per_mesh_face = 2048.0;
 /// A mesh of `faces` faces generated or read, with its connectivity (no limit surface).
 ResourceEstimate estimate_mesh(double faces);
 
+/// Bytes of an import per byte of the mesh file (the importer holds the file's text and its
+/// scene; a 280 MB ASCII STL of 1.3e6 faces peaks at 540 MB).
+inline constexpr double import_bytes_per_file_byte = 2.5;
+
+/// Reading a mesh file of `file_bytes` bytes (checked before it is read).
+ResourceEstimate estimate_import(double file_bytes);
+
 /// Remeshing a surface of `area` nm^2 to target edge length `edge_length` nm.
 ResourceEstimate estimate_remesh(double area, double edge_length);
 
