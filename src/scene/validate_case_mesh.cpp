@@ -38,9 +38,18 @@ void check_energy_scales(const Case& c, const mesh::TriangleMesh& mesh) {
        << " pN nm: beyond what double precision resolves in one Hessian";
     throw InputError(os.str(), c.file, key, c.line(key));
   };
-  check(c.constraints.tension * area, "constraints.tension", "the tension energy gamma A");
+  // A ramped tension or pressure is checked at its largest value, naming the ramp's end.
+  auto largest = [&](const std::string& key, double value) {
+    if (c.continuation.parameter != key) return std::pair<double, std::string>{value, key};
+    double m = std::abs(value);
+    for (double v : c.continuation.values) m = std::isnan(v) ? v : std::max(m, std::abs(v));
+    return std::pair<double, std::string>{m, m == std::abs(value) ? key : "continuation.stop"};
+  };
+  const auto [tension, tension_key] = largest("constraints.tension", c.constraints.tension);
+  check(tension * area, tension_key, "the tension energy gamma A");
   const double size = std::sqrt(area);
-  check(c.constraints.pressure * area * size, "constraints.pressure", "the pressure energy p A^(3/2)");
+  const auto [pressure, pressure_key] = largest("constraints.pressure", c.constraints.pressure);
+  check(pressure * area * size, pressure_key, "the pressure energy p A^(3/2)");
 }
 
 }  // namespace
