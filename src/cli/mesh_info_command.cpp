@@ -1,5 +1,5 @@
 // `memshell mesh info MESH [--json]`: topology, quality and the problems found on import
-// (DESIGN.md, command-line contract). A mesh that cannot be used throws MeshError (exit 2).
+// (docs/design.md, command-line contract). A mesh that cannot be used throws MeshError (exit 2).
 // MESH may also be a generator spec (memshell/mesh/generator_spec.h), e.g.
 // "icosphere:R=1,level=2". The "loop_subdivision" block reports what the Loop discretisation will
 // do with the mesh (control_mesh.h): extraordinary vertices (control valence != 6; a boundary

@@ -1,6 +1,6 @@
 // End-to-end tests of `memshell mesh info|repair|convert`: the binary at MEMSHELL_EXE is
 // run on files in a temporary directory; exit codes (0, 2), stderr messages naming the
-// file and element, and the JSON fields of DESIGN.md are checked.
+// file and element, and the JSON fields of docs/design.md are checked.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

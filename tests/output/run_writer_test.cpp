@@ -1,4 +1,4 @@
-// summary.json and history.csv: parse back with nlohmann, every DESIGN.md field present,
+// summary.json and history.csv: parse back with nlohmann, every docs/design.md field present,
 // consistent CSV columns, atomic replacement, and no NaN/inf ever written.
 #include "memshell/output/run_writer.h"
 

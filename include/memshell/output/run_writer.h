@@ -1,5 +1,5 @@
 #pragma once
-// summary.json and history.csv of a run (DESIGN.md, "Command-line contract"). The records
+// summary.json and history.csv of a run (docs/design.md, "Command-line contract"). The records
 // are plain structs filled by the scene/solver; writing is atomic (temp file + rename) so
 // a reader never sees a half-written file, and a non-finite number is never written: it
 // throws memshell::Error naming the field instead (a NaN in a summary hides a bug).
