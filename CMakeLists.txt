@@ -56,6 +56,8 @@ function(memshell_stage name dir)
 endfunction()
 
 memshell_stage(memshell_core core DEPS Eigen3::Eigen)
+# The axisymmetric (1D) shape-equation solver: the independent check of the 3D results.
+memshell_stage(memshell_axisymmetric axisymmetric DEPS memshell_core)
 memshell_stage(memshell_mesh mesh DEPS memshell_core)
 # CGAL and assimp stay in mesh/io: their headers compile slowly, so nothing else sees them.
 memshell_stage(memshell_mesh_io mesh/io DEPS memshell_mesh assimp::assimp CGAL::CGAL)

@@ -23,6 +23,7 @@ function(memshell_stage_tests stage dir lib)
 endfunction()
 
 memshell_stage_tests(core core memshell_core)
+memshell_stage_tests(axisymmetric axisymmetric memshell_axisymmetric)
 memshell_stage_tests(mesh mesh memshell_mesh)
 memshell_stage_tests(mesh_io mesh/io memshell_mesh_io)
 memshell_stage_tests(discretisation discretisation memshell_discretisation)

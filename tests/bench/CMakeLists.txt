@@ -6,7 +6,7 @@ foreach(src ${_benches})
   add_executable(${name} ${src})
   # memshell_solver, not memshell_scene: the benchmarks need no case files, and the scene
   # stage (edited often) then never rebuilds them.
-  target_link_libraries(${name} PRIVATE memshell_solver benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE memshell_solver memshell_axisymmetric benchmark::benchmark)
   # Test fixtures shared with the suites (tests/physics/loop_patch.h).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
