@@ -39,11 +39,12 @@ Where where_of(int i, int last) {
 }  // namespace
 
 void collocation_residual(const BvpSystem& sys, const BvpSolution& s, const ExtraRows& extra,
-                          Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J) {
+                          Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J, Eigen::MatrixXd* C) {
   const int n = sys.n, np = sys.n_params, N = s.nodes() - 1;
   const Eigen::Index size = static_cast<Eigen::Index>(n) * (N + 1) + np;
   const Eigen::Index pcol = static_cast<Eigen::Index>(n) * (N + 1);
   R.setZero(size);
+  if (C) C->resize(0, 0);
   Triplets T;
   if (J) T.reserve(static_cast<size_t>(N) * (3 * n * n + 2 * n * np) + 4 * n * n);
 
@@ -97,7 +98,14 @@ void collocation_residual(const BvpSystem& sys, const BvpSolution& s, const Extr
       throw Error("collocation: the extra rows do not close the system (" + std::to_string(r.size()) +
                   " given, " + std::to_string(m_extra) + " needed)");
     R.tail(m_extra) = r;
-    if (J) add_block(T, size - m_extra, 0, drdx);
+    const bool surrogate = J && C && m_extra == 1;
+    if (J && !surrogate) add_block(T, size - m_extra, 0, drdx);
+    if (surrogate) {
+      *C = drdx;
+      Eigen::Index k;
+      drdx.row(0).cwiseAbs().maxCoeff(&k);
+      T.emplace_back(size - 1, k, drdx(0, k));
+    }
   } else if (m_extra < 0) {
     throw Error("collocation: more boundary conditions than unknowns");
   }
@@ -112,8 +120,9 @@ NewtonReport newton_collocation(const BvpSystem& sys, const ExtraRows& extra,
   NewtonReport rep;
   Eigen::VectorXd R, Rt;
   Eigen::SparseMatrix<double> J;
+  Eigen::MatrixXd C;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-  collocation_residual(sys, s, extra, R, &J);
+  collocation_residual(sys, s, extra, R, &J, &C);
   for (rep.iterations = 0; rep.iterations < opt.max_iterations; ++rep.iterations) {
     rep.residual = R.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(rep.residual)) return rep;
@@ -121,7 +130,21 @@ NewtonReport newton_collocation(const BvpSystem& sys, const ExtraRows& extra,
     // these sizes (a few thousand unknowns), so the symbolic step is not reused.
     lu.compute(J);
     if (lu.info() != Eigen::Success) return rep;
-    const Eigen::VectorXd dx = lu.solve(-R);
+    Eigen::VectorXd dx = lu.solve(-R);
+    if (C.rows() == 1) {
+      // J_true = J + e_last v^T with v = (row of C) - (its surrogate entry).
+      const Eigen::Index last = R.size() - 1;
+      Eigen::VectorXd v = C.row(0).transpose();
+      Eigen::Index k;
+      v.cwiseAbs().maxCoeff(&k);
+      v[k] = 0.0;
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(R.size());
+      e[last] = 1.0;
+      const Eigen::VectorXd w = lu.solve(e);
+      const double denom = 1.0 + v.dot(w);
+      if (!(std::abs(denom) > 1e-14)) return rep;
+      dx -= w * (v.dot(dx) / denom);
+    }
     if (!dx.allFinite()) return rep;
     const Eigen::VectorXd x0 = flatten(s);
     const double r0 = R.norm();
@@ -143,16 +166,13 @@ NewtonReport newton_collocation(const BvpSystem& sys, const ExtraRows& extra,
       return rep;
     }
     s = trial;
-    collocation_residual(sys, s, extra, R, &J);
+    collocation_residual(sys, s, extra, R, &J, &C);
+    // Converged when the step is negligible and the residual small (a tiny damped step with a
+    // large residual is stagnation, not convergence), or the residual is far below tolerance.
     const double step = alpha * dx.lpNorm<Eigen::Infinity>() / (1.0 + x0.lpNorm<Eigen::Infinity>());
-    if (alpha == 1.0 && step < opt.tolerance) {
-      rep.residual = R.lpNorm<Eigen::Infinity>();
-      rep.converged = true;
-      ++rep.iterations;
-      return rep;
-    }
-    if (R.lpNorm<Eigen::Infinity>() < 1e-3 * opt.tolerance) {
-      rep.residual = R.lpNorm<Eigen::Infinity>();
+    const double res = R.lpNorm<Eigen::Infinity>();
+    if ((step < opt.tolerance && res < 1e-6) || res < 1e-3 * opt.tolerance) {
+      rep.residual = res;
       rep.converged = true;
       ++rep.iterations;
       return rep;

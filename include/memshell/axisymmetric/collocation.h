@@ -60,8 +60,12 @@ void unflatten(const Eigen::VectorXd& x, BvpSolution& s);
 /// @param[in]  extra  the caller's rows (may be empty when g already has n + n_p rows)
 /// @param[out] R      residual, n (N+1) + n_p rows
 /// @param[out] J      Jacobian (square), or left untouched if J == nullptr
+/// @param[out] C      if given, the extra rows' dense Jacobian goes here and J holds, in each
+///                    extra row, only that row's largest entry (the sparse surrogate that
+///                    newton_collocation corrects by a rank-one update)
 void collocation_residual(const BvpSystem& sys, const BvpSolution& s, const ExtraRows& extra,
-                          Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J);
+                          Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J,
+                          Eigen::MatrixXd* C = nullptr);
 
 struct NewtonOptions {
   double tolerance = 1e-11;  ///< on max |R| and on the scaled step
@@ -74,7 +78,10 @@ struct NewtonReport {
   double residual = 0.0;  ///< max |R| at the end
 };
 
-/// Damped Newton on the collocation equations (sparse LU, backtracking on |R|_2).
+/// Damped Newton on the collocation equations (sparse LU, backtracking on |R|_2). A dense
+/// extra row (the arc-length equation) would fill the sparse LU completely, so it is
+/// factorised with that row replaced by its largest entry, and the difference is put back by
+/// the Sherman-Morrison formula (two solves with one factorisation).
 /// Never throws on non-convergence: the report says, and s holds the last iterate.
 NewtonReport newton_collocation(const BvpSystem& sys, const ExtraRows& extra,
                                 const NewtonOptions& opt, BvpSolution& s);
