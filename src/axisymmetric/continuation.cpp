@@ -79,6 +79,7 @@ Curve trace_load(const Problem& problem, Load load, const ContinuationOptions& o
                            std::to_string(opt.start) + ") did not converge from the built-in guess", 0,
                            r0.residual);
   curve.points.push_back(point_of(sp, x, r0.newton_iterations, r0.max_error));
+  if (opt.keep_solutions) curve.solutions.push_back(to_physical(sp, x));
 
   const double mu_stop = to_scaled_load(sp, opt.stop);
   const double dir = mu_stop >= x.p[1] ? 1.0 : -1.0;
@@ -135,6 +136,7 @@ Curve trace_load(const Problem& problem, Load load, const ContinuationOptions& o
     have_prev = true;
     x = trial;
     curve.points.push_back(point_of(sp, x, iterations, err));
+    if (opt.keep_solutions) curve.solutions.push_back(to_physical(sp, x));
     const size_t n = curve.points.size();
     if (n >= 3) {
       const double d1 = curve.points[n - 2].load - curve.points[n - 3].load;

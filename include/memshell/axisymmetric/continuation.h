@@ -31,6 +31,7 @@ struct ContinuationOptions {
   /// The path ends where it first crosses `stop` after this many limit points (a force-
   /// controlled tether: 1, to come back down from the force maximum to a plateau force).
   int limit_points = 0;
+  bool keep_solutions = false;  ///< keep every point's Solution in Curve::solutions
   SolveOptions solve;
 };
 
@@ -54,6 +55,7 @@ struct Curve {
   bool reached_stop = false;
   std::string reason;             ///< why the path ended early
   Solution last;                  ///< the last converged solution
+  std::vector<Solution> solutions;  ///< one per point, if keep_solutions
 };
 
 /// Follows the equilibria of `problem` with `load` from options.start until the load

@@ -1,0 +1,31 @@
+#pragma once
+// Measures of axisymmetric solutions and curves that the 3D cases report too: the
+// area-weighted radius of a tube over a band of heights, and the force maximum of a
+// displacement-controlled pull located between the sampled points.
+
+#include "memshell/axisymmetric/continuation.h"
+#include "memshell/axisymmetric/solve.h"
+
+namespace memshell::axisymmetric {
+
+/// Area-weighted mean distance from the axis, int r dA / int dA, over the part of the
+/// meridian with z_lo <= z <= z_hi (nm): the meridian taken as straight between mesh
+/// points, clipped at the band's edges, trapezoidal rule (second order in the mesh size).
+/// NaN if no part of the meridian lies in the band.
+double mean_radius(const Solution& solution, double z_lo, double z_hi);
+
+struct ForceMaximum {
+  bool converged = false;
+  double height = 0.0;  ///< inner-end height at the maximum (nm)
+  double force = 0.0;   ///< the maximal axial force (pN)
+  int solves = 0;
+};
+
+/// The maximum of axial_force over inner_height, from a displacement-controlled curve of
+/// `problem` (trace_load with Load::inner_height): successive parabolic interpolation through
+/// the three best points, each new point solved from the nearest curve solution, until the
+/// height moves by less than height_tol (nm).
+ForceMaximum locate_force_maximum(const Problem& problem, const Curve& curve,
+                                  const SolveOptions& options, double height_tol = 1e-6);
+
+}  // namespace memshell::axisymmetric
