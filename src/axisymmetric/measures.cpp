@@ -23,10 +23,46 @@ double mean_radius(const Solution& s, double z_lo, double z_hi) {
     }
     const double ds = (s.s[i + 1] - s.s[i]) * (wb - wa);
     const double ra = s.r[i] + wa * (s.r[i + 1] - s.r[i]), rb = s.r[i] + wb * (s.r[i + 1] - s.r[i]);
-    num += 0.5 * ds * (ra * ra + rb * rb);  // r dA / 2 pi = r^2 ds
-    den += 0.5 * ds * (ra + rb);            // dA / 2 pi = r ds
+    num += ds * (ra * ra + ra * rb + rb * rb) / 3.0;  // r dA / 2 pi = r^2 ds, r linear in s
+    den += 0.5 * ds * (ra + rb);                      // dA / 2 pi = r ds
   }
   return den > 0.0 ? num / den : std::nan("");
+}
+
+namespace {
+
+/// Cubic Hermite in s of a meridian coordinate on segment i, with slopes d/ds from psi
+/// (r' = cos psi, z' = sin psi): 4th-order accurate between the mesh points, as the
+/// collocation solution itself.
+double hermite(const Solution& s, const Eigen::VectorXd& v, bool is_z, int i, double th) {
+  const double h = s.s[i + 1] - s.s[i];
+  const double d0 = is_z ? std::sin(s.psi[i]) : std::cos(s.psi[i]);
+  const double d1 = is_z ? std::sin(s.psi[i + 1]) : std::cos(s.psi[i + 1]);
+  const double t2 = th * th, t3 = t2 * th;
+  return (2 * t3 - 3 * t2 + 1) * v[i] + (t3 - 2 * t2 + th) * h * d0 + (-2 * t3 + 3 * t2) * v[i + 1] +
+         (t3 - t2) * h * d1;
+}
+
+}  // namespace
+
+double footprint_radius(const Solution& s, double fraction) {
+  const double zL = s.z[s.nodes - 1];
+  const double target = zL + fraction * (s.z[0] - zL);
+  for (int i = 0; i + 1 < s.nodes; ++i) {
+    const double a = s.z[i] - target, b = s.z[i + 1] - target;
+    if (a == 0.0) return s.r[i];
+    if ((a > 0.0) == (b > 0.0)) continue;
+    // Bisection on the Hermite cubic of z over the bracketing segment.
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const double zm = hermite(s, s.z, true, i, mid) - target;
+      if ((zm > 0.0) == (a > 0.0)) lo = mid;
+      else hi = mid;
+    }
+    return hermite(s, s.r, false, i, 0.5 * (lo + hi));
+  }
+  return std::nan("");
 }
 
 ForceMaximum locate_force_maximum(const Problem& problem, const Curve& curve, const SolveOptions& options,

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "memshell/axisymmetric/measures.h"
 #include "memshell/axisymmetric/solve.h"
 
 namespace memshell::axisymmetric {
@@ -56,6 +57,25 @@ TEST(Monge, SmallSlopeAnnulusMatchesTheLinearSolution) {
       EXPECT_NEAR(u / exact, 1.0, 1e-6) << gamma << " " << tol;
       EXPECT_NEAR(s.axial_force, 0.0, 1e-12);
     }
+  }
+}
+
+TEST(Monge, SmallSlopeFootprintMatchesTheLinearSolution) {
+  // The radius where u falls to 0.1 u(a): on the Monge profile u(r) = c3 K0(r/l) + c4 I0(r/l)
+  // by bisection, on the 1D solution by footprint_radius.
+  const double phi = 1e-4, R = 200.0, a = 11.0, kB = 30.0;
+  for (double gamma : {1.0, 0.1, 0.01}) {
+    const double l = std::sqrt(kB / (2.0 * gamma));
+    const double ratio = std::cyl_bessel_k(0, R / l) / std::cyl_bessel_i(0, R / l);
+    auto u = [&](double r) { return std::cyl_bessel_k(0, r / l) - ratio * std::cyl_bessel_i(0, r / l); };
+    double lo = a, hi = R;
+    for (int k = 0; k < 100; ++k) ((u(0.5 * (lo + hi)) > 0.1 * u(a)) ? lo : hi) = 0.5 * (lo + hi);
+    SolveOptions opt;
+    opt.tolerance = 1e-6 * phi;
+    const Solution s = solve_axisymmetric(annulus(gamma, phi, R), opt);
+    ASSERT_TRUE(s.converged) << s.reason;
+    std::printf("Monge footprint gamma %.2f: %.8f nm, linear %.8f nm\n", gamma, footprint_radius(s, 0.1), lo);
+    EXPECT_NEAR(footprint_radius(s, 0.1) / lo, 1.0, 1e-6) << gamma;
   }
 }
 

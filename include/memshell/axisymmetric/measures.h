@@ -10,9 +10,15 @@ namespace memshell::axisymmetric {
 
 /// Area-weighted mean distance from the axis, int r dA / int dA, over the part of the
 /// meridian with z_lo <= z <= z_hi (nm): the meridian taken as straight between mesh
-/// points, clipped at the band's edges, trapezoidal rule (second order in the mesh size).
+/// points (second order in the mesh size), clipped at the band's edges, integrated exactly.
 /// NaN if no part of the meridian lies in the band.
 double mean_radius(const Solution& solution, double z_lo, double z_hi);
+
+/// The footprint of a rim: the first radius, walking outwards from the inner end, where
+/// u = z - z(L) has fallen to fraction * u(0) (cubic Hermite in s between mesh points, with
+/// the slopes from psi; nm). The measure
+/// of the 3D Piezo case (footprint_radius) on the same profile. NaN if it never falls so far.
+double footprint_radius(const Solution& solution, double fraction);
 
 struct ForceMaximum {
   bool converged = false;
