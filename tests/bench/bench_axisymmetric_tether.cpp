@@ -60,9 +60,12 @@ void BM_TetherCurve(benchmark::State& state) {
   SolveOptions so;
   so.tolerance = tol;
   const ForceMaximum m = locate_force_maximum(tether(patch, hinged), c, so);
-  double under = 1e300;
+  double under = 1e300, under_at = 0.0;
   for (const CurvePoint& q : c.points)
-    if (q.inner_height > m.height) under = std::min(under, q.axial_force);
+    if (q.inner_height > m.height && q.axial_force < under) {
+      under = q.axial_force;
+      under_at = q.inner_height;
+    }
   const Solution& s = c.last;
   state.counters["patch_R0"] = patch / R0;
   state.counters["hinged"] = hinged ? 1.0 : 0.0;
@@ -78,9 +81,9 @@ void BM_TetherCurve(benchmark::State& state) {
   // The counters table rounds to six digits; the self-convergence needs more.
   std::fprintf(stderr,
                "tol %.0e patch %.2f R0 %s: peak %.7f f0 at %.5f R0 (%d solves), lowest sampled after it "
-               "%.5f f0, at %.2f R0: %.8f f0, band radius %.6f R0, %zu points, %d nodes\n",
+               "%.5f f0 at %.2f R0, at %.2f R0: %.8f f0, band radius %.6f R0, %zu points, %d nodes\n",
                tol, patch / R0, hinged ? "hinged" : "clamped", m.force / f0, m.height / R0, m.solves,
-               under / f0, s.z[0] / R0, s.axial_force / f0, mean_radius(s, 3.0 * R0, s.z[0] - 3.0 * R0) / R0,
+               under / f0, under_at / R0, s.z[0] / R0, s.axial_force / f0, mean_radius(s, 3.0 * R0, s.z[0] - 3.0 * R0) / R0,
                c.points.size(), s.nodes);
 }
 // {tolerance exponent, patch radius in 0.1 nm, hinged}: the 3D case's 5 nm patch at three
