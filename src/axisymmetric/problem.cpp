@@ -57,6 +57,8 @@ void validate_problem(const Problem& p) {
   check_end(p.inner, "inner");
   check_end(p.outer, "outer");
   const bool ip = p.inner.kind == End::Kind::pole, op = p.outer.kind == End::Kind::pole;
+  require(p.inner.z.has_value() || p.outer.z.has_value(), "outer.z",
+          "or inner.z must be set (with both heights free the shape is defined only up to a translation)");
   if (ip && p.inner.z) require(!p.outer.z, "inner.z", "and outer.z cannot both be set with a pole: that needs a point force at the pole");
   if (op && p.outer.z) require(!p.inner.z, "outer.z", "and inner.z cannot both be set with a pole: that needs a point force at the pole");
   if (ip && op) {

@@ -173,9 +173,24 @@ TEST(ShapeEquations, InvalidProblemsNameTheKey) {
     EXPECT_EQ(e.key(), "inner.psi");
   }
   p.inner.psi = 0.0;
+  p.outer.z.reset();  // no height anywhere: a free translation
+  try {
+    validate_problem(p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "outer.z");
+  }
+  p.outer.z = 0.0;
   p.inner.z = 1.0;  // and outer.z = 0: a point force at the pole
   try {
     validate_problem(p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "inner.z");
+  }
+  // A load that cannot drive the problem.
+  try {
+    validate_load(coated_annulus(), Load::inner_height);  // inner.z is free there
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "inner.z");

@@ -60,8 +60,9 @@ struct Curve {
 
 /// Follows the equilibria of `problem` with `load` from options.start until the load
 /// crosses options.stop (after options.limit_points limit points).
-/// Throws InputError if the load cannot drive the problem (validate_load) or the first point
-/// does not converge from the built-in guess.
+/// Throws InputError if the problem is invalid or the load cannot drive it (validate_load),
+/// ConvergenceError if the first point does not converge from the built-in guess. A later
+/// failure ends the curve early with Curve::reason; the points so far are kept.
 Curve trace_load(const Problem& problem, Load load, const ContinuationOptions& options);
 
 }  // namespace memshell::axisymmetric
