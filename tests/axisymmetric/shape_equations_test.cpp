@@ -153,6 +153,32 @@ TEST(ShapeEquations, SphereHasBendingEnergyFourPiKB) {
   }
 }
 
+TEST(ShapeEquations, SphereWithSpontaneousCurvature) {
+  // E(R) = 4 pi kB (1 - H0 R)^2 + 4 pi gamma R^2 - 4/3 pi p R^3 is stationary at R when
+  // p = 2 gamma / R - 2 kB H0 (1/R - H0) / R; the sphere of radius R must then solve the
+  // shape equations, with bending energy 4 pi kB (1 - H0 R)^2 (a check of the H0 terms).
+  const double kB = 20.0, gamma = 0.1, R = 25.0, H0 = 0.01;
+  Problem p;
+  p.kB = kB;
+  p.tension = gamma;
+  p.H0.H0 = H0;
+  p.pressure = 2.0 * gamma / R - 2.0 * kB * H0 * (1.0 / R - H0) / R;
+  p.guess_radius = 28.0;
+  p.inner.kind = End::Kind::pole;
+  p.inner.psi = 0.0;
+  p.inner.z = 0.0;
+  p.outer.kind = End::Kind::pole;
+  p.outer.psi = kPi;
+  SolveOptions opt;
+  opt.tolerance = 1e-7;
+  const Solution s = solve_axisymmetric(p, opt);
+  ASSERT_TRUE(s.converged) << s.reason;
+  EXPECT_NEAR(s.arc_length / (kPi * R), 1.0, 1e-8);
+  EXPECT_NEAR(s.bending_energy / (4 * kPi * kB * (1 - H0 * R) * (1 - H0 * R)), 1.0, 1e-8);
+  EXPECT_NEAR(s.H.maxCoeff() * R, 1.0, 1e-7);
+  EXPECT_NEAR(s.H.minCoeff() * R, 1.0, 1e-7);
+}
+
 TEST(ShapeEquations, InvalidProblemsNameTheKey) {
   Problem p = coated_annulus();
   p.kB = -1.0;

@@ -120,23 +120,38 @@ TEST(Tether, ForceControlPassesTheLimitPointAtTheDisplacementControlMaximum) {
   EXPECT_LT(fc.points.back().load, ff);
 }
 
-TEST(Tether, ForceIsTheDerivativeOfTheEnergy) {
-  // f = dE/dL of the tip height at fixed rim (E = bending + tension energy): the multiplier
-  // lz is the conjugate force, checked against a central difference of two solves.
+void expect_force_is_energy_derivative(const Problem& base, double height) {
   ContinuationOptions opt;
-  opt.stop = 3.0 * R0;
+  opt.stop = height;
   opt.solve.tolerance = 1e-7;
-  const Curve c = trace_load(tether(false), Load::inner_height, opt);
-  ASSERT_TRUE(c.reached_stop);
+  const Curve c = trace_load(base, Load::inner_height, opt);
+  ASSERT_TRUE(c.reached_stop) << c.reason;
   const double h = 1e-3;
   SolveOptions so;
   so.tolerance = 1e-8;
-  const Solution sp = solve_axisymmetric(with_load(tether(false), Load::inner_height, opt.stop + h), c.last, so);
-  const Solution sm = solve_axisymmetric(with_load(tether(false), Load::inner_height, opt.stop - h), c.last, so);
-  const Solution s0 = solve_axisymmetric(with_load(tether(false), Load::inner_height, opt.stop), c.last, so);
+  const Solution sp = solve_axisymmetric(with_load(base, Load::inner_height, height + h), c.last, so);
+  const Solution sm = solve_axisymmetric(with_load(base, Load::inner_height, height - h), c.last, so);
+  const Solution s0 = solve_axisymmetric(with_load(base, Load::inner_height, height), c.last, so);
   ASSERT_TRUE(sp.converged && sm.converged && s0.converged);
   const double dE = (sp.total_energy - sm.total_energy) / (2 * h);
   EXPECT_NEAR(dE / s0.axial_force, 1.0, 1e-6);
+}
+
+TEST(Tether, ForceIsTheDerivativeOfTheEnergy) {
+  // f = dE/dL of the tip height at fixed rim (E = bending + Gaussian + tension energy - pV):
+  // the multiplier lz is the conjugate force, checked against a central difference of solves.
+  expect_force_is_energy_derivative(tether(false), 3.0 * R0);
+}
+
+TEST(Tether, ForceIsTheDerivativeOfTheEnergyWithCoatPressureAndKG) {
+  // The same identity with a coat of spontaneous curvature on the first 600 nm^2 (tied to the
+  // area coordinate, so its multiplier eta enters), a pressure and a Gaussian modulus: it
+  // holds only if the eta and pressure terms of the shape equations are right.
+  Problem p = tether(false);
+  p.kG = -0.8 * kB;
+  p.pressure = 2e-3;
+  p.H0 = {0.0, -0.05, 600.0, 40.0};
+  expect_force_is_energy_derivative(p, 2.0 * R0);
 }
 
 }  // namespace
