@@ -63,8 +63,7 @@ void collocation_residual(const BvpSystem& sys, const BvpSolution& s, const Extr
   // f and its Jacobians at every mesh point, once.
   std::vector<Eigen::VectorXd> f(N + 1);
   std::vector<Eigen::MatrixXd> fy(N + 1), fp(N + 1);
-  for (int i = 0; i <= N; ++i)
-    sys.rhs(s.t[i], s.Y.col(i), s.p, where_of(i, N), f[i], fy[i], fp[i]);
+  for (int i = 0; i <= N; ++i) sys.rhs(s.t[i], s.Y.col(i), s.p, where_of(i, N), f[i], fy[i], fp[i]);
 
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd fm;
@@ -90,13 +89,15 @@ void collocation_residual(const BvpSystem& sys, const BvpSolution& s, const Extr
   // The caller's rows close the system.
   const Eigen::Index m_extra = size - m_bc - static_cast<Eigen::Index>(n) * N;
   if (m_extra > 0) {
-    if (!extra) throw Error("collocation: the boundary conditions leave rows open but no extra rows were given");
+    if (!extra)
+      throw Error(
+          "collocation: the boundary conditions leave rows open but no extra rows were given");
     Eigen::VectorXd r;
     Eigen::MatrixXd drdx;
     extra(flatten(s), r, drdx);
     if (r.size() != m_extra)
-      throw Error("collocation: the extra rows do not close the system (" + std::to_string(r.size()) +
-                  " given, " + std::to_string(m_extra) + " needed)");
+      throw Error("collocation: the extra rows do not close the system (" +
+                  std::to_string(r.size()) + " given, " + std::to_string(m_extra) + " needed)");
     R.tail(m_extra) = r;
     const bool surrogate = J && C && m_extra == 1;
     if (J && !surrogate) add_block(T, size - m_extra, 0, drdx);

@@ -28,7 +28,8 @@ Eigen::VectorXd exact_tangent(const BvpSystem& sys, const BvpSolution& s, double
   Eigen::SparseMatrix<double> J;
   collocation_residual(sys, s, fix_load_row(s.p[1]), R, &J);
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(J);
-  if (lu.info() != Eigen::Success) throw ConvergenceError("continuation: singular Jacobian at the first point");
+  if (lu.info() != Eigen::Success)
+    throw ConvergenceError("continuation: singular Jacobian at the first point");
   Eigen::VectorXd e = Eigen::VectorXd::Zero(R.size());
   e[R.size() - 1] = 1.0;
   const Eigen::VectorXd t = lu.solve(e);
@@ -76,8 +77,9 @@ Curve trace_load(const Problem& problem, Load load, const ContinuationOptions& o
   const AdaptiveReport r0 = solve_adaptive(sys, fix_load_row(x.p[1]), ao, x);
   if (!r0.converged)
     throw ConvergenceError("continuation: the first point (" + load_name(load) + " = " +
-                           std::to_string(opt.start) + ") did not converge from the built-in guess", 0,
-                           r0.residual);
+                               std::to_string(opt.start) +
+                               ") did not converge from the built-in guess",
+                           0, r0.residual);
   curve.points.push_back(point_of(sp, x, r0.newton_iterations, r0.max_error));
   if (opt.keep_solutions) curve.solutions.push_back(to_physical(sp, x));
 
@@ -100,12 +102,13 @@ Curve trace_load(const Problem& problem, Load load, const ContinuationOptions& o
     for (;;) {
       const Eigen::VectorXd x_pred = x0 + ds * tau;
       unflatten(x_pred, trial);
-      nr = newton_collocation(sys, arc_length_row(w.cwiseProduct(tau), x_pred), opt.solve.newton, trial);
+      nr = newton_collocation(sys, arc_length_row(w.cwiseProduct(tau), x_pred), opt.solve.newton,
+                              trial);
       if (nr.converged) break;
       ds *= 0.5;
       if (ds < min_step) {
-        curve.reason = "the corrector failed down to the minimum step at " + load_name(load) + " = " +
-                       std::to_string(to_physical_load(sp, x.p[1]));
+        curve.reason = "the corrector failed down to the minimum step at " + load_name(load) +
+                       " = " + std::to_string(to_physical_load(sp, x.p[1]));
         curve.last = to_physical(sp, x);
         curve.last.converged = true;
         return curve;
@@ -148,8 +151,10 @@ Curve trace_load(const Problem& problem, Load load, const ContinuationOptions& o
       break;
     }
     if (opt.adaptive_step) {
-      if (nr.iterations <= 3) ds = std::min(1.5 * ds, max_step);
-      else if (nr.iterations >= 8) ds *= 0.7;
+      if (nr.iterations <= 3)
+        ds = std::min(1.5 * ds, max_step);
+      else if (nr.iterations >= 8)
+        ds *= 0.7;
     }
   }
   if (!curve.reached_stop && curve.reason.empty()) curve.reason = "max_points reached";

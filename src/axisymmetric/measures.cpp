@@ -39,8 +39,8 @@ double hermite(const Solution& s, const Eigen::VectorXd& v, bool is_z, int i, do
   const double d0 = is_z ? std::sin(s.psi[i]) : std::cos(s.psi[i]);
   const double d1 = is_z ? std::sin(s.psi[i + 1]) : std::cos(s.psi[i + 1]);
   const double t2 = th * th, t3 = t2 * th;
-  return (2 * t3 - 3 * t2 + 1) * v[i] + (t3 - 2 * t2 + th) * h * d0 + (-2 * t3 + 3 * t2) * v[i + 1] +
-         (t3 - t2) * h * d1;
+  return (2 * t3 - 3 * t2 + 1) * v[i] + (t3 - 2 * t2 + th) * h * d0 +
+         (-2 * t3 + 3 * t2) * v[i + 1] + (t3 - t2) * h * d1;
 }
 
 }  // namespace
@@ -57,16 +57,18 @@ double footprint_radius(const Solution& s, double fraction) {
     for (int k = 0; k < 60; ++k) {
       const double mid = 0.5 * (lo + hi);
       const double zm = hermite(s, s.z, true, i, mid) - target;
-      if ((zm > 0.0) == (a > 0.0)) lo = mid;
-      else hi = mid;
+      if ((zm > 0.0) == (a > 0.0))
+        lo = mid;
+      else
+        hi = mid;
     }
     return hermite(s, s.r, false, i, 0.5 * (lo + hi));
   }
   return std::nan("");
 }
 
-ForceMaximum locate_force_maximum(const Problem& problem, const Curve& curve, const SolveOptions& options,
-                                  double height_tol) {
+ForceMaximum locate_force_maximum(const Problem& problem, const Curve& curve,
+                                  const SolveOptions& options, double height_tol) {
   ForceMaximum out;
   const auto& pts = curve.points;
   if (pts.size() < 3) return out;
@@ -85,10 +87,13 @@ ForceMaximum locate_force_maximum(const Problem& problem, const Curve& curve, co
   for (int it = 0; it < 30; ++it) {
     const double d = (x[0] - x[1]) * (x[0] - x[2]) * (x[1] - x[2]);
     const double a = (x[2] * (y[1] - y[0]) + x[1] * (y[0] - y[2]) + x[0] * (y[2] - y[1])) / d;
-    const double b = (x[2] * x[2] * (y[0] - y[1]) + x[1] * x[1] * (y[2] - y[0]) + x[0] * x[0] * (y[1] - y[2])) / d;
+    const double b =
+        (x[2] * x[2] * (y[0] - y[1]) + x[1] * x[1] * (y[2] - y[0]) + x[0] * x[0] * (y[1] - y[2])) /
+        d;
     if (!(a < 0.0)) return out;  // not a maximum
     const double xv = -b / (2.0 * a);
-    const Solution s = solve_axisymmetric(with_load(problem, Load::inner_height, xv), start, options);
+    const Solution s =
+        solve_axisymmetric(with_load(problem, Load::inner_height, xv), start, options);
     ++out.solves;
     if (!s.converged) return out;
     start = s;

@@ -21,7 +21,8 @@ void check_end(const End& e, const std::string& name) {
     require(e.axial_force == 0.0, name + ".axial_force",
             "must be 0 at a pole (a point force is singular; pull a rigid patch, a rim, instead)");
   } else {
-    require(!e.r || (std::isfinite(*e.r) && *e.r > 0.0), name + ".r", "must be positive and finite");
+    require(!e.r || (std::isfinite(*e.r) && *e.r > 0.0), name + ".r",
+            "must be positive and finite");
     require(e.r.has_value(), name + ".r",
             "must be set on a rim (a rim of free radius needs a radius for the initial guess)");
   }
@@ -35,12 +36,18 @@ void check_end(const End& e, const std::string& name) {
 
 std::string load_name(Load load) {
   switch (load) {
-    case Load::inner_height: return "inner.z";
-    case Load::inner_force: return "inner.axial_force";
-    case Load::inner_angle: return "inner.psi";
-    case Load::outer_height: return "outer.z";
-    case Load::outer_angle: return "outer.psi";
-    case Load::pressure: return "pressure";
+    case Load::inner_height:
+      return "inner.z";
+    case Load::inner_force:
+      return "inner.axial_force";
+    case Load::inner_angle:
+      return "inner.psi";
+    case Load::outer_height:
+      return "outer.z";
+    case Load::outer_angle:
+      return "outer.psi";
+    case Load::pressure:
+      return "pressure";
   }
   return "unknown";
 }
@@ -58,16 +65,23 @@ void validate_problem(const Problem& p) {
   check_end(p.outer, "outer");
   const bool ip = p.inner.kind == End::Kind::pole, op = p.outer.kind == End::Kind::pole;
   require(p.inner.z.has_value() || p.outer.z.has_value(), "outer.z",
-          "or inner.z must be set (with both heights free the shape is defined only up to a translation)");
-  if (ip && p.inner.z) require(!p.outer.z, "inner.z", "and outer.z cannot both be set with a pole: that needs a point force at the pole");
-  if (op && p.outer.z) require(!p.inner.z, "outer.z", "and inner.z cannot both be set with a pole: that needs a point force at the pole");
+          "or inner.z must be set (with both heights free the shape is defined only up to a "
+          "translation)");
+  if (ip && p.inner.z)
+    require(!p.outer.z, "inner.z",
+            "and outer.z cannot both be set with a pole: that needs a point force at the pole");
+  if (op && p.outer.z)
+    require(!p.inner.z, "outer.z",
+            "and inner.z cannot both be set with a pole: that needs a point force at the pole");
   if (ip && op) {
-    require(!p.outer.z, "outer.z", "must be unset on a closed surface (set inner.z to fix the translation)");
+    require(!p.outer.z, "outer.z",
+            "must be unset on a closed surface (set inner.z to fix the translation)");
     const double R = p.guess_radius > 0.0 ? p.guess_radius
-                                           : (p.pressure > 0.0 ? 2.0 * p.tension / p.pressure : 0.0);
+                                          : (p.pressure > 0.0 ? 2.0 * p.tension / p.pressure : 0.0);
     require(std::isfinite(R) && R > 0.0, "guess_radius",
             "must be positive for a closed surface (or tension and pressure both > 0)");
-    require(std::abs(std::cos(*p.inner.psi) - 1.0) < 1e-12 && std::abs(std::cos(*p.outer.psi) + 1.0) < 1e-12,
+    require(std::abs(std::cos(*p.inner.psi) - 1.0) < 1e-12 &&
+                std::abs(std::cos(*p.outer.psi) + 1.0) < 1e-12,
             "outer.psi", "must be pi with inner.psi = 0 on a closed surface");
   }
   if (!ip && !op) {
@@ -77,8 +91,12 @@ void validate_problem(const Problem& p) {
 
 void validate_load(const Problem& p, Load load) {
   switch (load) {
-    case Load::inner_height: require(p.inner.z.has_value(), "inner.z", "must be set to be ramped"); break;
-    case Load::outer_height: require(p.outer.z.has_value(), "outer.z", "must be set to be ramped"); break;
+    case Load::inner_height:
+      require(p.inner.z.has_value(), "inner.z", "must be set to be ramped");
+      break;
+    case Load::outer_height:
+      require(p.outer.z.has_value(), "outer.z", "must be set to be ramped");
+      break;
     case Load::inner_angle:
       require(p.inner.psi.has_value() && p.inner.kind == End::Kind::rim, "inner.psi",
               "must be set on a rim to be ramped");
@@ -91,7 +109,8 @@ void validate_load(const Problem& p, Load load) {
       require(!p.inner.z.has_value() && p.inner.kind == End::Kind::rim, "inner.axial_force",
               "acts only on a rim whose height is free (unset inner.z)");
       break;
-    case Load::pressure: break;
+    case Load::pressure:
+      break;
   }
 }
 

@@ -135,7 +135,8 @@ BvpSystem make_shape_system(const ScaledProblem& sp) {
     D yd[kStateSize], fd[kStateSize];
     for (int k = 0; k < kStateSize; ++k) yd[k] = D(y[k], k);
     const D mu(p[1], kStateSize);
-    const bool pole = (where == Where::left_end && inner_pole) || (where == Where::right_end && outer_pole);
+    const bool pole =
+        (where == Where::left_end && inner_pole) || (where == Where::right_end && outer_pole);
     shape_rhs(sp, yd, mu, pole, fd);
     const double L = p[0];
     f.resize(kStateSize);
@@ -211,11 +212,15 @@ ScaledProblem scale_problem(const Problem& problem, Load load) {
 double to_scaled_load(const ScaledProblem& sp, double v) {
   switch (sp.load) {
     case Load::inner_height:
-    case Load::outer_height: return v / sp.length;
+    case Load::outer_height:
+      return v / sp.length;
     case Load::inner_angle:
-    case Load::outer_angle: return v;
-    case Load::inner_force: return v * sp.length / sp.kB;
-    case Load::pressure: return v * std::pow(sp.length, 3) / sp.kB;
+    case Load::outer_angle:
+      return v;
+    case Load::inner_force:
+      return v * sp.length / sp.kB;
+    case Load::pressure:
+      return v * std::pow(sp.length, 3) / sp.kB;
   }
   return v;
 }
@@ -223,23 +228,33 @@ double to_scaled_load(const ScaledProblem& sp, double v) {
 double to_physical_load(const ScaledProblem& sp, double v) {
   switch (sp.load) {
     case Load::inner_height:
-    case Load::outer_height: return v * sp.length;
+    case Load::outer_height:
+      return v * sp.length;
     case Load::inner_angle:
-    case Load::outer_angle: return v;
-    case Load::inner_force: return v * sp.kB / sp.length;
-    case Load::pressure: return v * sp.kB / std::pow(sp.length, 3);
+    case Load::outer_angle:
+      return v;
+    case Load::inner_force:
+      return v * sp.kB / sp.length;
+    case Load::pressure:
+      return v * sp.kB / std::pow(sp.length, 3);
   }
   return v;
 }
 
 double load_value(const Problem& p, Load load) {
   switch (load) {
-    case Load::inner_height: return p.inner.z.value_or(0.0);
-    case Load::outer_height: return p.outer.z.value_or(0.0);
-    case Load::inner_angle: return p.inner.psi.value_or(0.0);
-    case Load::outer_angle: return p.outer.psi.value_or(0.0);
-    case Load::inner_force: return p.inner.axial_force;
-    case Load::pressure: return p.pressure;
+    case Load::inner_height:
+      return p.inner.z.value_or(0.0);
+    case Load::outer_height:
+      return p.outer.z.value_or(0.0);
+    case Load::inner_angle:
+      return p.inner.psi.value_or(0.0);
+    case Load::outer_angle:
+      return p.outer.psi.value_or(0.0);
+    case Load::inner_force:
+      return p.inner.axial_force;
+    case Load::pressure:
+      return p.pressure;
   }
   return 0.0;
 }
@@ -247,12 +262,24 @@ double load_value(const Problem& p, Load load) {
 Problem with_load(const Problem& p, Load load, double v) {
   Problem q = p;
   switch (load) {
-    case Load::inner_height: q.inner.z = v; break;
-    case Load::outer_height: q.outer.z = v; break;
-    case Load::inner_angle: q.inner.psi = v; break;
-    case Load::outer_angle: q.outer.psi = v; break;
-    case Load::inner_force: q.inner.axial_force = v; break;
-    case Load::pressure: q.pressure = v; break;
+    case Load::inner_height:
+      q.inner.z = v;
+      break;
+    case Load::outer_height:
+      q.outer.z = v;
+      break;
+    case Load::inner_angle:
+      q.inner.psi = v;
+      break;
+    case Load::outer_angle:
+      q.outer.psi = v;
+      break;
+    case Load::inner_force:
+      q.inner.axial_force = v;
+      break;
+    case Load::pressure:
+      q.pressure = v;
+      break;
   }
   return q;
 }

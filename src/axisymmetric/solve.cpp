@@ -126,7 +126,8 @@ Solution to_physical(const ScaledProblem& sp, const BvpSolution& b) {
   s.area = s.state(kArea, N);
   s.volume = s.state(kVol, N);
   s.axial_force = -2.0 * kPi * s.state(kLz, 0);
-  const double p = (sp.load == Load::pressure ? b.p[1] : sp.p.pressure) * sp.kB / std::pow(sp.length, 3);
+  const double p =
+      (sp.load == Load::pressure ? b.p[1] : sp.p.pressure) * sp.kB / std::pow(sp.length, 3);
   s.bending_energy = s.state(kBend, N);
   s.gaussian_energy = 2.0 * kPi * sp.p.kG * sp.kB * (std::cos(s.psi[0]) - std::cos(s.psi[N]));
   s.tension_energy = sp.p.tension * sp.kB / (sp.length * sp.length) * s.area;
@@ -152,7 +153,8 @@ Solution solve_from(const ScaledProblem& sp, BvpSolution guess, const SolveOptio
   s.refinements = rep.refinements;
   if (!rep.converged) {
     s.reason = rep.max_error > opt.tolerance && rep.residual < 1e-6
-                   ? "mesh refinement stopped above the tolerance (error " + std::to_string(rep.max_error) + ")"
+                   ? "mesh refinement stopped above the tolerance (error " +
+                         std::to_string(rep.max_error) + ")"
                    : "Newton did not converge (residual " + std::to_string(rep.residual) + ")";
   }
   return s;
@@ -165,7 +167,8 @@ Solution solve_axisymmetric(const Problem& problem, const SolveOptions& opt) {
   return solve_from(sp, initial_guess(sp, std::max(opt.initial_nodes, 3)), opt);
 }
 
-Solution solve_axisymmetric(const Problem& problem, const Solution& start, const SolveOptions& opt) {
+Solution solve_axisymmetric(const Problem& problem, const Solution& start,
+                            const SolveOptions& opt) {
   const ScaledProblem sp = scale_problem(problem, Load::pressure);
   BvpSolution g = to_scaled(sp, start);
   g.p[1] = sp.p.pressure;

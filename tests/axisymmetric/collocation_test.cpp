@@ -29,7 +29,8 @@ BvpSystem oscillator(double p_exact) {
     fp << 0, -2 * p[0] * y[0];
   };
   sys.bc = [p_exact](const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, const Eigen::VectorXd&,
-                     Eigen::VectorXd& g, Eigen::MatrixXd& ga, Eigen::MatrixXd& gb, Eigen::MatrixXd& gp) {
+                     Eigen::VectorXd& g, Eigen::MatrixXd& ga, Eigen::MatrixXd& gb,
+                     Eigen::MatrixXd& gp) {
     g.resize(3);
     g << ya[0], ya[1] - 1.0, yb[0] - std::sin(p_exact) / p_exact;
     ga.setZero(3, 2);
@@ -85,7 +86,8 @@ TEST(Collocation, FourthOrderAtTheMeshPoints) {
     BvpSolution s = guess(nodes);
     const NewtonReport rep = newton_collocation(sys, {}, {}, s);
     ASSERT_TRUE(rep.converged);
-    const double err = std::abs(s.p[0] - 3.0) + std::abs(s.Y(0, (nodes - 1) / 2) - std::sin(1.5) / 3.0);
+    const double err =
+        std::abs(s.p[0] - 3.0) + std::abs(s.Y(0, (nodes - 1) / 2) - std::sin(1.5) / 3.0);
     if (prev > 0.0) {
       const double order = std::log2(prev / err);
       EXPECT_GT(order, 3.8) << nodes;

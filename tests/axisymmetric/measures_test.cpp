@@ -19,7 +19,8 @@ Solution meridian(const Eigen::VectorXd& r, const Eigen::VectorXd& z) {
   s.z = z;
   s.s.setZero(s.nodes);
   s.psi.setZero(s.nodes);
-  for (int i = 1; i < s.nodes; ++i) s.s[i] = s.s[i - 1] + std::hypot(r[i] - r[i - 1], z[i] - z[i - 1]);
+  for (int i = 1; i < s.nodes; ++i)
+    s.s[i] = s.s[i - 1] + std::hypot(r[i] - r[i - 1], z[i] - z[i - 1]);
   for (int i = 0; i < s.nodes; ++i) {
     const int j = i + 1 < s.nodes ? i : i - 1;
     s.psi[i] = std::atan2(z[j + 1] - z[j], r[j + 1] - r[j]);

@@ -21,7 +21,8 @@ double monge_u_a(double a, double R, double kB, double gamma, double tan_phi) {
   // -c3 K1(a/l)/l + c4 I1(a/l)/l = -tan phi and c3 K0(R/l) + c4 I0(R/l) = 0, written with
   // c4 = -c3 K0(R/l)/I0(R/l) (the ratio stays finite for R/l up to several hundred).
   const double ratio = std::cyl_bessel_k(0, R / l) / std::cyl_bessel_i(0, R / l);
-  const double c3 = -tan_phi * l / (-std::cyl_bessel_k(1, a / l) - ratio * std::cyl_bessel_i(1, a / l));
+  const double c3 =
+      -tan_phi * l / (-std::cyl_bessel_k(1, a / l) - ratio * std::cyl_bessel_i(1, a / l));
   const double c4 = -c3 * ratio;
   return c3 * std::cyl_bessel_k(0, a / l) + c4 * std::cyl_bessel_i(0, a / l);
 }
@@ -52,8 +53,9 @@ TEST(Monge, SmallSlopeAnnulusMatchesTheLinearSolution) {
       const Solution s = solve_axisymmetric(annulus(gamma, phi, R), opt);
       ASSERT_TRUE(s.converged) << s.reason;
       const double u = s.z[0] - s.z[s.nodes - 1];
-      std::printf("Monge gamma %.2f tol %.0e: u(a) = %.9e nm, linear %.9e, rel. diff %+.2e, nodes %d\n", gamma,
-                  tol, u, exact, u / exact - 1.0, s.nodes);
+      std::printf(
+          "Monge gamma %.2f tol %.0e: u(a) = %.9e nm, linear %.9e, rel. diff %+.2e, nodes %d\n",
+          gamma, tol, u, exact, u / exact - 1.0, s.nodes);
       EXPECT_NEAR(u / exact, 1.0, 1e-6) << gamma << " " << tol;
       EXPECT_NEAR(s.axial_force, 0.0, 1e-12);
     }
@@ -67,14 +69,17 @@ TEST(Monge, SmallSlopeFootprintMatchesTheLinearSolution) {
   for (double gamma : {1.0, 0.1, 0.01}) {
     const double l = std::sqrt(kB / (2.0 * gamma));
     const double ratio = std::cyl_bessel_k(0, R / l) / std::cyl_bessel_i(0, R / l);
-    auto u = [&](double r) { return std::cyl_bessel_k(0, r / l) - ratio * std::cyl_bessel_i(0, r / l); };
+    auto u = [&](double r) {
+      return std::cyl_bessel_k(0, r / l) - ratio * std::cyl_bessel_i(0, r / l);
+    };
     double lo = a, hi = R;
     for (int k = 0; k < 100; ++k) ((u(0.5 * (lo + hi)) > 0.1 * u(a)) ? lo : hi) = 0.5 * (lo + hi);
     SolveOptions opt;
     opt.tolerance = 1e-6 * phi;
     const Solution s = solve_axisymmetric(annulus(gamma, phi, R), opt);
     ASSERT_TRUE(s.converged) << s.reason;
-    std::printf("Monge footprint gamma %.2f: %.8f nm, linear %.8f nm\n", gamma, footprint_radius(s, 0.1), lo);
+    std::printf("Monge footprint gamma %.2f: %.8f nm, linear %.8f nm\n", gamma,
+                footprint_radius(s, 0.1), lo);
     EXPECT_NEAR(footprint_radius(s, 0.1) / lo, 1.0, 1e-6) << gamma;
   }
 }
@@ -87,7 +92,8 @@ TEST(Monge, DeviationFromLinearGrowsAsPhiSquared) {
   for (double phi : {0.02, 0.04, 0.08}) {
     const Solution s = solve_axisymmetric(annulus(gamma, phi, R));
     ASSERT_TRUE(s.converged) << s.reason;
-    const double dev = (s.z[0] - s.z[s.nodes - 1]) / monge_u_a(11.0, R, 30.0, gamma, std::tan(phi)) - 1.0;
+    const double dev =
+        (s.z[0] - s.z[s.nodes - 1]) / monge_u_a(11.0, R, 30.0, gamma, std::tan(phi)) - 1.0;
     if (prev != 0.0) {
       EXPECT_NEAR(dev / prev, 4.0, 0.1) << phi;
     }

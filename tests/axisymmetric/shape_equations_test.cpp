@@ -40,7 +40,8 @@ Eigen::VectorXd some_state(double r) {
   return y;
 }
 
-double fd_rhs_error(const BvpSystem& sys, const Eigen::VectorXd& y, const Eigen::VectorXd& p, Where w) {
+double fd_rhs_error(const BvpSystem& sys, const Eigen::VectorXd& y, const Eigen::VectorXd& p,
+                    Where w) {
   Eigen::VectorXd f, fpv, fmv;
   Eigen::MatrixXd fy, fp, a, b;
   sys.rhs(0.0, y, p, w, f, fy, fp);
@@ -48,10 +49,17 @@ double fd_rhs_error(const BvpSystem& sys, const Eigen::VectorXd& y, const Eigen:
   for (int k = 0; k < kStateSize + 2; ++k) {
     const double h = 1e-6;
     Eigen::VectorXd yp = y, ym = y, pp = p, pm = p;
-    if (k < kStateSize) { yp[k] += h; ym[k] -= h; } else { pp[k - kStateSize] += h; pm[k - kStateSize] -= h; }
+    if (k < kStateSize) {
+      yp[k] += h;
+      ym[k] -= h;
+    } else {
+      pp[k - kStateSize] += h;
+      pm[k - kStateSize] -= h;
+    }
     sys.rhs(0.0, yp, pp, w, fpv, a, b);
     sys.rhs(0.0, ym, pm, w, fmv, a, b);
-    const Eigen::VectorXd col = k < kStateSize ? Eigen::VectorXd(fy.col(k)) : Eigen::VectorXd(fp.col(k - kStateSize));
+    const Eigen::VectorXd col =
+        k < kStateSize ? Eigen::VectorXd(fy.col(k)) : Eigen::VectorXd(fp.col(k - kStateSize));
     worst = std::max(worst, ((fpv - fmv) / (2 * h) - col).lpNorm<Eigen::Infinity>());
   }
   return worst;
@@ -93,9 +101,19 @@ TEST(ShapeEquations, BoundaryJacobianMatchesFiniteDifferences) {
       const double h = 1e-6;
       Eigen::VectorXd ap = ya, am = ya, bp = yb, bm = yb, pp = p, pm = p;
       Eigen::VectorXd col;
-      if (k < kStateSize) { ap[k] += h; am[k] -= h; col = ga.col(k); }
-      else if (k < 2 * kStateSize) { bp[k - kStateSize] += h; bm[k - kStateSize] -= h; col = gb.col(k - kStateSize); }
-      else { pp[k - 2 * kStateSize] += h; pm[k - 2 * kStateSize] -= h; col = gpm.col(k - 2 * kStateSize); }
+      if (k < kStateSize) {
+        ap[k] += h;
+        am[k] -= h;
+        col = ga.col(k);
+      } else if (k < 2 * kStateSize) {
+        bp[k - kStateSize] += h;
+        bm[k - kStateSize] -= h;
+        col = gb.col(k - kStateSize);
+      } else {
+        pp[k - 2 * kStateSize] += h;
+        pm[k - 2 * kStateSize] -= h;
+        col = gpm.col(k - 2 * kStateSize);
+      }
       sys.bc(ap, bp, pp, gp1, A, B, C);
       sys.bc(am, bm, pm, gm1, A, B, C);
       worst = std::max(worst, ((gp1 - gm1) / (2 * h) - col).lpNorm<Eigen::Infinity>());
@@ -149,7 +167,8 @@ TEST(ShapeEquations, SphereHasBendingEnergyFourPiKB) {
     EXPECT_NEAR(s.area / (4 * kPi * 625.0), 1.0, tol) << tol;
     EXPECT_LT(s.hamiltonian, tol);  // conserved exactly, discretely to the tolerance
     std::printf("sphere tol %.0e: Eb/(4 pi kB) - 1 = %.3e, L/(pi R) - 1 = %.3e, nodes %d\n", tol,
-                s.bending_energy / (4 * kPi * p.kB) - 1.0, s.arc_length / (kPi * 25.0) - 1.0, s.nodes);
+                s.bending_energy / (4 * kPi * p.kB) - 1.0, s.arc_length / (kPi * 25.0) - 1.0,
+                s.nodes);
   }
 }
 

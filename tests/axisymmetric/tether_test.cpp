@@ -60,8 +60,8 @@ TEST(Tether, LongTetherHasDerenyiForceAndRadius) {
     ASSERT_TRUE(s.converged) << s.reason;
     const double f = s.axial_force / f0 - 1.0;
     const double R = radius_at_height(s, 0.5 * opt.stop) / R0 - 1.0;
-    std::printf("tether 50 R0, tol %.0e: f/f0 - 1 = %+.3e, R(L/2)/R0 - 1 = %+.3e, nodes %d\n", tol, f, R,
-                s.nodes);
+    std::printf("tether 50 R0, tol %.0e: f/f0 - 1 = %+.3e, R(L/2)/R0 - 1 = %+.3e, nodes %d\n", tol,
+                f, R, s.nodes);
     EXPECT_LT(std::abs(f), 2e-6) << tol;
     EXPECT_LT(std::abs(R), 1e-6) << tol;
     if (tol == 1e-6) {
@@ -106,10 +106,12 @@ TEST(Tether, ForceControlPassesTheLimitPointAtTheDisplacementControlMaximum) {
   ASSERT_TRUE(fc.reached_stop) << fc.reason;
   ASSERT_EQ(fc.limit_points.size(), 1u);
   const int k = fc.limit_points[0];
-  const auto [Lf, ff] = vertex(fc.points[k - 1].inner_height, fc.points[k - 1].load, fc.points[k].inner_height,
-                               fc.points[k].load, fc.points[k + 1].inner_height, fc.points[k + 1].load);
-  std::printf("force maximum: displacement control %.6f f0 at %.4f R0, force control %.6f f0 at %.4f R0\n",
-              fd / f0, Ld / R0, ff / f0, Lf / R0);
+  const auto [Lf, ff] =
+      vertex(fc.points[k - 1].inner_height, fc.points[k - 1].load, fc.points[k].inner_height,
+             fc.points[k].load, fc.points[k + 1].inner_height, fc.points[k + 1].load);
+  std::printf(
+      "force maximum: displacement control %.6f f0 at %.4f R0, force control %.6f f0 at %.4f R0\n",
+      fd / f0, Ld / R0, ff / f0, Lf / R0);
   EXPECT_NEAR(ff / fd, 1.0, 1e-4);
   EXPECT_NEAR(Lf / Ld, 1.0, 2e-2);
   // On both paths the force is the reaction -2 pi lz, so under force control it must equal
@@ -129,8 +131,10 @@ void expect_force_is_energy_derivative(const Problem& base, double height) {
   const double h = 1e-3;
   SolveOptions so;
   so.tolerance = 1e-8;
-  const Solution sp = solve_axisymmetric(with_load(base, Load::inner_height, height + h), c.last, so);
-  const Solution sm = solve_axisymmetric(with_load(base, Load::inner_height, height - h), c.last, so);
+  const Solution sp =
+      solve_axisymmetric(with_load(base, Load::inner_height, height + h), c.last, so);
+  const Solution sm =
+      solve_axisymmetric(with_load(base, Load::inner_height, height - h), c.last, so);
   const Solution s0 = solve_axisymmetric(with_load(base, Load::inner_height, height), c.last, so);
   ASSERT_TRUE(sp.converged && sm.converged && s0.converged);
   const double dE = (sp.total_energy - sm.total_energy) / (2 * h);

@@ -44,9 +44,11 @@ void BM_PiezoFootprint(benchmark::State& state) {
   state.counters["footprint"] = footprint_radius(s, 0.1);
   state.counters["points"] = static_cast<double>(c.points.size());
   state.counters["nodes"] = s.nodes;
-  std::fprintf(stderr, "gamma %.2f phi %.0f deg tol %.0e: u(a) = %.6f nm, footprint %.5f nm, %zu points, %d nodes%s\n",
-               gamma, phi * 180.0 / std::numbers::pi, tol, u, footprint_radius(s, 0.1), c.points.size(), s.nodes,
-               c.reached_stop ? "" : " (stopped early)");
+  std::fprintf(stderr,
+               "gamma %.2f phi %.0f deg tol %.0e: u(a) = %.6f nm, footprint %.5f nm, %zu points, "
+               "%d nodes%s\n",
+               gamma, phi * 180.0 / std::numbers::pi, tol, u, footprint_radius(s, 0.1),
+               c.points.size(), s.nodes, c.reached_stop ? "" : " (stopped early)");
 }
 // {tension index, tolerance exponent, angle in degrees}
 BENCHMARK(BM_PiezoFootprint)

@@ -79,12 +79,13 @@ void BM_TetherCurve(benchmark::State& state) {
   state.counters["band_R_R0"] = mean_radius(s, 3.0 * R0, s.z[0] - 3.0 * R0) / R0;
   state.counters["nodes"] = s.nodes;
   // The counters table rounds to six digits; the self-convergence needs more.
-  std::fprintf(stderr,
-               "tol %.0e patch %.2f R0 %s: peak %.7f f0 at %.5f R0 (%d solves), lowest sampled after it "
-               "%.5f f0 at %.2f R0, at %.2f R0: %.8f f0, band radius %.6f R0, %zu points, %d nodes\n",
-               tol, patch / R0, hinged ? "hinged" : "clamped", m.force / f0, m.height / R0, m.solves,
-               under / f0, under_at / R0, s.z[0] / R0, s.axial_force / f0, mean_radius(s, 3.0 * R0, s.z[0] - 3.0 * R0) / R0,
-               c.points.size(), s.nodes);
+  std::fprintf(
+      stderr,
+      "tol %.0e patch %.2f R0 %s: peak %.7f f0 at %.5f R0 (%d solves), lowest sampled after it "
+      "%.5f f0 at %.2f R0, at %.2f R0: %.8f f0, band radius %.6f R0, %zu points, %d nodes\n",
+      tol, patch / R0, hinged ? "hinged" : "clamped", m.force / f0, m.height / R0, m.solves,
+      under / f0, under_at / R0, s.z[0] / R0, s.axial_force / f0,
+      mean_radius(s, 3.0 * R0, s.z[0] - 3.0 * R0) / R0, c.points.size(), s.nodes);
 }
 // {tolerance exponent, patch radius in 0.1 nm, hinged}: the 3D case's 5 nm patch at three
 // tolerances; the 3 nm (0.42 R0) patch of the first 3D trial; the 5 nm patch hinged.

@@ -25,15 +25,16 @@ enum class Where { interior, left_end, right_end };
 
 /// The problem, as callbacks on Eigen vectors (n = y.size(), n_p = p.size()).
 struct BvpSystem {
-  int n = 0;        ///< ODE dimension
-  int n_params = 0; ///< unknown constant parameters
+  int n = 0;         ///< ODE dimension
+  int n_params = 0;  ///< unknown constant parameters
   /// f(t, y, p) with its Jacobians fy (n x n) and fp (n x n_params).
   std::function<void(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& p, Where where,
                      Eigen::VectorXd& f, Eigen::MatrixXd& fy, Eigen::MatrixXd& fp)>
       rhs;
   /// g(y(0), y(1), p), m rows, with Jacobians (m x n, m x n, m x n_params).
   std::function<void(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, const Eigen::VectorXd& p,
-                     Eigen::VectorXd& g, Eigen::MatrixXd& ga, Eigen::MatrixXd& gb, Eigen::MatrixXd& gp)>
+                     Eigen::VectorXd& g, Eigen::MatrixXd& ga, Eigen::MatrixXd& gb,
+                     Eigen::MatrixXd& gp)>
       bc;
 };
 

@@ -42,9 +42,9 @@ struct CurvePoint {
   double inner_height = 0.0;  ///< z at the inner end (nm)
   double total_energy = 0.0;  ///< Solution::total_energy (pN nm)
   double bending_energy = 0.0;
-  double arc_length = 0.0;    ///< nm
-  double area = 0.0;          ///< nm^2
-  double max_error = 0.0;     ///< collocation error estimate
+  double arc_length = 0.0;  ///< nm
+  double area = 0.0;        ///< nm^2
+  double max_error = 0.0;   ///< collocation error estimate
   int nodes = 0;
   int newton_iterations = 0;
 };
@@ -53,8 +53,8 @@ struct Curve {
   std::vector<CurvePoint> points;
   std::vector<int> limit_points;  ///< indices i where the load turns between points i-1, i, i+1
   bool reached_stop = false;
-  std::string reason;             ///< why the path ended early
-  Solution last;                  ///< the last converged solution
+  std::string reason;               ///< why the path ended early
+  Solution last;                    ///< the last converged solution
   std::vector<Solution> solutions;  ///< one per point, if keep_solutions
 };
 

@@ -25,34 +25,104 @@ struct Dual {
   Dual(double value, int k) : v(value) { d[k] = 1.0; }  ///< the k-th independent variable
 };
 
-template <int N> Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) { Dual<N> c; c.v = a.v + b.v; c.d = a.d + b.d; return c; }
-template <int N> Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) { Dual<N> c; c.v = a.v - b.v; c.d = a.d - b.d; return c; }
-template <int N> Dual<N> operator-(const Dual<N>& a) { Dual<N> c; c.v = -a.v; c.d = -a.d; return c; }
-template <int N> Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) { Dual<N> c; c.v = a.v * b.v; c.d = a.d * b.v + b.d * a.v; return c; }
-template <int N> Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
+template <int N>
+Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) {
+  Dual<N> c;
+  c.v = a.v + b.v;
+  c.d = a.d + b.d;
+  return c;
+}
+template <int N>
+Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) {
+  Dual<N> c;
+  c.v = a.v - b.v;
+  c.d = a.d - b.d;
+  return c;
+}
+template <int N>
+Dual<N> operator-(const Dual<N>& a) {
+  Dual<N> c;
+  c.v = -a.v;
+  c.d = -a.d;
+  return c;
+}
+template <int N>
+Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) {
+  Dual<N> c;
+  c.v = a.v * b.v;
+  c.d = a.d * b.v + b.d * a.v;
+  return c;
+}
+template <int N>
+Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> c;
   c.v = a.v / b.v;
   c.d = (a.d - c.v * b.d) / b.v;
   return c;
 }
-template <int N> Dual<N> operator+(const Dual<N>& a, double b) { Dual<N> c = a; c.v += b; return c; }
-template <int N> Dual<N> operator+(double b, const Dual<N>& a) { return a + b; }
-template <int N> Dual<N> operator-(const Dual<N>& a, double b) { Dual<N> c = a; c.v -= b; return c; }
-template <int N> Dual<N> operator-(double b, const Dual<N>& a) { return -a + b; }
-template <int N> Dual<N> operator*(const Dual<N>& a, double b) { Dual<N> c; c.v = a.v * b; c.d = a.d * b; return c; }
-template <int N> Dual<N> operator*(double b, const Dual<N>& a) { return a * b; }
-template <int N> Dual<N> operator/(const Dual<N>& a, double b) { return a * (1.0 / b); }
-template <int N> Dual<N> operator/(double a, const Dual<N>& b) { return Dual<N>(a) / b; }
+template <int N>
+Dual<N> operator+(const Dual<N>& a, double b) {
+  Dual<N> c = a;
+  c.v += b;
+  return c;
+}
+template <int N>
+Dual<N> operator+(double b, const Dual<N>& a) {
+  return a + b;
+}
+template <int N>
+Dual<N> operator-(const Dual<N>& a, double b) {
+  Dual<N> c = a;
+  c.v -= b;
+  return c;
+}
+template <int N>
+Dual<N> operator-(double b, const Dual<N>& a) {
+  return -a + b;
+}
+template <int N>
+Dual<N> operator*(const Dual<N>& a, double b) {
+  Dual<N> c;
+  c.v = a.v * b;
+  c.d = a.d * b;
+  return c;
+}
+template <int N>
+Dual<N> operator*(double b, const Dual<N>& a) {
+  return a * b;
+}
+template <int N>
+Dual<N> operator/(const Dual<N>& a, double b) {
+  return a * (1.0 / b);
+}
+template <int N>
+Dual<N> operator/(double a, const Dual<N>& b) {
+  return Dual<N>(a) / b;
+}
 
-template <int N> Dual<N> sin(const Dual<N>& a) { Dual<N> c; c.v = std::sin(a.v); c.d = std::cos(a.v) * a.d; return c; }
-template <int N> Dual<N> cos(const Dual<N>& a) { Dual<N> c; c.v = std::cos(a.v); c.d = -std::sin(a.v) * a.d; return c; }
-template <int N> Dual<N> tanh(const Dual<N>& a) {
+template <int N>
+Dual<N> sin(const Dual<N>& a) {
+  Dual<N> c;
+  c.v = std::sin(a.v);
+  c.d = std::cos(a.v) * a.d;
+  return c;
+}
+template <int N>
+Dual<N> cos(const Dual<N>& a) {
+  Dual<N> c;
+  c.v = std::cos(a.v);
+  c.d = -std::sin(a.v) * a.d;
+  return c;
+}
+template <int N>
+Dual<N> tanh(const Dual<N>& a) {
   Dual<N> c;
   c.v = std::tanh(a.v);
   c.d = (1.0 - c.v * c.v) * a.d;
   return c;
 }
-template <int N> Dual<N> sqrt(const Dual<N>& a) {
+template <int N>
+Dual<N> sqrt(const Dual<N>& a) {
   Dual<N> c;
   c.v = std::sqrt(a.v);
   c.d = a.d / (2.0 * c.v);
@@ -61,6 +131,9 @@ template <int N> Dual<N> sqrt(const Dual<N>& a) {
 
 /// The value of a double or a dual, for code templated on the scalar.
 inline double value_of(double a) { return a; }
-template <int N> double value_of(const Dual<N>& a) { return a.v; }
+template <int N>
+double value_of(const Dual<N>& a) {
+  return a.v;
+}
 
 }  // namespace memshell::axisymmetric

@@ -27,18 +27,18 @@ BvpSolution refine_solution(const BvpSystem& sys, const BvpSolution& s, const Ei
                             double tol);
 
 struct AdaptiveOptions {
-  double tolerance = 1e-8;   ///< on collocation_error
+  double tolerance = 1e-8;  ///< on collocation_error
   int max_nodes = 40000;
   int max_refinements = 30;
   NewtonOptions newton;
 };
 
 struct AdaptiveReport {
-  bool converged = false;       ///< Newton converged and the error is below the tolerance
-  double max_error = 0.0;       ///< max collocation_error at the end
-  int refinements = 0;          ///< mesh refinements made
-  int newton_iterations = 0;    ///< summed over all meshes
-  double residual = 0.0;        ///< Newton's last max |R|
+  bool converged = false;     ///< Newton converged and the error is below the tolerance
+  double max_error = 0.0;     ///< max collocation_error at the end
+  int refinements = 0;        ///< mesh refinements made
+  int newton_iterations = 0;  ///< summed over all meshes
+  double residual = 0.0;      ///< Newton's last max |R|
 };
 
 /// Newton, error estimate, refinement, until the error is below opt.tolerance.

@@ -52,8 +52,8 @@ struct Problem {
   double tension = 0.0;   ///< reservoir tension gamma (pN/nm), >= 0
   double pressure = 0.0;  ///< pressure difference p (pN/nm^2), inflating for p > 0
   SpontaneousCurvature H0;
-  End inner;              ///< s = 0
-  End outer;              ///< s = L
+  End inner;  ///< s = 0
+  End outer;  ///< s = L
   /// Initial-guess radius for a closed (pole-pole) surface (nm); 0: 2 gamma / p.
   double guess_radius = 0.0;
 };

@@ -19,10 +19,10 @@
 //   lr'  = Q^2/kB - Q sin(psi)/r + gamma - p r sin psi - 2 pi eta
 //   lz'  = 0                                 a' = 2 pi r           eta' = -2 r Q dH0/da
 //   Eb'  = 2 pi r Q^2 / kB   (bending energy)  V' = pi r^2 sin psi  (volume)
-// lz is the axial force: -2 pi lz is the force along +z transmitted across every circle
-// from the outer part to the inner part, so a rim at s = 0 pulled with force F has
-// lz = -F/(2 pi), and F = dE/dz of that rim (a tether's pulling force). For a cylinder of
-// radius R: Q = -kB/(2R) (psi = -pi/2), lr = 0, gamma = kB/(4R^2), F = 2 pi sqrt(kB gamma):
+// lz is the axial force: f = -2 pi lz is the force along +z that acts on the inner end
+// (a tether's pull), and since lz' = 0 the same axial force is carried across every circle;
+// a rim at s = 0 pulled with force F has lz = -F/(2 pi), and F = dE/dz of that rim. For a cylinder
+// of radius R: Q = -kB/(2R) (psi = -pi/2), lr = 0, gamma = kB/(4R^2), F = 2 pi sqrt(kB gamma):
 // Derenyi's R0 and f0.
 //
 // Poles (r = 0, sin psi = 0) are regular singular points: sin(psi)/r -> psi', so
@@ -48,9 +48,7 @@
 namespace memshell::axisymmetric {
 
 /// Components of the state vector y.
-enum StateIndex : int {
-  kPsi = 0, kR, kZ, kQ, kLr, kLz, kArea, kEta, kBend, kVol, kStateSize
-};
+enum StateIndex : int { kPsi = 0, kR, kZ, kQ, kLr, kLz, kArea, kEta, kBend, kVol, kStateSize };
 
 /// A Problem in scaled units (lengths / length, energies / kB) with its load parameter.
 struct ScaledProblem {

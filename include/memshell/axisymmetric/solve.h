@@ -32,12 +32,12 @@ struct Solution {
   double volume = 0.0;          ///< int pi r^2 dz (nm^3)
   double axial_force = 0.0;     ///< force along +z on the inner end, -2 pi lz (pN): a tether's pull
   double bending_energy = 0.0;  ///< int kB (H - H0)^2 dA (pN nm)
-  double gaussian_energy = 0.0; ///< kG int K dA = 2 pi kG (cos psi(0) - cos psi(L)) (pN nm)
-  double tension_energy = 0.0;  ///< gamma A (pN nm)
-  double pressure_work = 0.0;   ///< -p V (pN nm)
-  double total_energy = 0.0;    ///< the sum of the four (no work of end forces)
-  double hamiltonian = 0.0;     ///< max |Hm| over the mesh, scaled (a check: 0 on solutions)
-  double max_error = 0.0;       ///< the collocation error estimate reached
+  double gaussian_energy = 0.0;  ///< kG int K dA = 2 pi kG (cos psi(0) - cos psi(L)) (pN nm)
+  double tension_energy = 0.0;   ///< gamma A (pN nm)
+  double pressure_work = 0.0;    ///< -p V (pN nm)
+  double total_energy = 0.0;     ///< the sum of the four (no work of end forces)
+  double hamiltonian = 0.0;      ///< max |Hm| over the mesh, scaled (a check: 0 on solutions)
+  double max_error = 0.0;        ///< the collocation error estimate reached
   int nodes = 0;
   int newton_iterations = 0;
   int refinements = 0;
