@@ -23,8 +23,8 @@ void check_end(const End& e, const std::string& name) {
   } else {
     require(!e.r || (std::isfinite(*e.r) && *e.r > 0.0), name + ".r",
             "must be positive and finite");
-    require(e.r.has_value(), name + ".r",
-            "must be set on a rim (a rim of free radius needs a radius for the initial guess)");
+    require(e.r.has_value() || (std::isfinite(e.guess_r) && e.guess_r > 0.0), name + ".guess_r",
+            "must be positive on a rim whose radius r is free (the initial guess needs a radius)");
   }
   require(!e.z || std::isfinite(*e.z), name + ".z", "must be finite");
   require(!e.psi || std::isfinite(*e.psi), name + ".psi", "must be finite");
@@ -85,7 +85,8 @@ void validate_problem(const Problem& p) {
             "outer.psi", "must be pi with inner.psi = 0 on a closed surface");
   }
   if (!ip && !op) {
-    require(*p.outer.r > *p.inner.r, "outer.r", "must exceed inner.r (the meridian runs outwards)");
+    require(p.outer.r.value_or(p.outer.guess_r) > p.inner.r.value_or(p.inner.guess_r), "outer.r",
+            "must exceed inner.r (the meridian runs outwards)");
   }
 }
 

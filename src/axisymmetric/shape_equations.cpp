@@ -184,7 +184,7 @@ ScaledProblem scale_problem(const Problem& problem, Load load) {
     ell = std::sqrt(problem.kB / problem.tension);
   } else {
     for (const End* e : {&problem.inner, &problem.outer})
-      if (e->kind == End::Kind::rim && e->r) ell = std::max(ell, *e->r);
+      if (e->kind == End::Kind::rim) ell = std::max(ell, e->r.value_or(e->guess_r));
     if (ell == 0.0) ell = problem.guess_radius > 0.0 ? problem.guess_radius : 1.0;
   }
   sp.length = ell;
@@ -202,6 +202,7 @@ ScaledProblem scale_problem(const Problem& problem, Load load) {
   q.guess_radius = problem.guess_radius / ell;
   for (End* e : {&q.inner, &q.outer}) {
     if (e->r) *e->r /= ell;
+    e->guess_r /= ell;
     if (e->z) *e->z /= ell;
     e->radial_force *= ell / kB;
     e->axial_force *= ell / kB;

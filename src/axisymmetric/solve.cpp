@@ -73,7 +73,8 @@ BvpSolution initial_guess(const ScaledProblem& sp, int nodes) {
   } else {
     // A straight meridian between the two ends (a flat disk or annulus when both heights are
     // equal), tension in equilibrium: lr = gamma r / cos psi makes Hm = 0 with Q = H - H0.
-    const double r0 = ip ? 0.0 : *P.inner.r, r1 = op ? 0.0 : *P.outer.r;
+    const double r0 = ip ? 0.0 : P.inner.r.value_or(P.inner.guess_r);
+    const double r1 = op ? 0.0 : P.outer.r.value_or(P.outer.guess_r);
     const double z0 = P.inner.z.value_or(0.0), z1 = P.outer.z.value_or(z0);
     const double dr = r1 - r0, dz = z1 - z0;
     const double psi = std::atan2(dz, dr);

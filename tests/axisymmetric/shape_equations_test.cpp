@@ -198,6 +198,36 @@ TEST(ShapeEquations, SphereWithSpontaneousCurvature) {
   EXPECT_NEAR(s.H.minCoeff() * R, 1.0, 1e-7);
 }
 
+TEST(ShapeEquations, FreeRimRadiusSettlesWhereTheRadialForceBalancesTheTension) {
+  // A flat annulus whose outer rim is free in r and pulled outwards by a total radial force
+  // F: the tension gives lr = gamma r, the natural condition lr(L) = F / (2 pi), so the rim
+  // settles at r = F / (2 pi gamma), here 40 nm, from a guess at 30 nm.
+  Problem p;
+  p.kB = 20.0;
+  p.tension = 0.1;
+  p.inner.r = 5.0;
+  p.inner.z = 0.0;
+  p.inner.psi = 0.0;
+  p.outer.guess_r = 30.0;  // r free
+  p.outer.radial_force = 2.0 * kPi * 0.1 * 40.0;
+  p.outer.z = 0.0;
+  p.outer.psi = 0.0;
+  const Solution s = solve_axisymmetric(p);
+  ASSERT_TRUE(s.converged) << s.reason;
+  EXPECT_NEAR(s.r[s.nodes - 1], 40.0, 1e-9);
+  EXPECT_NEAR(s.arc_length, 35.0, 1e-9);
+  EXPECT_NEAR(s.area, kPi * (40.0 * 40.0 - 25.0), 1e-7);
+  // Without a guess radius the free rim is refused, naming the key.
+  Problem q = p;
+  q.outer.guess_r = 0.0;
+  try {
+    validate_problem(q);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "outer.guess_r");
+  }
+}
+
 TEST(ShapeEquations, InvalidProblemsNameTheKey) {
   Problem p = coated_annulus();
   p.kB = -1.0;

@@ -42,6 +42,7 @@ struct End {
   std::optional<double> z;    ///< height (nm), prescribed when set
   std::optional<double> psi;  ///< tangent angle (rad), prescribed when set; poles: 0 or pi
   double radial_force = 0.0;  ///< total force along +r on a free-r rim (pN)
+  double guess_r = 0.0;       ///< initial-guess radius of a rim whose r is free (nm)
   double axial_force = 0.0;   ///< total force along +z on a free-z rim (pN)
 };
 
