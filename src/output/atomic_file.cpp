@@ -1,5 +1,5 @@
 // Temp file "<name>.tmp.<pid>.<nonce>" beside the target, then std::filesystem::rename.
-// The nonce comes from std::random_device (no global counter, house rule 11), so that two
+// The nonce comes from std::random_device (no global counter), so that two
 // threads or processes writing the same target never share a temp file.
 
 #include "memshell/output/atomic_file.h"

@@ -22,7 +22,7 @@ template <class S>
 S ShearStabilisationTerm::invariant_density(const SurfaceInvariants<S>& s,
                                             const PointContext& c) const {
   // Reference tangents: from X, or gathered from the previous configuration through the
-  // element's control ids (no copy of the element's points: house rule 8).
+  // element's control ids (no copy of the element's points: kernels allocate nothing).
   Eigen::Vector3d A1, A2;
   if (metric_ == StabilisationMetric::reference || previous_.rows() == 0) {
     A1 = c.X.a1;

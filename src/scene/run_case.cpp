@@ -292,7 +292,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     // Arc length: the scene's numbers at parameter p. Interpolated between the start and stop
     // cases where they depend linearly on the parameter (loads, tension, kB, pressure, H0
     // values, constraint targets; checked at the midpoint), else rebuilt from the case at p
-    // (a coat radius, issue 7's "coat size": H0 at a point is a tanh of it). Rebuilding parses
+    // (a coat radius, the coat size: H0 at a point is a tanh of it). Rebuilding parses
     // the case and evaluates the fields, ~ms, three times per corrector iteration (p, p +- h
     // for dF/dp), so it is kept for the parameters that need it.
     const SceneParameters arc_from = scene.parameters(step_cases.front());

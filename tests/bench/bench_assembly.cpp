@@ -52,7 +52,7 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// CPU time of the process (all threads), s: on a shared machine the robust measure of
+/// CPU time of the process (all threads), s: when other processes share the cores the robust measure of
 /// single-thread work (wall time includes waiting for a core).
 double cpu_seconds() {
   timespec t{};

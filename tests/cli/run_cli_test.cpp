@@ -118,7 +118,7 @@ const char* kFailingDisk =
     "[[measure]]\ntype = \"displacement\"\nname = \"tip\"\npoint = [0.0, 0.0, 0.0]\n";
 
 TEST(RunCli, ImportedStlWithARimConditionAndARampedLoad) {
-  // Issue 5's newcomer path: an STL reconstruction (here a disk converted by `memshell mesh
+  // A newcomer's path: an STL reconstruction (here a disk converted by `memshell mesh
   // convert`; STL has no shared vertices, the reader welds them), a clamped rim chosen by
   // loop index, a point force ramped in three steps, and a series for ParaView.
   const fs::path dir = fresh_dir("stl");

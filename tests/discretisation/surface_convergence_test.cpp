@@ -1,4 +1,4 @@
-// Convergence of limit-surface integrals to the exact values of DESIGN.md, with observed
+// Convergence of limit-surface integrals to the exact values of docs/design.md, with observed
 // orders from three refinement levels (h halves from level to level). The bounds are the
 // measured orders (docs/convergence.md) minus a margin; see that page for the numbers.
 #include <gtest/gtest.h>

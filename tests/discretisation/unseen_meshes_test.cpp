@@ -1,4 +1,4 @@
-// "Meshes it has never seen" (issue 3, Done-when): refinement sequences of meshes that no
+// Meshes no other test has seen: refinement sequences of meshes that no
 // other test uses, with the default (normal) fit unless noted, and the errors of
 // area, int H^2 dA and int K dA (Gauss-Bonnet) against the exact values. Orders p are
 // in h ~ 1/sqrt(vertices): p_i = 2 log(e_i / e_{i+1}) / log(V_{i+1} / V_i). The bounds

@@ -1,5 +1,5 @@
 // The generic quadrature loop: Dual arithmetic, the chain rule against a direct
-// computation, and no heap allocation inside the loop (house rule 8).
+// computation, and no heap allocation inside the loop.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include "memshell/physics/pointwise_term.h"
 

@@ -1,5 +1,5 @@
 // The invariant fast path (surface_invariants.h) against the Dual<2, 15> reference through
-// surface_point (the formulation bending and Gaussian used before issue 8): same energy,
+// surface_point (the general formulation of bending and Gaussian): same energy,
 // gradient and Hessian of the element to round-off, on random synthetic elements.
 
 #include "memshell/physics/surface_invariants.h"

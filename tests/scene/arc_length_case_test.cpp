@@ -225,7 +225,7 @@ std::string vesicle_case(const std::string& continuation) {
 }
 
 TEST(ArcLengthCase, ClosedVesicleWithAreaAndVolumeConstraintsReachesTheLoadSteppingPoint) {
-  // Issue 7: arc length on a closed vesicle with global area and volume constraints. The
+  // Arc length on a closed vesicle with global area and volume constraints. The
   // start (H0 = 0.12) is one Newton solve from a mesh relaxed at H0 = 0.06, so the
   // stabilisation holds a large in-plane strain there. run_case used to re-reference the
   // start after it converged: that left it off the path (|F| = 5.6e-3 pN along soft in-plane

@@ -1,5 +1,5 @@
-// Branch switching by arc length (issue 7: "a symmetric setup that loses stability is
-// detected at the right step and (on request) switched to the broken-symmetry branch"):
+// Branch switching by arc length (a symmetric set-up that loses stability is
+// detected at the right step and, on request, switched to the broken-symmetry branch):
 // cases/vesicle_pear_branch.toml, the mirror-symmetric prolate (fixed area, v = 0.8) in H0.
 // The path crosses the pear bifurcation with the count going 0 -> 1 and dp/ds keeping its
 // sign; the crossing is located by re-solves and classified as a bifurcation; with

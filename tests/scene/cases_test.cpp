@@ -1,5 +1,5 @@
 // The example cases in cases/ all validate (with their meshes), and `memshell run`
-// behaves as DESIGN.md says: exit 2 with file:line for a bad case, a summary.json whose
+// behaves as docs/design.md says: exit 2 with file:line for a bad case, a summary.json whose
 // status agrees with the exit code otherwise.
 #include <gtest/gtest.h>
 

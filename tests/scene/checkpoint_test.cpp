@@ -1,4 +1,4 @@
-// Checkpoint file format and `--resume` (issues 4, 5): round trip, corrupt and truncated
+// Checkpoint file format and `--resume`: round trip, corrupt and truncated
 // files, a changed case refused, and an interrupted run resumed to the uninterrupted result.
 #include "memshell/scene/checkpoint.h"
 

@@ -1,9 +1,9 @@
-// Physics validation of the Helfrich vesicle solver through Scene + NewtonSolver (issue 4,
-// "Tests"): closed vesicles relaxing at fixed area and volume, Newton's convergence order,
+// Physics validation of the Helfrich vesicle solver through Scene + NewtonSolver:
+// closed vesicles relaxing at fixed area and volume, Newton's convergence order,
 // thread-count determinism of a real scene, the prolate branch at reduced volume 0.9, and
 // the bias of the shear stabilisation. docs/vesicles.md reports the numbers printed here.
 //
-// Conventions (DESIGN.md): w = kB (H - H0)^2 with kB = 2 kappa, so the sphere's bending
+// Conventions (docs/design.md): w = kB (H - H0)^2 with kB = 2 kappa, so the sphere's bending
 // energy is 4 pi kB = 8 pi kappa; L = E + lambda_A (A - A0) + lambda_V (V - V0), so the
 // tension is lambda_A and the pressure (inside - outside) is p = -lambda_V.
 //

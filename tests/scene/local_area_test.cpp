@@ -124,7 +124,7 @@ TEST(LocalArea, SphereWithSpontaneousCurvatureHasTheLaplaceMeanTension) {
   EXPECT_GT(spread, 0.0);
 }
 
-// The stability criterion of issue 4 (no oscillating multiplier), met by the weak form with
+// The stability criterion (no oscillating multiplier), met by the weak form with
 // the subgrid multiplier mesh: constraints.local_area_form = "weak" holds int N_a (J - 1) dA = 0
 // for the P1 hats N_a of the INPUT mesh while the displacement lives on the once-subdivided
 // control mesh (mesh.refine = 1; a Taylor-Hood-like pair, Bressan and Sangalli 2013).

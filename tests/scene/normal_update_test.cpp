@@ -4,7 +4,7 @@
 // full update; convergence inside a pass and the number of passes; the rigid-body anchors;
 // the refusals.
 //
-// Conventions (DESIGN.md): w = kB H^2 with kB = 2 kappa, the sphere's bending energy is
+// Conventions (docs/design.md): w = kB H^2 with kB = 2 kappa, the sphere's bending energy is
 // 4 pi kB; L = E + lambda_A (A - A0) - p V, so the Laplace law of the Helfrich sphere with
 // H0 = 0 is lambda_A = p R / 2 (tests/scene/helfrich_validation_test.cpp, test 1).
 #include <gtest/gtest.h>

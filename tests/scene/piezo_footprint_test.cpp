@@ -199,7 +199,7 @@ TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
   // edge 3 -> 16 nm) and two tensions by continuation; the Monge solution has the same four
   // conditions. Measured: u(a) 0.5 % below Monge (mostly the previous-step shear
   // stabilisation, mu = 2 gamma: 1.0 % at mu = 1, 0.45 % at mu = 0.12), footprint within
-  // 0.1 % (with the case file's rim penalty 10, session 9, CLI: -0.50 % / -0.42 % and
+  // 0.1 % (with the case file's rim penalty 10, CLI: -0.50 % / -0.42 % and
   // -0.01 % / -0.05 % at gamma = 0.1 / 0.05).
   const double a = 11, R = 100, kB = 30, phi = 5;
   const RunResult r = run_piezo({"mesh.outer=100.0", "mesh.edge_length=3.0", "mesh.edge_length_outer=16.0",
@@ -234,7 +234,7 @@ TEST(PiezoFootprintCase, RegularRimsHalveTheMongeDeficitAndTheRimNoise) {
   // 3 faces, so the limit rim has no tangent kinks (docs/cases/piezo_footprint.md, "Regular
   // rims"). Measured with the default rim penalty: u(a) 0.7253 against Monge 0.7274 (-0.29 %;
   // default rims 0.7234, -0.55 %), footprint 33.156 (-0.01 %), rim_range 4.3e-4 (default rims
-  // 1.3e-2); with the case file's penalty 10 (session 9, CLI): 0.7249 (-0.35 %), 33.169,
+  // 1.3e-2); with the case file's penalty 10 (CLI): 0.7249 (-0.35 %), 33.169,
   // 4.0e-4.
   const double a = 11, R = 100, kB = 30, phi = 5, gamma = 0.1;
   const RunResult r = run_piezo({"mesh.outer=100.0", "mesh.edge_length=3.0", "mesh.edge_length_outer=16.0",
@@ -396,7 +396,7 @@ TEST(PiezoFootprintCase, CaseFileRepeatsSeventyDegreesToTheConvergedPasses) {
 }
 
 TEST(PiezoFootprintCase, TangentialProjectionMakesSeventyDegreesIndependentOfMu) {
-  // Issue 4: the in-plane stabilisation must change the converged shape little, and less
+  // The in-plane stabilisation must change the converged shape little, and less
   // for smaller mu. The fast 70-degree set-up above, with the `initial` shear reference:
   // doubling mu (0.2 -> 0.4 pN/nm) lowers u(a) by 5.8 % when the term sees all motion
   // (9.055 -> 8.532 nm, E_b 15.83 -> 18.65 pN nm), and by 0.33 % when it sees only the
@@ -425,7 +425,7 @@ TEST(PiezoFootprintCase, TangentialProjectionMakesSeventyDegreesIndependentOfMu)
 }
 
 TEST(PiezoFootprintCase, DefaultStabilisationBiasAtSeventyDegreesIsSmallAndShrinksWithMu) {
-  // Issue 4 on the hardest open case: the default previous-step reference (one pass) on the
+  // The hardest open case: the default previous-step reference (one pass) on the
   // fast 70-degree set-up, mu = 0.1, 0.2 (the case's 2 gamma), 0.4 pN/nm. Measured u(a)
   // 9.764, 9.740, 9.665 nm (and 9.463 at 0.8): the change per doubling of mu shrinks with
   // mu (0.075 -> 0.024 nm), and at 2 gamma the answer is 0.25 % from mu = 0.1.

@@ -1,4 +1,4 @@
-// Tube constriction (issue 6 §2, issue 7, docs/cases/tube_constriction.md): the neck_shape
+// Tube constriction (docs/cases/tube_constriction.md): the neck_shape
 // moments on exact round and elliptic cylinders, the validation of the axial band keys of
 // band_pressure, and a coarse, short version of cases/tube_constriction.toml: a clamped
 // tube of radius R0 = ½√(kB/γ) (kB = 2κ, Derényi et al. 2002) squeezed by an inward

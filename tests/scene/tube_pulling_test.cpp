@@ -1,4 +1,4 @@
-// Tube pulling (issue 6 §1, docs/cases/tube_pulling.md): the tube_radius measure on exact
+// Tube pulling (docs/cases/tube_pulling.md): the tube_radius measure on exact
 // cylinders, the rigid displaced patch (select_controls.h), and a coarse, short version of
 // cases/tube_pulling.toml checked against Derényi et al. 2002 (f0 = 2π√(kB γ),
 // R0 = ½√(kB/γ), kB = 2κ) and against its own rescaled copy (the f ∝ √(kB γ),

@@ -215,7 +215,7 @@ struct AnchoredApex {
 };
 
 TEST(ArcLength, EveryPointIsAnEquilibriumOfTheProblemAsLeftWhenAPassFails) {
-  // Issue 7: arc length hands back points it continues from (hyperplane, secant), so each
+  // Arc length hands back points it continues from (hyperplane, secant), so each
   // must be an equilibrium of the problem as left, reference included. A failed relaxation
   // pass used to keep the point before it but not its reference (X already re-referenced):
   // that point was off the path by the whole anchor force, |F| = p. The start now gets the

@@ -219,7 +219,7 @@ TEST(Newton, ReportsNegativeEigenvaluesAtAConstrainedSaddle) {
   EXPECT_NEAR(st.multipliers[0], -2.0 * (s_factor - 1.0) / (s_factor * Hexagon::area()), 1e-12);
   // (Inertia control would shift the steps but, from an exactly flat start with zero
   // z-gradient, not leave the symmetric saddle: that needs a perturbation along the
-  // critical mode, i.e. branch switching, issue 7.)
+  // critical mode, i.e. branch switching.)
 }
 
 TEST(Newton, DependentConstraintsFailAsSingularAndKeepTheState) {

@@ -1,5 +1,5 @@
 #pragma once
-// Generic assembly of the discrete membrane problem (issue 4, "Assembly"): energy,
+// Generic assembly of the discrete membrane problem: energy,
 // free-dof gradient, constraint values and gradients, and the free-dof Hessian of the
 // Lagrangian L = E + sum_k lambda_k (G_k - G_k0) in a fixed upper-triangular CSC pattern.
 //
@@ -21,13 +21,13 @@
 // are bitwise identical for 1, 2, ... threads. Element energies go into per-(element, term)
 // slots and are summed serially in slot order for the same reason.
 //
-// Boundary conditions live in one place (house rule 9): scatter_local() drops the rows
+// Boundary conditions live in one place: scatter_local() drops the rows
 // and columns of fixed dofs when a local vector/matrix enters the global arrays
 // (elimination; the fixed values are written into the state by apply_fixed()).
 // Per-thread scratch is sized once per call; the element loop allocates nothing itself
 // (terms may, which is their business).
 //
-// Fused path (issue 8): an element whose terms all have a jet density
+// Fused path: an element whose terms all have a jet density
 // (Term::has_jet_density, every PointwiseTerm) is assembled by summing the jet gradients and
 // Hessians of all its terms at each quadrature point and applying the chain rule through
 // the basis once, as dense products with the element's basis matrix (assemble_fused); other

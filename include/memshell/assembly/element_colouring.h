@@ -2,7 +2,7 @@
 // Greedy colouring of elements such that two elements of one colour share no control
 // point. Elements of one colour can then scatter into global arrays concurrently without
 // races, and processing colours in a fixed order makes every global sum independent of
-// the thread count (bitwise-deterministic assembly, issue 4).
+// the thread count (bitwise-deterministic assembly).
 
 #include <vector>
 

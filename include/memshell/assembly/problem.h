@@ -14,7 +14,7 @@ namespace memshell::assembly {
 
 /// A term integrated over its domain (term->domain()): all elements, or only the listed
 /// ones (indices into the surface or boundary element vector of that domain).
-/// Non-owning: the scene owns the term (house rule 7) and must outlive the Assembler.
+/// Non-owning: the scene owns the term and must outlive the Assembler.
 struct TermBinding {
   const physics::Term* term = nullptr;
   std::optional<std::vector<int>> elements;

@@ -1,5 +1,5 @@
 #pragma once
-// The one-line progress bar of `memshell run` on a terminal (issue 5, "Progress"): step,
+// The one-line progress bar of `memshell run` on a terminal: step,
 // parameter, Newton iteration and relative residual, elapsed time and ETA, redrawn in place
 // with a carriage return. Log lines printed through log_sink() first clear the bar and
 // then redraw it, so messages and the bar never mix. Off a terminal the CLI does not use

@@ -1,5 +1,5 @@
 #pragma once
-// Errors that stay on in Release builds (house rule 10). The library throws; only the
+// Errors that stay on in Release builds. The library throws; only the
 // command line (src/cli) maps them to exit codes: InputError and MeshError -> 2,
 // ConvergenceError -> 3, anything else -> 1. The library never calls exit().
 
@@ -65,7 +65,7 @@ namespace detail {
 
 }  // namespace memshell
 
-/// Debug-only check for programming errors (house rule 10); compiled out with NDEBUG.
+/// Debug-only check for programming errors; compiled out with NDEBUG.
 #ifndef NDEBUG
 #define MEMSHELL_ASSERT(cond, msg)                                                   \
   do {                                                                               \

@@ -1,5 +1,5 @@
 #pragma once
-// A log sink passed down explicitly (house rule 11: no global logger). Library code
+// A log sink passed down explicitly. Library code
 // reports progress and warnings through a Log&; the CLI decides where it goes.
 
 #include <functional>

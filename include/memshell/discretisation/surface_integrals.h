@@ -3,7 +3,7 @@
 // physics terms do the same per element with gradients and Hessians):
 //   area = int dA,  volume = 1/3 int x . n dA (closed surfaces, outward n),
 //   willmore = int H^2 dA,  gaussian = int K dA,
-//   bending = int kB (H - H0)^2 dA + kG int K dA   (kB = 2 kappa; DESIGN.md).
+//   bending = int kB (H - H0)^2 dA + kG int K dA   (kB = 2 kappa; docs/design.md).
 
 #include <optional>
 

@@ -64,7 +64,7 @@ struct SurfacePoint {
 
 /// Computes the derived geometry from a jet.
 /// Sign: b_ab = a_a,b . n with n outward gives H = -1/R on a sphere; memshell's
-/// convention (DESIGN.md) is H = +1/R for the outward normal, so H = -1/2 a^ab b_ab
+/// convention (docs/design.md) is H = +1/R for the outward normal, so H = -1/2 a^ab b_ab
 /// with b_ab defined with the outward normal. We store curvature = -a_a,b . n so that
 /// H = 1/2 a^ab curvature_ab holds literally, and K = det(curvature)/det(a) is unaffected.
 template <class S>

@@ -1,5 +1,5 @@
 #pragma once
-// Per-element containers indexed by typed ids (house rule 5, after geometry-central's
+// Per-element containers indexed by typed ids (after geometry-central's
 // VertexData/FaceData). Sized once from the element count; indexing with the wrong kind
 // of id does not compile.
 

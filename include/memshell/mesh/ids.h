@@ -1,5 +1,5 @@
 #pragma once
-// Typed element handles (house rule 5, after geometry-central's Vertex/Face): a face index
+// Typed element handles: a face index
 // passed where a vertex index is expected does not compile.
 
 #include <cstdint>

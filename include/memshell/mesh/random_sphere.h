@@ -2,8 +2,7 @@
 // Random Delaunay sphere: random points on the sphere |x| = R triangulated as their convex
 // hull (for points on a sphere the hull faces are exactly the spherical Delaunay
 // triangles: a face's circumscribed plane circle is empty of other points). Used to test
-// the Loop discretisation on meshes with no structure at all (issue 3, "meshes it has
-// never seen"): valences typically 4..9, no regular pattern.
+// the Loop discretisation on meshes with no structure at all: valences typically 4..9, no regular pattern.
 //
 // The hull is a small incremental one (O(n^2), fine up to ~10^4 points) written here in
 // the mesh stage rather than with CGAL in mesh/io so that generator specs

@@ -1,5 +1,5 @@
 #pragma once
-// Atomic file replacement (DESIGN.md: "Files are written atomically (temp + rename)"):
+// Atomic file replacement (docs/design.md: "Files are written atomically (temp + rename)"):
 // readers such as ParaView or a plotting script polling history.csv see either the old
 // file or the complete new one, never a half-written file.
 

@@ -1,7 +1,7 @@
 #pragma once
 // The current area A = int da as a constraint quantity: assembly sums it over the surface
 // and imposes A = A0 with one Lagrange multiplier, which it reports as the tension
-// (DESIGN.md). The energy of this term is the area itself (nm^2), not an energy.
+// (docs/design.md). The energy of this term is the area itself (nm^2), not an energy.
 
 #include <string>
 

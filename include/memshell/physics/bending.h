@@ -1,7 +1,7 @@
 #pragma once
 // Helfrich bending energy (the paper's w = kB (H - H0)^2, Materials and Methods):
 //   E = int kB (H - H0)^2 da  over the current surface,
-// with kB = 2 kappa (kappa the classical modulus of (1/2) kappa (2H - 2H0)^2, DESIGN.md) and
+// with kB = 2 kappa (kappa the classical modulus of (1/2) kappa (2H - 2H0)^2, docs/design.md) and
 // H = +1/R on an outward sphere. kB and H0 are constants or per-quadrature-point fields
 // over the reference surface (a spontaneous-curvature coat, a stiffer region); the scene
 // evaluates the field (e.g. a tanh rim in radius or geodesic distance) at the reference

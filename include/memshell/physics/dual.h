@@ -4,11 +4,11 @@
 // density written once as a template over the scalar gives its exact value, gradient and
 // Hessian with respect to the jet; pointwise_term.h turns these into element gradients and
 // Hessians by the chain rule through the (linear) basis. This is what makes Newton's
-// tangent exact for every term (DESIGN.md, Solvers).
+// tangent exact for every term (docs/design.md, Solvers).
 //
 // Why a hand-written type instead of Eigen's AutoDiffScalar: a Hessian needs nested
 // AutoDiffScalar<Matrix<AutoDiffScalar<...>>>, whose inner derivative vectors are dynamic
-// (heap allocation in every operation, against house rule 8) or, when fixed-size, compute
+// (heap allocation in every operation, against the rule that kernels allocate nothing) or, when fixed-size, compute
 // all 18 x 18 second derivatives without using the symmetry of the product rule. Here every
 // operation is a fixed-size rank-1/rank-2 update (h = a.v b.h + b.v a.h + a.g b.g^T +
 // b.g a.g^T) of the packed upper triangle only, there is no allocation, gradient-only

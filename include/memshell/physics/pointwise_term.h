@@ -1,5 +1,5 @@
 #pragma once
-// The one quadrature loop shared by every physics term (house rule 7: the pointwise density
+// The one quadrature loop shared by every physics term (the pointwise density
 // sits apart from the quadrature loop, after MFEM's EvalW / AssembleH split).
 //
 // At a quadrature point every geometric quantity is a function of the 18-number jet
@@ -12,7 +12,7 @@
 //   g_i  = sum_q w sum_k B(i,k) df/dj_(3k+.)                              (3-vector blocks)
 //   H_ij = sum_q w sum_(k,l) B(i,k) B(j,l) d2f/dj_(3k+.) dj_(3l+.)        (3x3 blocks).
 // The derivatives df/dj, d2f/dj2 are exact, from Dual numbers (dual.h). Nothing here
-// allocates: all scratch is fixed-size (house rule 8).
+// allocates: all scratch is fixed-size.
 //
 // A term is a small class deriving from PointwiseTerm<Derived> that supplies
 //   template <class S> S density(const discretisation::Jet<S>& x, const PointContext& c) const;

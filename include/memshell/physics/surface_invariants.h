@@ -13,7 +13,7 @@
 // jet components a_1 .. a_22 they depend on.
 //
 // Why: differentiating f through the jet with Dual<2, 15> numbers forms a 120-entry Hessian
-// triangle in every one of the ~40 products of surface_point (issue 8 profile: 57 us of a
+// triangle in every one of the ~40 products of surface_point (profile: 57 us of a
 // 60 us bending element Hessian). Here f is differentiated with Dual<2, 6> (21-entry
 // triangles, a dozen operations) and the rest is exact calculus on polynomials: for
 // jet variables u,

@@ -1,6 +1,6 @@
 #pragma once
 // An in-plane regularisation that sees only the tangential motion of the control points
-// (issue 4, "a projection onto tangential motion"; Sauer, Duong, Mandadapu & Steigmann
+// (Sauer, Duong, Mandadapu & Steigmann
 // 2017, J Comput Phys 330, their projected schemes 'P': the stabilisation acts on the
 // in-plane motion only, so it does not change the shape equation).
 //

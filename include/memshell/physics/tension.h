@@ -1,6 +1,6 @@
 #pragma once
 // Surface tension of a membrane tied to a lipid reservoir: E = gamma * (current area),
-// i.e. the grand potential of the reservoir at tension gamma (DESIGN.md, tether force
+// i.e. the grand potential of the reservoir at tension gamma (docs/design.md, tether force
 // f0 = 2 pi sqrt(kB gamma)).
 
 #include <string>

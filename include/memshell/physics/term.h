@@ -1,5 +1,5 @@
 #pragma once
-// The interface every physics term implements (house rule 7; after MFEM's
+// The interface every physics term implements (after MFEM's
 // NonlinearFormIntegrator): energy, gradient and Hessian on one element's control points.
 // Assembly is generic over it. A term's pointwise density lives apart from the
 // quadrature loop (see pointwise_term.h). Terms are held by unique_ptr in the scene,

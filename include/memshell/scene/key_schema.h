@@ -1,5 +1,5 @@
 #pragma once
-// Declarative key schema for case files (house rule 12, after deal.II's ParameterHandler):
+// Declarative key schema for case files:
 // every case-file section declares its keys once — type, default, unit, range, allowed
 // values, help — and then reads its own table through a Section, which rejects unknown
 // keys (suggesting the nearest valid one), wrong types, missing required keys and

@@ -1,6 +1,5 @@
 #pragma once
-// Normal-only Newton updates on closed surfaces (solver.update = "normal"; issue 8 "error
-// against run time", issue 4 "a projection onto tangential motion"; docs/solver.md
+// Normal-only Newton updates on closed surfaces (solver.update = "normal"; docs/solver.md
 // "Normal-only updates on closed surfaces").
 //
 // The Helfrich energy has no in-plane stiffness: tangential motions of the control points

@@ -4,7 +4,7 @@
 // steps/*.vtp, final meshes). The command line (src/cli/run_command.cpp) only loads the
 // case, prepares RunSettings and maps the result to an exit code.
 //
-// Contract for the implementation (DESIGN.md, "Command-line contract"):
+// Contract for the implementation (docs/design.md, "Command-line contract"):
 //  - checks that need the mesh (validate_case_mesh) run before any solving and throw
 //    InputError (exit 2);
 //  - each converged step is appended to history.csv and summary.json at once (atomic

@@ -1,8 +1,8 @@
 #pragma once
 // The scene: everything a case file asks for, built once per mesh and then only re-tuned
-// along a continuation (DESIGN.md "Architecture": case file -> Scene -> ... -> Solver).
+// along a continuation (docs/design.md "Architecture": case file -> Scene -> ... -> Solver).
 //
-// What a Scene holds (house rule 7: only the terms the case needs, by unique_ptr):
+// What a Scene holds (only the terms the case needs, by unique_ptr):
 //  - the LoopSurface of the case mesh (fit per mesh.fit, mesh.refine global subdivisions);
 //  - the physics terms: bending kB (H - H0)^2 (kB = 2 kappa) always; Gaussian kG K if kG != 0
 //    in any step; tension gamma A if gamma != 0 in any step; pressure if p != 0; the loads;

@@ -1,5 +1,5 @@
 #pragma once
-// Stability of a converged continuation step (issue 7): the smallest eigenpairs of the
+// Stability of a converged continuation step: the smallest eigenpairs of the
 // constrained Hessian (solver/eigen_analysis.h), and, between two steps whose inertia
 // differs, the critical point located by re-solving inside the step and classified
 // (solver/critical_points.h). run_case calls these; docs/stability.md has the story.

@@ -1,5 +1,5 @@
 #pragma once
-// Pseudo-arc-length continuation in one scalar parameter p (issue 7, "Continuation"; Keller
+// Pseudo-arc-length continuation in one scalar parameter p (Keller
 // 1977, "Numerical solution of bifurcation and nonlinear eigenvalue problems"; the bordering
 // algorithm of Keller 1983 / Allgower & Georg 2003, sec. 10.3): follow the equilibrium path
 // F(u, lambda; p) = 0 through limit points, where p turns back and load stepping in p
@@ -73,7 +73,7 @@
 // behind this object's back. Why: the path is continued from that point (hyperplane, secant,
 // the next predictor). A point that is re-referenced without a converged re-solve is not on
 // the path of the re-referenced problem, and every corrector from it must first do that
-// re-solve. Measured (issue 7, the pear case of docs/stability.md with a pole force, level 2):
+// re-solve. Measured (the pear case of docs/stability.md with a pole force, level 2):
 // re-referencing the start point, solved in one Newton solve from a mesh relaxed at another
 // H0, left |F| = 5.6e-3 pN (1.4e-4 relative) along soft in-plane modes; the corrector's full
 // steps (|du| = 1.5 nm, dp = -0.017) were all cut to 1/64 and no step down to ds = 6e-6

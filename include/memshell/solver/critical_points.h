@@ -1,7 +1,7 @@
 #pragma once
-// Critical points of a continuation in one parameter p (issue 7, "detect where an eigenvalue
-// crosses zero between steps; locate the critical point by bisection on the step;
-// classify as limit point or bifurcation").
+// Critical points of a continuation in one parameter p: where an eigenvalue
+// crosses zero between steps, the critical point is located by bisection on the step and
+// classified as a limit point or a bifurcation.
 //
 // Detection: between two converged steps a and b, the number of negative eigenvalues of
 // the constrained Hessian changes (KktSolver::constrained_inertia), or, if a count is not

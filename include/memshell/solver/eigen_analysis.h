@@ -1,5 +1,5 @@
 #pragma once
-// Smallest eigenpairs of the constrained Hessian at a converged state (issue 7, stability).
+// Smallest eigenpairs of the constrained Hessian at a converged state.
 //
 // The constrained Hessian is the Hessian K of the Lagrangian L = E + sum_k lambda_k G_k on
 // the free dofs (fixed dofs already eliminated by the assembler) restricted to the tangent

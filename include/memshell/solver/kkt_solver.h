@@ -1,5 +1,5 @@
 #pragma once
-// The Newton system of the constrained problem (issue 4, "indefinite path"):
+// The Newton system of the constrained problem:
 //
 //     [ K    C ] [ dx ]     [ r_x ]      K   = free Hessian of L = E + sum_k lambda_k (G_k - G_k0)
 //     [ C^T  0 ] [ dl ] = - [ r_c ],     C   = n x m constraint gradients dG_k/du (dense)

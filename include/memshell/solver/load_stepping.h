@@ -1,10 +1,10 @@
 #pragma once
-// Adaptive load stepping (issue 4): ramp a scalar parameter p from start to end, solving
+// Adaptive load stepping: ramp a scalar parameter p from start to end, solving
 // for equilibrium with Newton at each value. The step dp grows by `growth` after an easy
 // step (Newton iterations <= easy_iterations), and is cut by `cutback` after a failed
 // one, which is retried from the last converged state. If |dp| falls below min_step the
 // ramp stops with the reason of the last Newton failure; `state` then holds the last
-// converged state (issue 4: "the last converged state kept"), ready for output or a
+// converged state, ready for output or a
 // restart (State is a plain value: checkpointing is copying it).
 //
 // Predictor: with `extrapolate`, the first Newton iterate at p_{k+1} is the secant
@@ -19,7 +19,7 @@
 //
 // The parameter acts on the problem only through set_parameter (the scene sets H0, a
 // force, a fixed displacement through Assembler::set_fixed_value or a constraint target).
-// Limit points are not passed here: that is pseudo-arc-length continuation (issue 7).
+// Limit points are not passed here: that is pseudo-arc-length continuation.
 
 #include <functional>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// Newton's method with the exact tangent on an assembled problem (issue 4, "Newton
-// solver"). Unknowns: the free dofs u and the multipliers lambda of the global
+// Newton's method with the exact tangent on an assembled problem.
+// Unknowns: the free dofs u and the multipliers lambda of the global
 // constraints. Residual
 //     F(u, lambda) = [ dE/du + C lambda ;  G(u) - G0 ]      (pN ; constraint units)
 // and the Newton step solves the bordered system of KktSolver (with inertia control, so

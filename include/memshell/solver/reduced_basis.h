@@ -1,8 +1,7 @@
 #pragma once
 // A sparse basis N (n_free x n_columns) of a subspace of the free dofs, one column per
-// control point, for Newton solves restricted to u = u0 + N s (issue 8 "error against run
-// time", issue 4 "a projection onto tangential motion"; docs/solver.md "Normal-only updates
-// on closed surfaces"). Column j spans the free components of control point c_j along a
+// control point, for Newton solves restricted to u = u0 + N s (docs/solver.md "Normal-only
+// updates on closed surfaces"). Column j spans the free components of control point c_j along a
 // direction d_j (3-vector, xyz): N[free_index(3 c_j + k), j] = d_j[k] for the free k. The
 // direction is set per Newton solve (set_direction; e.g. the unit normal), and a column can
 // be held (hold: d_j = 0, s_j stays 0), so the sparsity pattern of the reduced Hessian

@@ -2,7 +2,7 @@
 // CHOLMOD wrapper for the symmetric free-dof Hessian K (upper-triangular CSC pattern
 // from assembly). The symbolic analysis (fill-reducing ordering, elimination tree,
 // supernodes) is done once in the constructor and reused for every numeric
-// factorisation of a matrix with the same pattern (issue 4; house rule 9).
+// factorisation of a matrix with the same pattern.
 //
 // Two methods:
 //  - supernodal LL^T (BLAS-3, the fast path): succeeds only if K + shift I is positive

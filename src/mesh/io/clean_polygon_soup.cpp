@@ -359,7 +359,7 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     ++comp_faces[c];
     comp_first[c] = t;
   }
-  // Outward normals on closed components (DESIGN.md): each closed component on its own,
+  // Outward normals on closed components (docs/design.md): each closed component on its own,
   // so that nested vesicles both point outward (orient_to_bound_a_volume would make the
   // inner one point inward, as the boundary of the enclosed solid).
   {
