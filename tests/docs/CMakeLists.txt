@@ -10,12 +10,10 @@ add_test(NAME provenance_patterns_leave_physics_alone
           --root ${PROJECT_SOURCE_DIR} tests/docs/provenance_samples/clean.txt)
 
 # The product (src, include, tests, tools, cases, docs, README.md, CMakeLists.txt) holds no
-# account of how it was made. Disabled until the comments in src/, include/ and tests/ are
-# rewritten: `tools/check-provenance --count` prints what is left per folder.
+# account of how it was made: `tools/check-provenance --count` prints any hit per folder.
 add_test(NAME provenance
   COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-provenance
           --root ${PROJECT_SOURCE_DIR})
-set_tests_properties(provenance PROPERTIES DISABLED TRUE)
 set_tests_properties(provenance provenance_patterns_find_every_sample
   provenance_patterns_leave_physics_alone PROPERTIES LABELS docs)
 
