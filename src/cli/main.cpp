@@ -32,6 +32,10 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--verbose", run.verbose,
                     "Also print every Newton iteration (residual, energy, step, linear-solve time)");
   run_cmd->add_option("--resume", run.resume, "Continue the run in this directory");
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "Delete the earlier results in the output directory when the run ends "
+                    "(default: kept, moved to DIR.old-N if this run succeeds, else this run "
+                    "goes to DIR.failed-N)");
 
   auto* mesh_cmd = app.add_subcommand("mesh", "Inspect, repair and convert meshes");
   mesh_cmd->require_subcommand(1);

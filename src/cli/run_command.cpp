@@ -1,21 +1,42 @@
 // `memshell run CASE.toml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet]
-// [--resume DIR]`:
-// load and validate the case (with overrides), create the output directory and hand
-// over to scene::run_case. Validation errors are InputErrors (exit 2, mapped in main).
+// [--resume DIR] [--overwrite]`:
+// load and validate the case (with overrides), stage the output directory
+// (output/run_directory.h: locked, written beside the target and published at the end) and
+// hand over to scene::run_case. Validation errors are InputErrors (exit 2, mapped in main).
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include <unistd.h>
 
 #include "memshell/cli/commands.h"
 #include "memshell/cli/progress_bar.h"
+#include "memshell/cli/stop_signals.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
+#include "memshell/output/run_directory.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/run_case.h"
 
 namespace memshell::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+bool same_directory(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec);
+}
+
+}  // namespace
 
 int run(const RunOptions& o) {
   const scene::LoadedCase loaded = scene::load_case(o.case_file, o.set);
@@ -23,22 +44,21 @@ int run(const RunOptions& o) {
 
   scene::RunSettings settings;
   // A resumed run writes into the directory it resumes unless --out says otherwise.
-  settings.out_dir = !o.out_dir.empty()            ? std::filesystem::path(o.out_dir)
-                     : !o.resume.empty()           ? std::filesystem::path(o.resume)
-                     : !c.output.directory.empty() ? std::filesystem::path(c.output.directory)
-                                                   : std::filesystem::path("out") / c.name;
+  const fs::path target = !o.out_dir.empty()            ? fs::path(o.out_dir)
+                          : !o.resume.empty()           ? fs::path(o.resume)
+                          : !c.output.directory.empty() ? fs::path(c.output.directory)
+                                                        : fs::path("out") / c.name;
   settings.threads = o.threads > 0 ? o.threads : c.solver.threads;
   settings.quiet = o.quiet;
   settings.resume = o.resume;
-  if (!o.resume.empty() && !std::filesystem::is_directory(o.resume))
+  if (!o.resume.empty() && !fs::is_directory(o.resume))
     throw InputError("no run directory to resume", o.resume, "--resume");
+  // Resuming into the directory resumed: the new files hold every earlier step (run_case
+  // carries them over), so they replace the earlier ones whatever the outcome.
+  const bool resume_in_place = !o.resume.empty() && same_directory(o.resume, target);
 
-  std::error_code ec;
-  const bool existed = std::filesystem::exists(settings.out_dir, ec);
-  std::filesystem::create_directories(settings.out_dir, ec);
-  if (ec || !std::filesystem::is_directory(settings.out_dir))
-    throw InputError("cannot create output directory: " + ec.message(), settings.out_dir.string(),
-                     "--out");
+  output::RunDirectory dir(target);
+  settings.out_dir = dir.staging();
 
   const LogLevel level = o.quiet     ? LogLevel::warning
                         : o.verbose ? LogLevel::debug
@@ -52,14 +72,46 @@ int run(const RunOptions& o) {
   }
   const Log log = bar ? bar->log_sink(level) : stderr_log(level);
   log.info("memshell run: case '" + c.name + "' (" + o.case_file + "), output in " +
-           settings.out_dir.string());
+           target.string() + " (written in " + dir.staging().string() + " until the run ends)");
+  for (const auto& p : dir.abandoned())
+    log.warning(p.string() + " holds the files of an earlier run into " + target.string() +
+                " that was killed; resume it (--resume " + p.string() + " --out " +
+                target.string() + ") or delete it");
+
+  // Where the files went, said in every outcome's last line.
+  auto publish = [&](output::RunOutcome outcome) {
+    const bool replace = resume_in_place || o.overwrite;
+    const bool had_results = dir.target_holds_results();
+    const fs::path where = dir.publish(outcome, replace);
+    if (where != target)
+      log.warning("the results already in " + target.string() + " are kept; this run's files are in " +
+                  where.string());
+    else if (had_results && !replace)
+      log.info("the earlier results of " + target.string() + " were moved beside it (" +
+               target.string() + ".old-<n>; --overwrite deletes them instead)");
+    return where;
+  };
+  const StopSignals signals;
+  settings.stop = signals.token();
   try {
     const scene::RunResult r = scene::run_case(loaded, settings, log);
+    const output::RunOutcome outcome = r.interrupted ? output::RunOutcome::interrupted
+                                       : r.converged ? output::RunOutcome::succeeded
+                                                     : output::RunOutcome::failed;
+    const fs::path where = publish(outcome);
+    log.info("results in " + where.string());
+    if (r.interrupted) return StopSignals::exit_code(r.stop_reason);
     return r.converged ? 0 : 1;
   } catch (const InputError&) {
-    // Rejected before any work (mesh-dependent checks): leave no empty directory behind.
-    if (!existed && std::filesystem::is_empty(settings.out_dir, ec))
-      std::filesystem::remove(settings.out_dir, ec);
+    // Rejected before any work (mesh-dependent checks): nothing to keep.
+    dir.discard();
+    throw;
+  } catch (const ConvergenceError& e) {
+    const fs::path where = publish(output::RunOutcome::failed);
+    throw ConvergenceError(replaced(e.what(), dir.staging().string(), where.string()), e.step(),
+                           e.residual());
+  } catch (const std::exception&) {
+    publish(output::RunOutcome::failed);
     throw;
   }
 }

@@ -69,8 +69,9 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 std::string summary_json(const RunSummary& s) {
-  if (s.status != "converged" && s.status != "failed")
-    throw Error("summary status must be \"converged\" or \"failed\", got \"" + s.status + "\"");
+  if (s.status != "converged" && s.status != "failed" && s.status != "interrupted")
+    throw Error("summary status must be \"converged\", \"failed\" or \"interrupted\", got \"" +
+                s.status + "\"");
   ordered_json j;
   j["status"] = s.status;
   j["reason"] = s.reason;

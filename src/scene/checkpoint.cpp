@@ -1,11 +1,19 @@
-// Checkpoint (de)serialisation: the version-4 byte format of checkpoint.h (versions 1-3
-// are still read: see there what each lacks).
+// Checkpoint (de)serialisation: the version-5 byte format of checkpoint.h.
+//
+// The checksum is boost's CRC-32 (boost/crc.hpp: header-only, and Boost is already a
+// dependency through CGAL, so nothing new is linked; zlib's crc32 computes the same IEEE
+// 802.3 polynomial but would add a link dependency to this stage). CRC-32 finds every burst
+// error up to 32 bits and any other corruption with probability 1 - 2^-32: enough against
+// flipped bytes and torn copies; it is no defence against deliberate tampering.
 #include "memshell/scene/checkpoint.h"
 
+#include <boost/crc.hpp>
+
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <system_error>
 #include <type_traits>
 
 #include "memshell/core/error.h"
@@ -16,8 +24,20 @@ namespace memshell::scene {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'S', 'H', 'C', 'K', 'P', 'T', '\0'};
-constexpr std::uint32_t kVersion = 4;
-constexpr std::uint32_t kOldestVersion = 1;
+constexpr std::uint32_t kVersion = 5;
+// magic, u32 version, u64 body size; the u32 CRC-32 follows the body.
+constexpr std::size_t kHeaderSize = sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t);
+constexpr std::size_t kCrcSize = sizeof(std::uint32_t);
+
+std::uint32_t crc32(const char* data, std::size_t n) {
+  boost::crc_32_type crc;
+  crc.process_bytes(data, n);
+  return crc.checksum();
+}
+
+[[noreturn]] void corrupt(const std::string& what, const std::string& file) {
+  throw InputError("corrupt checkpoint: " + what, file, "--resume");
+}
 
 class Writer {
  public:
@@ -50,9 +70,7 @@ class Reader {
  public:
   Reader(const std::string& b, std::string file) : b_(b), file_(std::move(file)) {}
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError("checkpoint is truncated or corrupt (" + what + " at byte " +
-                         std::to_string(pos_) + " of " + std::to_string(b_.size()) + ")",
-                     file_, "--resume");
+    corrupt(what + " at byte " + std::to_string(pos_) + " of " + std::to_string(b_.size()), file_);
   }
   void need(std::size_t n, const char* what) {
     if (n > b_.size() - pos_) fail(what);
@@ -81,6 +99,8 @@ class Reader {
     if (n > (b_.size() - pos_) / sizeof(double)) fail(what);
     std::memcpy(d, b_.data() + pos_, n * sizeof(double));
     pos_ += n * sizeof(double);
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isfinite(d[k])) fail(std::string("non-finite value in ") + what);
   }
   Eigen::MatrixX3d matrix(const char* what) {
     const std::size_t rows = u64(what), cols = u64(what);
@@ -103,6 +123,7 @@ std::string checkpoint_bytes(const Checkpoint& c) {
   Writer w;
   w.bytes().append(kMagic, sizeof kMagic);
   w.pod(kVersion);
+  w.u64(0);  // the body size, filled in below
   w.str(c.case_text);
   w.u64(c.next_step);
   w.matrix(c.state.x);
@@ -145,21 +166,48 @@ std::string checkpoint_bytes(const Checkpoint& c) {
   w.doubles(c.local_area_multipliers.data(), c.local_area_multipliers.size());
   w.u64(c.rim_multipliers.size());
   w.doubles(c.rim_multipliers.data(), c.rim_multipliers.size());
-  return std::move(w.bytes());
+  std::string& b = w.bytes();
+  const std::uint64_t body = b.size() - kHeaderSize;
+  std::memcpy(b.data() + sizeof kMagic + sizeof(std::uint32_t), &body, sizeof body);
+  w.pod(crc32(b.data(), b.size()));
+  return std::move(b);
 }
 
+namespace {
+
+/// The body size the header announces, after checking magic and version.
+/// @param[in] header  the first kHeaderSize bytes (fewer: truncated)
+std::uint64_t announced_body_size(const std::string& header, const std::string& file) {
+  if (header.size() < kHeaderSize)
+    corrupt("truncated header (" + std::to_string(header.size()) + " bytes)", file);
+  if (std::memcmp(header.data(), kMagic, sizeof kMagic) != 0)
+    corrupt("not a memshell checkpoint (bad magic)", file);
+  std::uint32_t version = 0;
+  std::memcpy(&version, header.data() + sizeof kMagic, sizeof version);
+  if (version != kVersion)
+    corrupt("format version " + std::to_string(version) + " is not supported (this build reads "
+            "version " + std::to_string(kVersion) + "; rerun the case to write a new one)",
+            file);
+  std::uint64_t body = 0;
+  std::memcpy(&body, header.data() + sizeof kMagic + sizeof version, sizeof body);
+  return body;
+}
+
+}  // namespace
+
 Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
-  Reader r(bytes, file);
-  r.need(sizeof kMagic, "magic");
-  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    throw InputError("not a memshell checkpoint (bad magic)", file, "--resume");
-  for (std::size_t i = 0; i < sizeof kMagic; ++i) r.pod<char>("magic");
-  const auto version = r.pod<std::uint32_t>("version");
-  if (version < kOldestVersion || version > kVersion)
-    throw InputError("checkpoint format version " + std::to_string(version) +
-                         " is not supported (this build reads versions " +
-                         std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) + ")",
-                     file, "--resume");
+  const std::uint64_t body = announced_body_size(bytes.substr(0, kHeaderSize), file);
+  if (body > bytes.size() || kHeaderSize + body + kCrcSize != bytes.size())
+    corrupt("size " + std::to_string(bytes.size()) + " bytes, the header announces " +
+                (body > bytes.size() ? std::string("more")
+                                     : std::to_string(kHeaderSize + body + kCrcSize)),
+            file);
+  std::uint32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - kCrcSize, kCrcSize);
+  if (stored != crc32(bytes.data(), bytes.size() - kCrcSize)) corrupt("checksum mismatch", file);
+  const std::string content = bytes.substr(0, bytes.size() - kCrcSize);
+  Reader r(content, file);
+  for (std::size_t i = 0; i < kHeaderSize; ++i) r.pod<char>("header");
   Checkpoint c;
   c.case_text = r.str("case text");
   c.next_step = r.u64("step index");
@@ -183,10 +231,8 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
     if (r.pod<std::uint8_t>("step record") != 0)
       s.negative_eigenvalues = r.pod<std::int32_t>("step record");
     if (r.pod<std::uint8_t>("step record") != 0) s.min_eigenvalue = r.pod<double>("step record");
-    if (version >= 2) {
-      s.smallest_eigenvalues.resize(r.u64("eigenvalues"));
-      r.doubles(s.smallest_eigenvalues.data(), s.smallest_eigenvalues.size(), "eigenvalues");
-    }
+    s.smallest_eigenvalues.resize(r.u64("eigenvalues"));
+    r.doubles(s.smallest_eigenvalues.data(), s.smallest_eigenvalues.size(), "eigenvalues");
     const std::size_t n_meas = r.u64("measures");
     for (std::size_t m = 0; m < n_meas; ++m) {
       std::string name = r.str("measure name");
@@ -195,29 +241,23 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file) {
     }
     c.records.push_back(std::move(s));
   }
-  if (version >= 2) {
-    const std::size_t n_critical = r.u64("critical points");
-    for (std::size_t k = 0; k < n_critical; ++k) {
-      output::CriticalPointRecord p;
-      p.step = r.pod<std::int32_t>("critical point");
-      p.parameter = r.pod<double>("critical point");
-      p.type = r.str("critical point type");
-      p.eigenvalue = r.pod<double>("critical point");
-      p.index = r.pod<std::int32_t>("critical point");
-      p.cosine = r.pod<double>("critical point");
-      p.located = r.pod<std::uint8_t>("critical point") != 0;
-      c.critical_points.push_back(std::move(p));
-    }
+  const std::size_t n_critical = r.u64("critical points");
+  for (std::size_t k = 0; k < n_critical; ++k) {
+    output::CriticalPointRecord p;
+    p.step = r.pod<std::int32_t>("critical point");
+    p.parameter = r.pod<double>("critical point");
+    p.type = r.str("critical point type");
+    p.eigenvalue = r.pod<double>("critical point");
+    p.index = r.pod<std::int32_t>("critical point");
+    p.cosine = r.pod<double>("critical point");
+    p.located = r.pod<std::uint8_t>("critical point") != 0;
+    c.critical_points.push_back(std::move(p));
   }
-  if (version >= 3) {
-    c.local_area_multipliers.resize(r.u64("local area multipliers"));
-    r.doubles(c.local_area_multipliers.data(), c.local_area_multipliers.size(),
-              "local area multipliers");
-  }
-  if (version >= 4) {
-    c.rim_multipliers.resize(r.u64("rim multipliers"));
-    r.doubles(c.rim_multipliers.data(), c.rim_multipliers.size(), "rim multipliers");
-  }
+  c.local_area_multipliers.resize(r.u64("local area multipliers"));
+  r.doubles(c.local_area_multipliers.data(), c.local_area_multipliers.size(),
+            "local area multipliers");
+  c.rim_multipliers.resize(r.u64("rim multipliers"));
+  r.doubles(c.rim_multipliers.data(), c.rim_multipliers.size(), "rim multipliers");
   if (!r.at_end()) r.fail("trailing bytes");
   return c;
 }
@@ -227,12 +267,33 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);  // (follows symlinks)
+  if (!fs::exists(st))
     throw InputError("no checkpoint to resume from (the run wrote none or the directory is "
                      "not a run directory)",
                      file.string(), "--resume");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Only a regular file has a size to check against the header before reading: a directory,
+  // a device (a link to /dev/zero) or a pipe is refused without reading from it.
+  if (!fs::is_regular_file(st)) corrupt("not a regular file", file.string());
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec) corrupt("cannot read its size: " + ec.message(), file.string());
+  std::ifstream in(file, std::ios::binary);
+  if (!in) corrupt("cannot be opened", file.string());
+  std::string header(kHeaderSize, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(kHeaderSize));
+  header.resize(static_cast<std::size_t>(in.gcount()));
+  const std::uint64_t body = announced_body_size(header, file.string());
+  if (body > size || kHeaderSize + body + kCrcSize != size)
+    corrupt("size " + std::to_string(size) + " bytes, the header announces " +
+                (body > size ? std::string("more") : std::to_string(kHeaderSize + body + kCrcSize)),
+            file.string());
+  std::string bytes = std::move(header);
+  bytes.resize(static_cast<std::size_t>(size));
+  in.read(bytes.data() + kHeaderSize, static_cast<std::streamsize>(size - kHeaderSize));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size - kHeaderSize)
+    corrupt("shorter than its size while being read", file.string());
   return parse_checkpoint(bytes, file.string());
 }
 

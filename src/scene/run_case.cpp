@@ -7,8 +7,11 @@
 //   residual is within tolerance), record the step (StepRecord, vtp) and rewrite
 //   summary.json + history.csv atomically.
 // A failed step writes status "failed" with the reason and throws ConvergenceError (exit 3);
-// the converged steps stay in history.csv and steps/. SIGINT/SIGTERM set a flag that is
-// checked between steps: the summary is written with status "failed" ("interrupted").
+// the converged steps stay in history.csv and steps/. A stop (RunSettings::stop, set by the
+// command line's signal handler) is read inside every Newton iteration, line search,
+// corrector and Lanczos operation: the Interrupted it throws unwinds to here, where the
+// outputs of the last converged step are already on disk; only the summary is rewritten,
+// with status "interrupted".
 // After every converged step out_dir/checkpoint.bin holds the state and the records
 // (checkpoint.h); --resume DIR restores them and continues at the next step.
 #include "memshell/scene/run_case.h"
@@ -18,7 +21,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
@@ -50,30 +52,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-// The one process-wide item here: a signal handler can only reach a static flag
-// (async-signal-safe); it is installed for the duration of run_case and restored after.
-volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
-
-class SignalGuard {
- public:
-  SignalGuard() {
-    g_stop_signal = 0;
-    old_int_ = std::signal(SIGINT, on_stop_signal);
-    old_term_ = std::signal(SIGTERM, on_stop_signal);
-  }
-  ~SignalGuard() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  void (*old_int_)(int) = SIG_DFL;
-  void (*old_term_)(int) = SIG_DFL;
-};
 
 std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buf[256];
@@ -173,6 +151,19 @@ Case case_at_parameter(const LoadedCase& loaded, double p) {
   return c;
 }
 
+// A file of the resumed run directory into the new one (a resumed run writes a complete
+// directory of its own): a hard link where the file system allows (no copy of large .vtp
+// files), else a copy. A missing file is left missing (the .pvd lists what the run wrote).
+void carry_over(const fs::path& from_dir, const fs::path& to_dir, const std::string& name) {
+  const fs::path from = from_dir / name, to = to_dir / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(from, ec) || fs::equivalent(from_dir, to_dir, ec)) return;
+  fs::remove(to, ec);
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw Error("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+}
+
 }  // namespace
 
 output::RunSummary initial_summary(const LoadedCase& loaded) {
@@ -255,7 +246,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     output::write_history(settings.out_dir / "history.csv", summary.steps);
   };
 
-  const SignalGuard signals;
+  std::size_t solving = 0;  // the step being solved (for the interrupted summary)
   try {
     Scene scene(step_cases.front(), m, step_cases, log);
     summary.active_terms = scene.active_terms();
@@ -274,6 +265,8 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     nopt.line_search = c.solver.line_search;
     nopt.trust_region = c.solver.trust_region;
     nopt.compute_inertia = c.solver.stability;
+    nopt.stop = settings.stop;
+    nopt.linear.stop = settings.stop;
     nopt.linear.inertia_control = c.solver.inertia_control;
     // Load scale for the relative residual: the bending force of one element, kB / h (pN).
     // Without it a start in exact equilibrium with no forces at all (a flat, tensionless
@@ -334,24 +327,13 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       const std::size_t local_area_points = scene.local_multiplier_values().size();
       if (resume->state.x.rows() != controls ||
           resume->state.multipliers.size() != scene.assembler().constraint_count() ||
-          (!resume->local_area_multipliers.empty() &&
-           resume->local_area_multipliers.size() != local_area_points) ||
-          (!resume->rim_multipliers.empty() &&
-           resume->rim_multipliers.size() != scene.rim_multiplier_values().size()))
+          resume->local_area_multipliers.size() != local_area_points ||
+          resume->rim_multipliers.size() != scene.rim_multiplier_values().size())
         throw InputError("checkpoint state does not fit the scene of this case",
                          (settings.resume / kCheckpointFile).string(), "--resume");
-      // Local area: continue with the converged multiplier field (a version-2 checkpoint
-      // has none: the field restarts at 0 and the next step's updates rebuild it).
-      if (!resume->local_area_multipliers.empty())
-        scene.set_local_multiplier_values(resume->local_area_multipliers);
-      else if (local_area_points > 0)
-        log.warning("the checkpoint holds no local area multipliers (older format): they "
-                    "restart at 0");
-      // Augmented rims: the same for their multipliers (version 3 and older have none).
-      if (!resume->rim_multipliers.empty())
-        scene.set_rim_multiplier_values(resume->rim_multipliers);
-      else if (scene.has_rim_multipliers())
-        log.warning("the checkpoint holds no rim multipliers (older format): they restart at 0");
+      // Local area and augmented rims: continue with the converged multiplier fields.
+      if (local_area_points > 0) scene.set_local_multiplier_values(resume->local_area_multipliers);
+      if (scene.has_rim_multipliers()) scene.set_rim_multiplier_values(resume->rim_multipliers);
       first_step = resume->next_step;
       summary.steps = resume->records;
       summary.critical_points = resume->critical_points;
@@ -408,18 +390,23 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           char name[64];
           std::snprintf(name, sizeof name, "steps/step_%04d.vtp", static_cast<int>(k));
           pvd.emplace_back(c.continuation.values[k], name);
+          carry_over(settings.resume, settings.out_dir, name);
         }
+      // The new directory is complete from the start: the earlier steps' series and the
+      // checkpoint to resume from again, whatever happens to the next step.
+      output::write_pvd(settings.out_dir / "result.pvd", pvd);
+      write_checkpoint(settings.out_dir / kCheckpointFile, *resume);
       if (first_step > 0) {
         previous = scene.parameters(step_cases[first_step - 1]);
         scene.apply_case(step_cases[first_step - 1]);
         scene.set_reference_configuration(state.x);
       }
       if (first_step == n_steps) {
+        for (const auto& format : c.output.formats)
+          carry_over(settings.resume, settings.out_dir, "final." + format);
         summary.status = "converged";
         summary.reason = "";
-        output::write_pvd(settings.out_dir / "result.pvd", pvd);
         write_outputs();
-        write_checkpoint(settings.out_dir / kCheckpointFile, *resume);
       }
     }
 
@@ -585,6 +572,8 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     double arc_step_start_parameter = arc_p0;  // the parameter of step_start below
     for (std::size_t i = first_step; arc_length || i < n_steps; ++i) {
       const auto ts = Clock::now();
+      solving = i;
+      settings.stop.throw_if_stopped();
       if (arc_switch) {
         // Keller's branch switching (arc_length.h): the first predictor moves along the mode
         // by `branch_amplitude` mean edge lengths (largest control-point component).
@@ -693,6 +682,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       bool rim_pending = scene.has_rim_multipliers() && !rim_error.met;
       int rim_updates = 0;
       while (stab_pending || area_pending || rim_pending) {
+        settings.stop.throw_if_stopped();
         if (stab_pending) {
           scene.set_reference_configuration(state.x);
           if (scene.rereferences_state()) assembly::Assembler::rereference(state);
@@ -791,7 +781,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         const auto te = Clock::now();
         stability = analyse_state(scene.assembler(), state, step_parameter,
                                   last.inertia.known() ? last.inertia.negative : -1,
-                                  c.solver.eigenvalues);
+                                  c.solver.eigenvalues, settings.stop);
         eigen_seconds = seconds_since(te);
         if (stability->pairs.inactive_dofs > 0 && !warned_inactive) {
           warned_inactive = true;
@@ -886,7 +876,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
               if (scene.rereferences_state()) assembly::Assembler::rereference(state);
               stability = analyse_state(scene.assembler(), state, step_parameter,
                                         last.inertia.known() ? last.inertia.negative : -1,
-                                        c.solver.eigenvalues);
+                                        c.solver.eigenvalues, settings.stop);
               log.info("branch switch at step " + std::to_string(i) + fmt(": along %+.0f x mode 0", bs.sign) +
                        ", negative eigenvalues now " + std::to_string(stability->sample.negative) +
                        fmt(", energy %.8g pN nm", last.energy.total));
@@ -1099,15 +1089,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
                                    : std::string()) +
                fmt("  %.2f s", seconds_since(ts)));
       report(true);
-      if (g_stop_signal != 0 && !last_step) {
-        summary.status = "failed";
-        summary.reason = "interrupted by signal " + std::to_string(g_stop_signal) + " after step " +
-                         std::to_string(i);
-        write_outputs();
-        log.warning(summary.reason + "; summary written to " +
-                    (settings.out_dir / "summary.json").string());
-        result.converged = false;
-        return result;
+      if (!last_step) {
+        solving = i + 1;
+        settings.stop.throw_if_stopped();
       }
       if (settings.max_steps > 0 && i + 1 >= settings.max_steps && !last_step) {
         summary.status = "failed";
@@ -1119,6 +1103,18 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       }
       if (last_step) break;  // (arc length: the loop has no step count of its own)
     }
+  } catch (const Interrupted& stop) {
+    // Everything of the converged steps is on disk (each was written when it converged);
+    // the step being solved is dropped.
+    summary.status = "interrupted";
+    summary.reason = "interrupted by signal " + std::to_string(stop.reason()) + " during step " +
+                     std::to_string(solving) + "; converged steps kept: " +
+                     std::to_string(summary.steps.size());
+    write_outputs();
+    log.warning(summary.reason);
+    result.interrupted = true;
+    result.stop_reason = stop.reason();
+    return result;
   } catch (const ConvergenceError&) {
     throw;
   } catch (const InputError&) {
@@ -1133,7 +1129,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     throw;
   }
   result.converged = true;
-  log.info("results in " + settings.out_dir.string() + ": summary.json, history.csv, result.pvd" +
+  log.info("results written: summary.json, history.csv, result.pvd" +
            fmt(" (%.2f s)", summary.wall_time_s));
   return result;
 }

@@ -10,7 +10,8 @@
 namespace memshell::scene {
 
 StateStability analyse_state(const assembly::Assembler& assembler, const assembly::State& state,
-                             double parameter, int negative, int count) {
+                             double parameter, int negative, int count,
+                             const StopToken& stop) {
   StateStability out;
   out.sample.parameter = parameter;
   out.sample.negative = negative;
@@ -18,7 +19,7 @@ StateStability analyse_state(const assembly::Assembler& assembler, const assembl
   assembly::SystemValues v = assembler.make_values();
   assembler.assemble(state, assembly::AssemblyRequest{true, true}, v);
   out.pairs = solver::smallest_eigenpairs(assembler.pattern(), v.hessian, v.constraint_gradients,
-                                          {.count = count});
+                                          {.count = count, .stop = stop});
   solver::KktSolver kkt(assembler.pattern());
   out.negative_here = kkt.constrained_inertia(v.hessian, v.constraint_gradients).negative;
   if (out.pairs.ok) out.sample.eigenvalues = out.pairs.values;
@@ -87,7 +88,8 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
       const solver::NewtonResult nr = newton.solve(trial);
       if (!nr.converged()) return std::nullopt;
       StateStability st =
-          analyse_state(assembler, trial, t, nr.inertia.known() ? nr.inertia.negative : -1, count);
+          analyse_state(assembler, trial, t, nr.inertia.known() ? nr.inertia.negative : -1, count,
+                        options.stop);
       kept.push_back({t, trial, st});
       return st.sample;
     };

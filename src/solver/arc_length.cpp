@@ -150,6 +150,8 @@ class ArcLengthCorrector {
         return fail(NewtonStatus::max_iterations,
                     "no convergence in " + std::to_string(max_iterations) +
                         fmt(" corrector iterations (relative residual %.3g)", norm / ref));
+      // A stop unwinds to the caller's converged point (s is only the corrector's iterate).
+      o_.stop.throw_if_stopped();
       Eigen::MatrixXd rhs(n + m, 2);
       rhs.col(0) = r;
       rhs.col(1) = dF_dp(s, p);
@@ -189,6 +191,7 @@ class ArcLengthCorrector {
       assembly::State trial = s;
       double p_trial = p;
       for (; alpha >= 1.0 / 64.0; alpha *= 0.5) {
+        o_.stop.throw_if_stopped();
         trial.x = s.x;
         a_.add_to_free(du, alpha, trial.x);
         if (m > 0) trial.multipliers = s.multipliers + alpha * dl;

@@ -38,7 +38,8 @@ Eigen::VectorXd symmetric_product(const assembly::SparsePattern& p, const Eigen:
 class BorderedShiftSolve {
  public:
   using Scalar = double;
-  BorderedShiftSolve(const SparseCholesky& f, const Eigen::MatrixXd& c) : f_(f) {
+  BorderedShiftSolve(const SparseCholesky& f, const Eigen::MatrixXd& c, StopToken stop)
+      : f_(f), stop_(stop) {
     if (c.cols() == 0) return;
     y_ = f.solve(c);                       // A^{-1} C
     const Eigen::MatrixXd s = c.transpose() * y_;  // S = C^T A^{-1} C
@@ -62,6 +63,9 @@ class BorderedShiftSolve {
   Eigen::Index cols() const { return f_.size(); }
   void set_shift(double) {}  // sigma is in the factorisation already
   void perform_op(const double* x_in, double* y_out) const {
+    // (Spectra's restarts are internal to compute(): a stop is read per operation, which
+    // costs one atomic load against two triangular solves.)
+    stop_.throw_if_stopped();
     ++operations_;
     const Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
@@ -80,6 +84,7 @@ class BorderedShiftSolve {
 
  private:
   const SparseCholesky& f_;
+  StopToken stop_;
   Eigen::MatrixXd c_, y_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> s_eig_;
   mutable int operations_ = 0;
@@ -118,6 +123,7 @@ EigenResult eigenpairs_on(const assembly::SparsePattern& pattern, const Eigen::V
   const SparseCholesky* f = nullptr;
   std::unique_ptr<BorderedShiftSolve> op;
   for (int attempt = 0; attempt < options.max_shift_attempts; ++attempt, tau *= options.shift_growth) {
+    options.stop.throw_if_stopped();
     ++out.factorizations;
     int below = 0;
     const FactorStatus st = llt.factorize(k_values, tau);
@@ -131,7 +137,7 @@ EigenResult eigenpairs_on(const assembly::SparsePattern& pattern, const Eigen::V
       f = ldlt.get();
       below = ldlt->inertia().negative;
     }
-    op = std::make_unique<BorderedShiftSolve>(*f, c);
+    op = std::make_unique<BorderedShiftSolve>(*f, c, options.stop);
     bool singular = false;
     below -= op->schur_negative(singular);
     if (singular) {

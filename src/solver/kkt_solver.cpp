@@ -111,6 +111,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     if (attempt == 1)
       tau = std::max({tau_min, last_shift_ / 3.0, tau_floor * options.shift_growth});
     else if (attempt > 1) tau *= options.shift_growth;
+    options.stop.throw_if_stopped();
     ++sol.factorizations;
     const FactorStatus st = llt_.factorize(k_values, tau);
     if (st == FactorStatus::failed) {
@@ -129,6 +130,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     // K + tau I not PD. Without constraints, under inertia control, only a larger shift
     // helps; otherwise the LDL^T tells whether the reduced Hessian is acceptable.
     if (m == 0 && options.inertia_control) continue;
+    options.stop.throw_if_stopped();
     SparseCholesky& f = ldlt();
     ++sol.factorizations;
     if (f.factorize(k_values, tau) != FactorStatus::ok) {

@@ -222,6 +222,8 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
                   "no convergence in " + std::to_string(o.max_iterations) +
                       " iterations (relative residual " + sci(r.norm / ref) + ")");
 
+    o.stop.throw_if_stopped();  // (state is untouched until convergence)
+
     // Newton step (in the subspace: solve for ds, then du = N ds).
     KktSolution step;
     KktOptions linear = o.linear;
@@ -354,6 +356,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
       accepted = true;
     }
     while (!o.trust_region) {
+      o.stop.throw_if_stopped();
       ++trials;
       trial.x = current.x;
       assembler_.add_to_free(step.dx, alpha, trial.x);

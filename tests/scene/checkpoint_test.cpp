@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "memshell/core/error.h"
@@ -112,6 +113,102 @@ TEST(Checkpoint, TruncatedOrCorruptFileIsAnInputErrorNamingTheFile) {
   EXPECT_THROW(parse_checkpoint(bad_size, "f"), InputError);
   EXPECT_THROW(parse_checkpoint(bytes + "x", "f"), InputError);
   EXPECT_THROW(read_checkpoint(fresh_dir("missing") / kCheckpointFile), InputError);
+}
+
+/// The message of the InputError that reading `file` throws ("" if none is thrown).
+std::string read_error(const fs::path& file) {
+  try {
+    read_checkpoint(file);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Checkpoint, EveryFlippedByteIsACorruptCheckpoint) {
+  const std::string bytes = checkpoint_bytes(sample());
+  // CRC-32 detects every error burst of up to 32 bits: each byte changed, anywhere (header,
+  // body or the checksum itself), is refused.
+  for (std::size_t k = 0; k < bytes.size(); ++k) {
+    std::string bad = bytes;
+    bad[k] = static_cast<char>(bad[k] ^ 0x5a);
+    try {
+      parse_checkpoint(bad, "dir/checkpoint.bin");
+      ADD_FAILURE() << "byte " << k << " changed was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("corrupt checkpoint"), std::string::npos) << e.what();
+      EXPECT_EQ(e.file(), "dir/checkpoint.bin");
+    }
+  }
+  // The same through the file: a flipped byte in the state.
+  const fs::path f = fresh_dir("flipped") / kCheckpointFile;
+  std::string bad = bytes;
+  bad[bad.size() / 2] = static_cast<char>(bad[bad.size() / 2] ^ 1);
+  std::ofstream(f, std::ios::binary) << bad;
+  EXPECT_NE(read_error(f).find("checksum mismatch"), std::string::npos) << read_error(f);
+}
+
+TEST(Checkpoint, TruncatedFileIsRefusedBeforeItsBodyIsRead) {
+  const std::string bytes = checkpoint_bytes(sample());
+  const fs::path f = fresh_dir("truncated") / kCheckpointFile;
+  for (std::size_t n : {std::size_t{0}, std::size_t{5}, std::size_t{19}, std::size_t{20},
+                        bytes.size() / 2, bytes.size() - 1}) {
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes.substr(0, n);
+    const std::string msg = read_error(f);
+    EXPECT_NE(msg.find("corrupt checkpoint"), std::string::npos) << n << ": " << msg;
+  }
+  // A header announcing more than the file holds (a torn copy).
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes.substr(0, 20);
+  EXPECT_NE(read_error(f).find("the header announces more"), std::string::npos) << read_error(f);
+}
+
+TEST(Checkpoint, NonFiniteStateIsACorruptCheckpoint) {
+  // Written with a valid checksum: the state itself is refused.
+  for (int which = 0; which < 4; ++which) {
+    Checkpoint c = sample();
+    const double bad = which % 2 == 0 ? std::nan("") : std::numeric_limits<double>::infinity();
+    if (which == 0) c.state.x(3, 1) = bad;
+    if (which == 1) c.state.X(0, 2) = bad;
+    if (which == 2) c.state.multipliers[1] = bad;
+    if (which == 3) c.local_area_multipliers[2] = bad;
+    try {
+      parse_checkpoint(checkpoint_bytes(c), "f");
+      ADD_FAILURE() << "non-finite value " << which << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("corrupt checkpoint: non-finite value"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(Checkpoint, OldFormatVersionsAreRefused) {
+  std::string bytes = checkpoint_bytes(sample());
+  for (char v : {1, 2, 3, 4}) {
+    bytes[8] = v;
+    try {
+      parse_checkpoint(bytes, "f");
+      ADD_FAILURE() << "version " << int(v) << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("version " + std::to_string(v) + " is not supported"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(Checkpoint, ADirectoryOrADeviceInPlaceOfTheFileIsRefusedWithoutReading) {
+  const fs::path d = fresh_dir("not_a_file");
+  fs::create_directories(d / kCheckpointFile);
+  EXPECT_NE(read_error(d / kCheckpointFile).find("corrupt checkpoint: not a regular file"),
+            std::string::npos);
+  // A link to /dev/zero: endless bytes that would parse as sizes of 0; refused by its type
+  // before anything is read (a read would never end or would allocate without bound).
+  const fs::path e = fresh_dir("dev_zero");
+  fs::create_symlink("/dev/zero", e / kCheckpointFile);
+  EXPECT_NE(read_error(e / kCheckpointFile).find("corrupt checkpoint: not a regular file"),
+            std::string::npos);
 }
 
 // The clamped disk of run_case_test.cpp (R = 60 nm, h = 15 nm) under a ramped point force.

@@ -100,6 +100,18 @@ TEST(EigenAnalysis, LaplacianWithoutConstraintsMatchesExactEigenvalues) {
   EXPECT_NEAR(std::abs(r.vectors.col(0).dot(s.normalized())), 1.0, 1e-10);
 }
 
+TEST(EigenAnalysis, AStopThrowsInterrupted) {
+  const int n = 80;
+  assembly::SparsePattern p;
+  Eigen::VectorXd v;
+  to_sparse(shifted_laplacian(n, 0.0), p, v);
+  std::atomic<int> flag{15};
+  EXPECT_THROW(smallest_eigenpairs(p, v, Eigen::MatrixXd(n, 0), {.count = 4, .stop = StopToken(&flag)}),
+               Interrupted);
+  flag = 0;
+  EXPECT_TRUE(smallest_eigenpairs(p, v, Eigen::MatrixXd(n, 0), {.count = 4, .stop = StopToken(&flag)}).ok);
+}
+
 TEST(EigenAnalysis, SpdWithConstraintsMatchesDenseReducedHessian) {
   const int n = 60;
   expect_matches_dense(banded(n, -0.5), two_constraints(n), 3, 1e-10);

@@ -350,6 +350,28 @@ TEST(Newton, MaxIterationsKeepsTheInputState) {
   EXPECT_NE(r.last_iterate.x, before.x);
 }
 
+TEST(Newton, AStopInsideTheIterationsThrowsAndKeepsTheInputState) {
+  Net net;
+  std::atomic<int> flag{0};
+  NewtonOptions o;
+  o.stop = StopToken(&flag);
+  NewtonSolver newton(*net.assembler, o);
+  // Set while the solve runs (at its second iterate), as a signal handler would.
+  newton.set_observer([&](const NewtonIteration& row) {
+    if (row.iteration == 1) flag = 2;
+  });
+  State s = net.assembler->make_state(net.grid.x);
+  const State before = s;
+  EXPECT_THROW(newton.solve(s), Interrupted);
+  EXPECT_EQ(s.x, before.x);
+  // Without the stop the same solve converges in more than two iterations.
+  flag = 0;
+  newton.set_observer({});
+  const NewtonResult r = newton.solve(s);
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_GT(r.iterations, 1);
+}
+
 TEST(Newton, ZeroHessianWithoutInertiaControlIsSingular) {
   Hexagon hex;
   toy::LoadTerm load(Eigen::Vector3d(0, 0, 1));

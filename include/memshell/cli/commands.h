@@ -49,6 +49,7 @@ struct RunOptions {
   bool quiet = false;
   bool verbose = false;  ///< Newton iterations too (debug level)
   std::string resume;  ///< directory of an earlier run to continue
+  bool overwrite = false;  ///< the run's files replace earlier results, whatever the outcome
 };
 int run(const RunOptions& o);
 

@@ -59,7 +59,7 @@ struct MeshSummary {
 };
 
 struct RunSummary {
-  std::string status = "failed";  ///< "converged" | "failed"
+  std::string status = "failed";  ///< "converged" | "failed" | "interrupted"
   std::string reason;             ///< why it failed, or "" / a note when converged
   std::string case_name;
   std::string case_file;

@@ -3,8 +3,9 @@
 // DIR/checkpoint.bin after every converged continuation step (atomically, output/atomic_file.h),
 // and a resumed run continues at the next step from exactly that state.
 //
-// Format (version 4; native byte order, doubles as IEEE 754 binary64; u64/i32 fixed width):
-//   8 bytes magic "MSHCKPT\0", u32 version,
+// Format (version 5; native byte order, doubles as IEEE 754 binary64; u64/i32 fixed width):
+//   8 bytes magic "MSHCKPT\0", u32 version, u64 body size (the bytes up to the checksum),
+// then the body:
 //   string case_text            (u64 length + bytes: the overridden case table as TOML text;
 //                                a resume with a different case is refused),
 //   u64 next_step               (continuation steps converged so far = index of the next),
@@ -21,13 +22,15 @@
 //   vector local_area_multipliers (u64 n, n doubles: the local-area multiplier field at the
 //                               surface quadrature points, flat; n = 0 without local area),
 //   vector rim_multipliers      (u64 n, n doubles: the augmented rims' multiplier fields,
-//                               Scene::rim_multiplier_values; n = 0 without them).
-// Versions 1 (no smallest_eigenvalues, no critical points), 2 (no local-area multipliers: a
-// resumed local-area run restarts lambda at 0) and 3 (no rim multipliers: they restart at 0)
-// are still read.
+//                               Scene::rim_multiplier_values; n = 0 without them),
+// and last a u32 CRC-32 (IEEE 802.3, as zlib's crc32) of every byte before it.
+// Only version 5 is read (earlier versions had no checksum). A file whose size differs from
+// the header's (checked before the body is read), whose checksum does not match, which is
+// not a regular file, or whose state holds a non-finite number is refused as a "corrupt
+// checkpoint" naming it.
 // The stabilisation reference needs no field of its own: with the "previous_step" reference
 // it is the converged x (run_case re-references after every step), with "initial" the start.
-// Every size is checked against the remaining bytes on read.
+// Every size is also checked against the remaining bytes on read.
 
 #include <cstddef>
 #include <filesystem>
@@ -56,15 +59,17 @@ struct Checkpoint {
 /// The file name inside a run directory.
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
-/// Serialise to the version-4 byte format above.
+/// Serialise to the version-5 byte format above.
 std::string checkpoint_bytes(const Checkpoint& c);
-/// Parse the version-4 (or 3, 2, 1) byte format. @param[in] file  names the source in errors
-/// @throws InputError naming file if the magic, version or any size is wrong (truncated/corrupt)
+/// Parse the version-5 byte format. @param[in] file  names the source in errors
+/// @throws InputError "corrupt checkpoint" naming file if the magic, version, a size or the
+///         checksum is wrong, or a state value is not finite
 Checkpoint parse_checkpoint(const std::string& bytes, const std::string& file);
 
 /// Write atomically (temp + rename). @throws Error naming the file on I/O failure.
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
-/// Read and parse. @throws InputError naming the file if it is missing, truncated or corrupt.
+/// Read and parse, reading no more than the header announces and the file holds.
+/// @throws InputError naming the file if it is missing, not a regular file, truncated or corrupt
 Checkpoint read_checkpoint(const std::filesystem::path& file);
 
 }  // namespace memshell::scene

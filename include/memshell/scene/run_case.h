@@ -12,6 +12,8 @@
 //  - if Newton does not converge, the summary is written with status "failed" and the
 //    reason, and ConvergenceError is thrown (exit 3);
 //  - any other failure after the output directory exists writes a "failed" summary first;
+//  - a stop (RunSettings::stop) drops the step being solved, rewrites the summary with status
+//    "interrupted" and returns (no exception);
 //  - after every converged step out_dir/checkpoint.bin is written (checkpoint.h) so that
 //    RunSettings::resume can continue from it.
 
@@ -21,6 +23,7 @@
 #include <string>
 
 #include "memshell/core/log.h"
+#include "memshell/core/stop_token.h"
 #include "memshell/output/run_writer.h"
 #include "memshell/scene/case_file.h"
 
@@ -49,13 +52,21 @@ struct RunSettings {
   /// the run continues at the step after the last converged one and appends to the same
   /// history/summary. The steps/*.vtp of earlier steps stay in that directory.
   std::filesystem::path resume;
-  /// Test hook: stop after this many converged steps in total (0 = no limit), as an
-  /// interruption would: status "failed", converged = false, checkpoint written.
+  /// Test hook: stop after this many converged steps in total (0 = no limit): status
+  /// "failed", converged = false, checkpoint written (the files an interruption leaves).
   std::size_t max_steps = 0;
+  /// Read inside every Newton iteration, line search, arc-length corrector, Lanczos
+  /// operation and relaxation pass. On a stop the step being solved is dropped, the summary
+  /// is rewritten with status "interrupted" (the outputs of the converged steps are on disk
+  /// already) and run_case returns with interrupted = true. The reason is reported as a
+  /// signal number (the command line's convention).
+  StopToken stop;
 };
 
 struct RunResult {
   bool converged = false;
+  bool interrupted = false;  ///< stopped by RunSettings::stop (status "interrupted")
+  int stop_reason = 0;       ///< the stop's reason (StopToken::reason) when interrupted
   output::RunSummary summary;  ///< what was written to out_dir/summary.json
 };
 

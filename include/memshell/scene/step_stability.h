@@ -36,8 +36,10 @@ struct StateStability {
 /// smallest eigenpairs (count = 0: none; the sample then carries the inertia only).
 /// @param[in] parameter  stored in the sample (t or the continuation value)
 /// @param[in] negative   the constrained inertia from Newton (-1 if unknown)
+/// @param[in] stop       read inside the eigen analysis (throws Interrupted)
 StateStability analyse_state(const assembly::Assembler& assembler, const assembly::State& state,
-                             double parameter, int negative, int count);
+                             double parameter, int negative, int count,
+                             const StopToken& stop = {});
 
 /// Extended residual [dE/du + C lambda; G - G0] at state for the scene as currently applied.
 Eigen::VectorXd extended_residual(const assembly::Assembler& assembler,

@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "memshell/assembly/sparse_pattern.h"
+#include "memshell/core/stop_token.h"
 
 namespace memshell::assembly {
 class Assembler;
@@ -51,6 +52,9 @@ struct EigenOptions {
   int max_shift_attempts = 30;
   /// Seed of the (projected) random start vector: results are reproducible.
   unsigned seed = 7;
+  /// Read before every factorisation and every application of the shift-inverted operator
+  /// (one pair of triangular solves): a stop throws Interrupted.
+  StopToken stop;
 };
 
 struct EigenResult {

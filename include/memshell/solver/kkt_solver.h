@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include "memshell/assembly/sparse_pattern.h"
+#include "memshell/core/stop_token.h"
 #include "memshell/solver/sparse_cholesky.h"
 
 namespace memshell::solver {
@@ -53,6 +54,9 @@ struct KktOptions {
   /// The smallest shift tried, relative to max(1e-12, max_i |K_ii|) like initial_shift: the
   /// trust-region Newton's regularisation (newton.h); 0 = start at tau = 0.
   double minimum_shift = 0.0;
+  /// Read before every factorisation of the shift search (throws Interrupted): one
+  /// factorisation is the longest a stop waits for.
+  StopToken stop;
 };
 
 struct KktSolution {

@@ -59,6 +59,7 @@
 
 #include "memshell/assembly/assembler.h"
 #include "memshell/core/log.h"
+#include "memshell/core/stop_token.h"
 #include "memshell/solver/kkt_solver.h"
 #include "memshell/solver/reduced_basis.h"
 
@@ -105,7 +106,9 @@ struct NewtonOptions {
   double trust_region_max_shift = 1e6;
   KktOptions linear;
   /// Compute the constrained-Hessian inertia at the converged state (one LDL^T at most).
-  bool compute_inertia = true;
+  bool compute_inertia = true;  /// Read at the top of every iteration and before every line-search trial: a stop throws
+  /// Interrupted and leaves the state passed to solve() as it was.
+  StopToken stop;
 };
 
 struct NewtonIteration;
