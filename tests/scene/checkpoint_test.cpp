@@ -1,5 +1,6 @@
-// Checkpoint file format and `--resume` (issues 4, 5): round trip, corrupt and truncated
-// files, a changed case refused, and an interrupted run resumed to the uninterrupted result.
+// Checkpoint file format and `--resume`: round trip, corrupt and truncated files (every
+// flipped byte, NaN state, a directory or /dev/zero in place of the file), a changed case
+// refused, and an interrupted run resumed to the uninterrupted result.
 #include "memshell/scene/checkpoint.h"
 
 #include <gtest/gtest.h>

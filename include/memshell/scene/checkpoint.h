@@ -1,5 +1,5 @@
 #pragma once
-// Restart files of `memshell run CASE --resume DIR` (issues 4 and 5): run_case writes
+// Restart files of `memshell run CASE --resume DIR`: run_case writes
 // DIR/checkpoint.bin after every converged continuation step (atomically, output/atomic_file.h),
 // and a resumed run continues at the next step from exactly that state.
 //
