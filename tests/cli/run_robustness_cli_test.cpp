@@ -339,6 +339,29 @@ TEST(RunDirectories, ASecondRunIntoTheSameDirectoryIsRefusedNamingTheLock) {
       << read(dir / "3.log");
 }
 
+TEST(RunDirectories, AKilledRunLeavesItsCompleteStagingDirectoryAndTheNextRunNamesIt) {
+  const fs::path dir = fresh_dir("killed");
+  const fs::path out = dir / "slow";
+  const pid_t pid = spawn({write_case(dir, kSlowDisk).string(), "--out", out.string()}, dir / "1.log");
+  const fs::path staging = staging_of(out, pid);
+  ASSERT_TRUE(wait_for_rows(staging / "history.csv", 1, pid, 240.0)) << read(dir / "1.log");
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_exit(pid, 60.0), 128 + SIGKILL);
+  // Nothing published, nothing half-written: step 0 complete in the staging directory.
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(nlohmann::json::parse(read(staging / "summary.json"))["steps"].size(), 1u);
+  EXPECT_TRUE(fs::exists(staging / "checkpoint.bin"));
+  // The next run into the same target says where the killed run's files are.
+  const fs::path log = dir / "2.log";
+  EXPECT_EQ(wait_exit(spawn({write_case(dir, kDisk, "other.toml").string(), "--out", out.string()}, log),
+                      300.0),
+            0)
+      << read(log);
+  EXPECT_NE(read(log).find(staging.string() + " holds the files of an earlier run"), std::string::npos)
+      << read(log);
+  EXPECT_TRUE(fs::exists(staging / "summary.json"));  // left for the user to resume or delete
+}
+
 // --- checkpoints given to --resume ---
 
 TEST(RunCheckpoint, ACorruptCheckpointIsExitTwoNamingTheFile) {
