@@ -165,22 +165,28 @@ TEST(RunInterrupt, SigtermDuringALongStepKeepsTheConvergedSteps) {
   expect_interrupted_in_step(SIGTERM);
 }
 
-TEST(RunInterrupt, ASecondSigintExitsAtOnceLeavingCompleteFiles) {
-  const fs::path dir = fresh_dir("second_sigint");
+TEST(RunInterrupt, ASecondSignalExitsAtOnceLeavingCompleteFiles) {
+  const fs::path dir = fresh_dir("second_signal");
   const fs::path out = dir / "slow";
   const fs::path log = dir / "run.log";
   const pid_t pid = spawn({write_case(dir, kSlowDisk).string(), "--out", out.string()}, log);
   const fs::path staging = staging_of(out, pid);
   ASSERT_TRUE(wait_for_rows(staging / "history.csv", 1, pid, 240.0)) << read(log);
+  // Two different signals, microseconds apart (two SIGINTs could merge into one pending
+  // signal): the second arrives while the first stop is still unwinding from the step.
+  // (Which of the two is handled first depends on the thread the kernel picks: the exit code
+  // is 128 + the one handled second.)
   ::kill(pid, SIGINT);
-  ::kill(pid, SIGINT);
-  ASSERT_EQ(wait_exit(pid, 60.0), 130) << read(log);
-  // Whether the first stop got to publish or not, the files of step 0 are complete.
-  const fs::path where = fs::exists(staging) ? staging : out;
-  EXPECT_EQ(csv_rows(where / "history.csv"), 1);
-  const auto j = nlohmann::json::parse(read(where / "summary.json"));  // parses: complete
+  ::kill(pid, SIGTERM);
+  const int code = wait_exit(pid, 60.0);
+  ASSERT_TRUE(code == 128 + SIGINT || code == 128 + SIGTERM) << code << "\n" << read(log);
+  // Exited before publishing: the staging directory holds step 0, every file complete.
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(csv_rows(staging / "history.csv"), 1);
+  const auto j = nlohmann::json::parse(read(staging / "summary.json"));  // parses: complete
   EXPECT_EQ(j["steps"].size(), 1u);
-  for (const auto& e : fs::recursive_directory_iterator(where))
+  EXPECT_TRUE(fs::exists(staging / "steps/step_0000.vtp"));
+  for (const auto& e : fs::recursive_directory_iterator(staging))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 

@@ -2,8 +2,9 @@
 // SIGINT and SIGTERM during `memshell run`: the first asks the run to stop (a StopToken over
 // the handler's flag: the run drops the step being solved, writes its summary with status
 // "interrupted" and returns; the command exits with 128 + the signal number, 130 after
-// Ctrl-C, 143 after SIGTERM). A second signal exits at once with the same code: every
-// output file is written atomically, so the files of the last converged step stay complete.
+// Ctrl-C, 143 after SIGTERM). A second signal exits at once (_exit, 128 + its number): every
+// output file is written atomically, so the files of the last converged step stay complete
+// (in the staging directory: output/run_directory.h).
 
 #include <signal.h>
 
