@@ -86,6 +86,24 @@ Options ramp_to_twice_the_maximum(const Truss& t) {
   return o;
 }
 
+TEST(ArcLength, AStopDuringTheCorrectorThrowsInterrupted) {
+  Truss t;
+  std::atomic<int> flag{0};
+  NewtonOptions no;
+  no.stop = StopToken(&flag);
+  NewtonSolver newton(*t.assembler, no);
+  State s = t.assembler->make_state(t.x0);
+  int points = 0;
+  // Set after the third point, as a signal would be: a later corrector reads it.
+  EXPECT_THROW(continue_arc_length(newton, s, ramp_to_twice_the_maximum<ArcLengthOptions>(t),
+                                   t.setter(),
+                                   [&](const ArcLengthPoint&, State&) {
+                                     if (++points == 3) flag = 15;
+                                   }),
+               Interrupted);
+  EXPECT_EQ(points, 3);
+}
+
 TEST(ArcLength, TrussSnapThroughFollowsTheExactPathThroughBothLimitPoints) {
   Truss t;
   NewtonSolver newton(*t.assembler);
