@@ -26,7 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
   return text;
 }
@@ -60,9 +61,7 @@ int run(const RunOptions& o) {
   output::RunDirectory dir(target);
   settings.out_dir = dir.staging();
 
-  const LogLevel level = o.quiet     ? LogLevel::warning
-                        : o.verbose ? LogLevel::debug
-                                    : LogLevel::info;
+  const LogLevel level = o.quiet ? LogLevel::warning : o.verbose ? LogLevel::debug : LogLevel::info;
   // A progress bar only on a terminal, and not with --verbose (every iteration is a line
   // then); elsewhere (pipes, CI, files) plain lines.
   std::unique_ptr<ProgressBar> bar;
@@ -84,8 +83,8 @@ int run(const RunOptions& o) {
     const bool had_results = dir.target_holds_results();
     const fs::path where = dir.publish(outcome, replace);
     if (where != target)
-      log.warning("the results already in " + target.string() + " are kept; this run's files are in " +
-                  where.string());
+      log.warning("the results already in " + target.string() +
+                  " are kept; this run's files are in " + where.string());
     else if (had_results && !replace)
       log.info("the earlier results of " + target.string() + " were moved beside it (" +
                target.string() + ".old-<n>; --overwrite deletes them instead)");

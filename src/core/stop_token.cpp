@@ -5,7 +5,6 @@
 namespace memshell {
 
 Interrupted::Interrupted(int reason)
-    : Error("interrupted (stop requested, code " + std::to_string(reason) + ")"),
-      reason_(reason) {}
+    : Error("interrupted (stop requested, code " + std::to_string(reason) + ")"), reason_(reason) {}
 
 }  // namespace memshell

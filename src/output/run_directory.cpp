@@ -56,9 +56,9 @@ RunDirectory::RunDirectory(fs::path target) {
   if (!target.has_filename() && target.has_parent_path()) target = target.parent_path();
   const std::string name = target.filename().string();
   if (name.empty() || name == "." || name == "..")
-    throw InputError("the output directory must have a name of its own (got '" +
-                         target.string() + "')",
-                     "", "--out");
+    throw InputError(
+        "the output directory must have a name of its own (got '" + target.string() + "')", "",
+        "--out");
   target_ = target;
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
@@ -67,9 +67,9 @@ RunDirectory::RunDirectory(fs::path target) {
     throw InputError("exists and is not a directory", target_.string(), "--out");
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent))
-    throw InputError("cannot create output directory: " +
-                         (ec ? ec.message() : std::string("not a directory")),
-                     target_.string(), "--out");
+    throw InputError(
+        "cannot create output directory: " + (ec ? ec.message() : std::string("not a directory")),
+        target_.string(), "--out");
 
   lock_ = parent / ("." + name + ".lock");
   lock_fd_ = ::open(lock_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -116,7 +116,10 @@ bool RunDirectory::target_holds_results() const {
 
 std::vector<fs::path> RunDirectory::abandoned() const {
   std::vector<fs::path> out;
-  const std::string prefix = "." + target_.filename().string() + ".staging-";
+  // (appended, not "." + name + ...: GCC 12 warns falsely on that concatenation, -Wrestrict)
+  std::string prefix = ".";
+  prefix += target_.filename().string();
+  prefix += ".staging-";
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(staging_.parent_path(), ec)) {
     const std::string n = e.path().filename().string();

@@ -185,8 +185,9 @@ std::uint64_t announced_body_size(const std::string& header, const std::string& 
   std::uint32_t version = 0;
   std::memcpy(&version, header.data() + sizeof kMagic, sizeof version);
   if (version != kVersion)
-    corrupt("format version " + std::to_string(version) + " is not supported (this build reads "
-            "version " + std::to_string(kVersion) + "; rerun the case to write a new one)",
+    corrupt("format version " + std::to_string(version) + " is not supported (this build " +
+                "reads version " + std::to_string(kVersion) +
+                "; rerun the case to write a new one)",
             file);
   std::uint64_t body = 0;
   std::memcpy(&body, header.data() + sizeof kMagic + sizeof version, sizeof body);
@@ -271,9 +272,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);  // (follows symlinks)
   if (!fs::exists(st))
-    throw InputError("no checkpoint to resume from (the run wrote none or the directory is "
-                     "not a run directory)",
-                     file.string(), "--resume");
+    throw InputError(
+        "no checkpoint to resume from (the run wrote none or the directory is "
+        "not a run directory)",
+        file.string(), "--resume");
   // Only a regular file has a size to check against the header before reading: a directory,
   // a device (a link to /dev/zero) or a pipe is refused without reading from it.
   if (!fs::is_regular_file(st)) corrupt("not a regular file", file.string());

@@ -4,9 +4,9 @@
 // (MEMSHELL_EXE), processes started with fork/exec so that signals can be sent to them.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -41,7 +41,8 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
-fs::path write_case(const fs::path& dir, const std::string& text, const std::string& name = "case.toml") {
+fs::path write_case(const fs::path& dir, const std::string& text,
+                    const std::string& name = "case.toml") {
   const fs::path p = dir / name;
   std::ofstream(p) << text;
   return p;
@@ -112,7 +113,8 @@ bool wait_for_rows(const fs::path& csv, int rows, pid_t pid, double limit) {
 
 /// The single staging directory of a run into target (out/.<name>.staging-<pid>).
 fs::path staging_of(const fs::path& target, pid_t pid) {
-  return target.parent_path() / ("." + target.filename().string() + ".staging-" + std::to_string(pid));
+  return target.parent_path() /
+         ("." + target.filename().string() + ".staging-" + std::to_string(pid));
 }
 
 // A clamped disk under a point force: step 0 at zero force is the flat start (two Newton
@@ -159,7 +161,9 @@ void expect_interrupted_in_step(int sig) {
   EXPECT_FALSE(fs::exists(staging));  // published into out/slow (nothing was there)
 }
 
-TEST(RunInterrupt, SigintDuringALongStepKeepsTheConvergedSteps) { expect_interrupted_in_step(SIGINT); }
+TEST(RunInterrupt, SigintDuringALongStepKeepsTheConvergedSteps) {
+  expect_interrupted_in_step(SIGINT);
+}
 
 TEST(RunInterrupt, SigtermDuringALongStepKeepsTheConvergedSteps) {
   expect_interrupted_in_step(SIGTERM);
@@ -205,7 +209,8 @@ const char* kDisk =
 std::vector<std::pair<std::string, std::string>> snapshot(const fs::path& dir) {
   std::vector<std::pair<std::string, std::string>> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files.emplace_back(fs::relative(e.path(), dir).string(), read(e.path()));
+    if (e.is_regular_file())
+      files.emplace_back(fs::relative(e.path(), dir).string(), read(e.path()));
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -243,7 +248,8 @@ TEST(RunDirectories, AFailedReRunLeavesTheEarlierResultsIntact) {
 std::set<std::string> listed(const fs::path& pvd) {
   std::set<std::string> out;
   const std::string text = read(pvd);
-  for (std::size_t at = text.find("file=\""); at != std::string::npos; at = text.find("file=\"", at + 1)) {
+  for (std::size_t at = text.find("file=\""); at != std::string::npos;
+       at = text.find("file=\"", at + 1)) {
     const std::size_t b = at + 6;
     out.insert(text.substr(b, text.find('"', b) - b));
   }
@@ -252,7 +258,8 @@ std::set<std::string> listed(const fs::path& pvd) {
 
 std::set<std::string> vtp_files(const fs::path& dir) {
   std::set<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir / "steps")) out.insert("steps/" + e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir / "steps"))
+    out.insert("steps/" + e.path().filename().string());
   return out;
 }
 
@@ -272,15 +279,15 @@ TEST(RunDirectories, AReRunNeverMixesWithStaleStepsAndKeepsTheOldResultsBeside) 
   EXPECT_EQ(vtp_files(out), listed(out / "result.pvd"));
   EXPECT_EQ(vtp_files(out).size(), 1u);
   EXPECT_EQ(csv_rows(out / "history.csv"), 1);
-  EXPECT_EQ(snapshot(dir / "disk.old-1"), first);  // the earlier results, moved intact
+  EXPECT_EQ(snapshot(dir / "disk.old-1"), first);              // the earlier results, moved intact
   EXPECT_EQ(read(out / "notes.txt"), "a file of the user's");  // not a run's file: stays
   // --overwrite deletes them instead, also when the run fails.
   ASSERT_EQ(run({c.string(), "--out", out.string(), "--overwrite"}, dir / "3.log"), 0);
   EXPECT_EQ(vtp_files(out), listed(out / "result.pvd"));
   EXPECT_EQ(vtp_files(out).size(), 3u);
   EXPECT_FALSE(fs::exists(dir / "disk.old-2"));
-  ASSERT_EQ(run({c.string(), "--out", out.string(), "--overwrite", "--set", "solver.max_iterations=1",
-                 "--set", "continuation.max_cutbacks=0"},
+  ASSERT_EQ(run({c.string(), "--out", out.string(), "--overwrite", "--set",
+                 "solver.max_iterations=1", "--set", "continuation.max_cutbacks=0"},
                 dir / "4.log"),
             3);
   EXPECT_EQ(nlohmann::json::parse(read(out / "summary.json"))["status"], "failed");
@@ -315,7 +322,8 @@ TEST(RunDirectories, AResumeIntoItsOwnDirectoryReplacesItWithEveryStep) {
   EXPECT_EQ(vtp_files(out), listed(out / "result.pvd"));
   // Resumed elsewhere: a complete directory of its own, the resumed one untouched.
   const fs::path elsewhere = dir / "elsewhere";
-  ASSERT_EQ(run({c.string(), "--resume", out.string(), "--out", elsewhere.string()}, dir / "3.log"), 3);
+  ASSERT_EQ(run({c.string(), "--resume", out.string(), "--out", elsewhere.string()}, dir / "3.log"),
+            3);
   EXPECT_TRUE(fs::exists(elsewhere / "steps/step_0000.vtp"));
   EXPECT_EQ(vtp_files(elsewhere), listed(elsewhere / "result.pvd"));
   EXPECT_TRUE(fs::exists(out / "steps/step_0000.vtp"));
@@ -324,31 +332,35 @@ TEST(RunDirectories, AResumeIntoItsOwnDirectoryReplacesItWithEveryStep) {
 TEST(RunDirectories, ASecondRunIntoTheSameDirectoryIsRefusedNamingTheLock) {
   const fs::path dir = fresh_dir("concurrent");
   const fs::path out = dir / "slow";
-  const pid_t first = spawn({write_case(dir, kSlowDisk).string(), "--out", out.string()}, dir / "1.log");
+  const pid_t first =
+      spawn({write_case(dir, kSlowDisk).string(), "--out", out.string()}, dir / "1.log");
   // The first run holds the lock once its staging directory exists.
   const auto t0 = Clock::now();
   while (!fs::exists(staging_of(out, first)) &&
          std::chrono::duration<double>(Clock::now() - t0).count() < 60.0)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(fs::exists(staging_of(out, first))) << read(dir / "1.log");
-  EXPECT_EQ(run({write_case(dir, kDisk, "other.toml").string(), "--out", out.string()}, dir / "2.log"),
-            2);
+  EXPECT_EQ(
+      run({write_case(dir, kDisk, "other.toml").string(), "--out", out.string()}, dir / "2.log"),
+      2);
   const std::string msg = read(dir / "2.log");
   EXPECT_NE(msg.find((dir / ".slow.lock").string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("another run is writing into " + out.string()), std::string::npos) << msg;
   ::kill(first, SIGTERM);
   EXPECT_EQ(wait_exit(first, 60.0), 128 + SIGTERM) << read(dir / "1.log");
   // The lock dies with its run: the directory can be written again.
-  EXPECT_EQ(run({write_case(dir, kDisk, "other.toml").string(), "--out", out.string(), "--overwrite"},
-                dir / "3.log"),
-            0)
+  EXPECT_EQ(
+      run({write_case(dir, kDisk, "other.toml").string(), "--out", out.string(), "--overwrite"},
+          dir / "3.log"),
+      0)
       << read(dir / "3.log");
 }
 
 TEST(RunDirectories, AKilledRunLeavesItsCompleteStagingDirectoryAndTheNextRunNamesIt) {
   const fs::path dir = fresh_dir("killed");
   const fs::path out = dir / "slow";
-  const pid_t pid = spawn({write_case(dir, kSlowDisk).string(), "--out", out.string()}, dir / "1.log");
+  const pid_t pid =
+      spawn({write_case(dir, kSlowDisk).string(), "--out", out.string()}, dir / "1.log");
   const fs::path staging = staging_of(out, pid);
   ASSERT_TRUE(wait_for_rows(staging / "history.csv", 1, pid, 240.0)) << read(dir / "1.log");
   ::kill(pid, SIGKILL);
@@ -359,11 +371,13 @@ TEST(RunDirectories, AKilledRunLeavesItsCompleteStagingDirectoryAndTheNextRunNam
   EXPECT_TRUE(fs::exists(staging / "checkpoint.bin"));
   // The next run into the same target says where the killed run's files are.
   const fs::path log = dir / "2.log";
-  EXPECT_EQ(wait_exit(spawn({write_case(dir, kDisk, "other.toml").string(), "--out", out.string()}, log),
-                      300.0),
-            0)
+  EXPECT_EQ(
+      wait_exit(spawn({write_case(dir, kDisk, "other.toml").string(), "--out", out.string()}, log),
+                300.0),
+      0)
       << read(log);
-  EXPECT_NE(read(log).find(staging.string() + " holds the files of an earlier run"), std::string::npos)
+  EXPECT_NE(read(log).find(staging.string() + " holds the files of an earlier run"),
+            std::string::npos)
       << read(log);
   EXPECT_TRUE(fs::exists(staging / "summary.json"));  // left for the user to resume or delete
 }
@@ -374,9 +388,9 @@ TEST(RunCheckpoint, ACorruptCheckpointIsExitTwoNamingTheFile) {
   const fs::path dir = fresh_dir("corrupt");
   const fs::path out = dir / "disk";
   const fs::path c = write_case(dir, kDisk);
-  ASSERT_EQ(run({c.string(), "--out", out.string(), "--set", "continuation.values=[0.5]"},
-                dir / "1.log"),
-            0);
+  ASSERT_EQ(
+      run({c.string(), "--out", out.string(), "--set", "continuation.values=[0.5]"}, dir / "1.log"),
+      0);
   const std::string good = read(out / "checkpoint.bin");
   const fs::path file = out / "checkpoint.bin";
   auto resume_message = [&](const std::string& tag) {

@@ -27,7 +27,8 @@ class StopSignals {
   static int exit_code(int signal_number) { return 128 + signal_number; }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 }  // namespace memshell::cli
