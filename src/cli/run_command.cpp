@@ -73,9 +73,10 @@ int run(const RunOptions& o) {
   log.info("memshell run: case '" + c.name + "' (" + o.case_file + "), output in " +
            target.string() + " (written in " + dir.staging().string() + " until the run ends)");
   for (const auto& p : dir.abandoned())
-    log.warning(p.string() + " holds the files of an earlier run into " + target.string() +
-                " that was killed; resume it (--resume " + p.string() + " --out " +
-                target.string() + ") or delete it");
+    if (o.resume.empty() || !same_directory(p, o.resume))  // (not the one being resumed)
+      log.warning(p.string() + " holds the files of an earlier run into " + target.string() +
+                  " that was killed; resume it (--resume " + p.string() + " --out " +
+                  target.string() + ") or delete it");
 
   // Where the files went, said in every outcome's last line.
   auto publish = [&](output::RunOutcome outcome) {
