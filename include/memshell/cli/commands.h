@@ -55,6 +55,7 @@ struct RunOptions {
   bool verbose = false;  ///< Newton iterations too (debug level)
   std::string resume;  ///< directory of an earlier run to continue
   double max_memory_bytes = 0;
+  bool overwrite = false;  ///< the run's files replace earlier results, whatever the outcome
 };
 int run(const RunOptions& o);
 
