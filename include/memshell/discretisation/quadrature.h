@@ -1,8 +1,15 @@
 #pragma once
-// Quadrature rules for the element integrals: symmetric triangle rules on the reference
+// Quadrature rules for the element integrals: triangle rules on the reference
 // triangle {xi1, xi2 >= 0, xi1 + xi2 <= 1} (Strang & Fix 1973; Dunavant 1985, all weights
 // positive and all points inside), and Gauss-Legendre rules on [0, 1] for boundary edges.
 // The default triangle rule is the one chosen by the convergence study (docs/convergence.md).
+//
+// Faces at an extraordinary vertex: the Loop patch is polynomial only on the subdivision
+// rings around that vertex (Stam 1998; Cirak, Ortiz & Schroeder 2000), and its
+// parametrisation is singular at the vertex, so one rule over the whole face does not
+// converge to machine precision (Gauss-Bonnet errors of 1e-6 .. 1e-2 with a fixed rule).
+// ring_rule() applies the rule on each regular sub-triangle of the rings 1..depth and on
+// the remaining corner triangle; ring_depth() picks the depth from a tolerance.
 
 #include <vector>
 
@@ -27,7 +34,8 @@ struct LineRule {
 };
 
 /// Numbers of points for which triangle_rule() has a rule: 1, 3, 6, 7, 12, 16
-/// (degrees 1, 2, 4, 5, 6, 8).
+/// (symmetric, degrees 1, 2, 4, 5, 6, 8) and 25, 36, 49, 64 (Stroud's conical products,
+/// degrees 8, 10, 12, 14).
 const std::vector<int>& available_triangle_rules();
 
 /// Points of the default triangle rule (chosen in docs/convergence.md).
@@ -35,10 +43,47 @@ inline constexpr int default_triangle_rule_points = 6;
 /// Points of the default Gauss-Legendre rule on boundary edges (degree 7).
 inline constexpr int default_line_rule_points = 4;
 
-/// The symmetric triangle rule with the given number of points.
+/// The triangle rule with the given number of points.
 /// @param[in] points  one of available_triangle_rules(); 0 selects the default.
 ///                    Throws memshell::InputError (key "--quadrature") otherwise.
 TriangleRule triangle_rule(int points);
+
+/// Composite rule over the subdivision rings of a face whose corner (0, 0) is an
+/// extraordinary vertex. At level k = 1..depth the corner triangle of size 2^-(k-1) is
+/// split into its four halves; the three that do not touch (0, 0) (regular patches after
+/// k Loop steps) get `base` mapped affinely, the corner one is split again; the last
+/// corner triangle (size 2^-depth) gets `base` too. depth = 0 returns `base`.
+/// Points: base.size() * (3 depth + 1); weights sum to 1/2; the degree is base.degree.
+/// @param[in] base   rule on the reference triangle
+/// @param[in] depth  number of rings, 0 .. max_ring_depth
+TriangleRule ring_rule(const TriangleRule& base, int depth);
+
+/// Deepest ring level: its points stay far above the 2^-60 below which the exact
+/// evaluation treats a point as the vertex itself (loop_subdivision_matrix.h).
+inline constexpr int max_ring_depth = 48;
+/// Default tolerance of ring_depth() (see there).
+inline constexpr double default_ring_tolerance = 1e-12;
+
+/// How faces at extraordinary vertices are integrated.
+struct RingQuadrature {
+  double tolerance = default_ring_tolerance;  ///< ring_depth() tolerance, > 0
+  int depth = -1;  ///< >= 0: this depth at every extraordinary vertex (studies, tests)
+  /// Depth used at a vertex of this valence (0 for valence 6).
+  int depth_for(int valence) const;
+};
+
+/// Number of subdivision rings after which the remaining corner triangle at a vertex of
+/// the given valence may be integrated by one rule: the smallest d with
+/// (mu / lambda)^(2 d) <= tolerance, where lambda = 3/8 + cos(2 pi / n) / 4 is the
+/// subdominant eigenvalue of Loop's subdivision matrix and mu the largest of the
+/// remaining ones, max(3/8 + cos(4 pi / n) / 4, 1/8). Near the vertex the patch is
+/// x0 + lambda^k (tangent part) + mu^k (curvature part) on ring k, so its normal turns by
+/// O((mu / lambda)^k) over the corner triangle of level k, and the Gauss image of that
+/// triangle, which bounds int K dA over it and the other curvature integrals' share, is
+/// O((mu / lambda)^(2 k)) of the face's. Regular vertices (n = 6) need no rings: 0.
+/// @param[in] valence    3 .. max_valence
+/// @param[in] tolerance  > 0 (values >= 1 give 0); the result is capped at max_ring_depth
+int ring_depth(int valence, double tolerance);
 
 /// Gauss-Legendre rule with n >= 1 points on [0, 1] (Newton on the Legendre polynomial).
 LineRule gauss_legendre(int n);
