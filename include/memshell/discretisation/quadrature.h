@@ -62,7 +62,7 @@ TriangleRule ring_rule(const TriangleRule& base, int depth);
 /// evaluation treats a point as the vertex itself (loop_subdivision_matrix.h).
 inline constexpr int max_ring_depth = 48;
 /// Default tolerance of ring_depth() (see there).
-inline constexpr double default_ring_tolerance = 1e-12;
+inline constexpr double default_ring_tolerance = 1e-8;
 
 /// How faces at extraordinary vertices are integrated.
 struct RingQuadrature {
@@ -76,11 +76,15 @@ struct RingQuadrature {
 /// the given valence may be integrated by one rule: the smallest d with
 /// (mu / lambda)^(2 d) <= tolerance, where lambda = 3/8 + cos(2 pi / n) / 4 is the
 /// subdominant eigenvalue of Loop's subdivision matrix and mu the largest of the
-/// remaining ones, max(3/8 + cos(4 pi / n) / 4, 1/8). Near the vertex the patch is
+/// remaining ones, max(lambda^2, 3/8 + cos(4 pi / n) / 4, 1/8) (lambda^2 is the central
+/// eigenvalue 5/8 - n beta(n) of Loop's weights; for n = 3 the second Fourier mode is the
+/// subdominant pair itself and is left out). Near the vertex the patch is
 /// x0 + lambda^k (tangent part) + mu^k (curvature part) on ring k, so its normal turns by
 /// O((mu / lambda)^k) over the corner triangle of level k, and the Gauss image of that
 /// triangle, which bounds int K dA over it and the other curvature integrals' share, is
-/// O((mu / lambda)^(2 k)) of the face's. Regular vertices (n = 6) need no rings: 0.
+/// O((mu / lambda)^(2 k)) of the face's (int H^2 dA over it likewise). Regular vertices
+/// (n = 6) need no rings: 0. Measured (docs/convergence.md): at the default tolerance the
+/// depth is no longer what limits int K dA; the rule on the sub-triangles is.
 /// @param[in] valence    3 .. max_valence
 /// @param[in] tolerance  > 0 (values >= 1 give 0); the result is capped at max_ring_depth
 int ring_depth(int valence, double tolerance);
