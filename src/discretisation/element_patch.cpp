@@ -115,7 +115,7 @@ std::vector<ElementBasis> build_element_bases(const ControlMesh& control,
   for (const Patch& p : patches) {
     auto it = by_valence.find(p.valence);
     if (it == by_valence.end()) {
-      const TriangleRule r = ring_rule(rule, rings.depth_for(p.valence));
+      const TriangleRule r = ring_rule(rule, rings.depth_for(p.valence, rule.degree));
       Eigen::MatrixX2d params(r.size(), 2);
       for (int q = 0; q < r.size(); ++q) params.row(q) = r.points[q].transpose();
       it = by_valence.emplace(p.valence, evaluate_patch(p, params, r.weights)).first;

@@ -188,9 +188,14 @@ int ring_depth(int valence, double tolerance) {
   return std::clamp(d, 0, max_ring_depth);
 }
 
-int RingQuadrature::depth_for(int valence) const {
+double matched_ring_tolerance(int rule_degree) {
+  return rule_degree <= 5 ? 1e-4 : rule_degree <= 8 ? 1e-6 : 1e-8;
+}
+
+int RingQuadrature::depth_for(int valence, int rule_degree) const {
   if (valence == 6) return 0;
-  return depth >= 0 ? std::min(depth, max_ring_depth) : ring_depth(valence, tolerance);
+  if (depth >= 0) return std::min(depth, max_ring_depth);
+  return ring_depth(valence, tolerance > 0.0 ? tolerance : matched_ring_tolerance(rule_degree));
 }
 
 LineRule gauss_legendre(int n) {

@@ -18,7 +18,8 @@
 //                     [--ring-depth D] [--ring-tolerance T]
 //   --quadrature P      triangle rule points (quadrature.h; default 6)
 //   --ring-depth D      subdivision rings at every extraordinary vertex (0: one rule per face)
-//   --ring-tolerance T  ring depth from this tolerance (ring_depth(); default 1e-8)
+//   --ring-tolerance T  ring depth from this tolerance (ring_depth(); default matched to
+//                       the rule, matched_ring_tolerance())
 //   SPEC: a generator spec (generator_spec.h), e.g. icosphere:R=1,level=5 or disk:R=1,h=0.02
 #include <sys/resource.h>
 #include <time.h>

@@ -82,9 +82,12 @@ TEST(RingQuadrature, DepthFollowsTheToleranceAndTheValence) {
   // Valence 5 flattens fastest (subsubdominant eigenvalue lambda^2); high valences slowest.
   EXPECT_LT(ring_depth(5, 1e-8), ring_depth(7, 1e-8));
   EXPECT_LT(ring_depth(7, 1e-8), ring_depth(9, 1e-8));
-  EXPECT_EQ(RingQuadrature{}.depth_for(6), 0);
-  EXPECT_EQ((RingQuadrature{1e-8, 3}).depth_for(5), 3);
-  EXPECT_EQ((RingQuadrature{1e-8, -1}).depth_for(5), ring_depth(5, 1e-8));
+  EXPECT_EQ(RingQuadrature{}.depth_for(6, 4), 0);
+  EXPECT_EQ((RingQuadrature{1e-8, 3}).depth_for(5, 4), 3);
+  EXPECT_EQ((RingQuadrature{1e-8, -1}).depth_for(5, 4), ring_depth(5, 1e-8));
+  // The default matches the depth to the rule: deeper for more accurate rules.
+  EXPECT_EQ(RingQuadrature{}.depth_for(7, 4), ring_depth(7, matched_ring_tolerance(4)));
+  EXPECT_LT(RingQuadrature{}.depth_for(7, 4), RingQuadrature{}.depth_for(7, 14));
   EXPECT_THROW(ring_depth(5, 0.0), InputError);
 }
 

@@ -38,7 +38,7 @@ ElementBasis evaluate_patch(const Patch& patch, const Eigen::MatrixX2d& params,
                             const std::vector<double>& weights);
 
 /// Basis data of every integrated face, in face order: at the triangle rule's points on
-/// faces whose v0 is regular, at the points of ring_rule(rule, rings.depth_for(n)) on
+/// faces whose v0 is regular, at the points of ring_rule(rule, rings.depth_for(n, rule.degree)) on
 /// faces at a vertex of valence n != 6 (quadrature.h).
 std::vector<ElementBasis> build_element_bases(const ControlMesh& control,
                                               const std::vector<Patch>& patches,

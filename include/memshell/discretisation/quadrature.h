@@ -61,15 +61,21 @@ TriangleRule ring_rule(const TriangleRule& base, int depth);
 /// Deepest ring level: its points stay far above the 2^-60 below which the exact
 /// evaluation treats a point as the vertex itself (loop_subdivision_matrix.h).
 inline constexpr int max_ring_depth = 48;
-/// Default tolerance of ring_depth() (see there).
-inline constexpr double default_ring_tolerance = 1e-8;
+/// Tolerance of ring_depth() matched to a rule of the given degree: beyond it the corner
+/// piece is no longer what limits the integrals, the rule on the sub-triangles is
+/// (measured on random Delaunay spheres and the other closed meshes of
+/// ring_quadrature_test.cpp, docs/convergence.md): 1e-4 up to degree 5 (the default 6-point
+/// rule), 1e-6 up to degree 8, 1e-8 above (the 36- to 64-point rules, which reach
+/// Gauss-Bonnet to 1e-10). Deeper rings would only add points.
+double matched_ring_tolerance(int rule_degree);
 
 /// How faces at extraordinary vertices are integrated.
 struct RingQuadrature {
-  double tolerance = default_ring_tolerance;  ///< ring_depth() tolerance, > 0
+  /// ring_depth() tolerance, > 0; 0 = matched_ring_tolerance() of the face rule
+  double tolerance = 0.0;
   int depth = -1;  ///< >= 0: this depth at every extraordinary vertex (studies, tests)
-  /// Depth used at a vertex of this valence (0 for valence 6).
-  int depth_for(int valence) const;
+  /// Depth used at a vertex of this valence (0 for valence 6) with a rule of this degree.
+  int depth_for(int valence, int rule_degree) const;
 };
 
 /// Number of subdivision rings after which the remaining corner triangle at a vertex of
