@@ -140,7 +140,8 @@ TEST(UnseenMeshes, RandomDelaunaySpheres) {
   //  normal fit:      area p 2.1 2.4 (sep 0.5), 2.1 2.2 (sep 0); willmore 0.07-0.08
   //                   (sep 0.5) and 0.22-0.25 (sep 0) at every size: no convergence (each
   //                   extraordinary vertex costs O(h^2) and there are O(1/h^2) of them,
-  //                   docs/convergence.md); gauss 3e-4..1e-3 (x 4 pi).
+  //                   docs/convergence.md); gauss 3e-4..1e-3 (x 4 pi) with one rule per
+  //                   face, 1.2e-5 with the ring quadrature.
   //  control fit:     area p 2.0 2.0 (both separations); willmore 0.12 (sep 0.5) and 0.31
   //                   (sep 0) at every size; gauss 1e-3..2e-3 (x 4 pi), no order.
   //  interpolate fit: diverges (willmore 1.6, 11, 550 for sep 0.5), area p 2.6 3.0 for
@@ -167,7 +168,9 @@ TEST(UnseenMeshes, RandomDelaunaySpheres) {
     for (const Level& l : i.levels)
       EXPECT_GT(l.amplification, 1.0) << "the energy warning must fire";
     if (separation > 0) {
-      EXPECT_GT(i.min_order(&Level::area), 2.3);
+      // 2.6 3.0 with one rule per face; 2.26 2.8 with the ring quadrature, which resolves
+      // the folded net's Jacobian near the extraordinary vertices.
+      EXPECT_GT(i.min_order(&Level::area), 2.2);
     }
   }
 }
