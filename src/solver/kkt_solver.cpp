@@ -40,8 +40,10 @@ struct Schur {
   bool singular = false;
 };
 
-/// r_x: n x q right-hand sides (one column for the Newton step).
-Schur schur(const SparseCholesky& f, const Eigen::MatrixXd& c, const Eigen::MatrixXd& r_x,
+/// r_x: n x q right-hand sides (one column for the Newton step). F: SparseCholesky or
+/// SparseLdlt (both solve (K + tau I) X = B).
+template <class F>
+Schur schur(const F& f, const Eigen::MatrixXd& c, const Eigen::MatrixXd& r_x,
             double tol) {
   const int n = static_cast<int>(r_x.rows());
   const int q = static_cast<int>(r_x.cols());
@@ -71,9 +73,22 @@ KktSolver::KktSolver(const assembly::SparsePattern& pattern)
 
 KktSolver::~KktSolver() = default;
 
-SparseCholesky& KktSolver::ldlt() {
-  if (!ldlt_) ldlt_ = std::make_unique<SparseCholesky>(pattern_, FactorMethod::simplicial_ldlt);
+SparseLdlt& KktSolver::ldlt() {
+  if (!ldlt_) ldlt_ = std::make_unique<SparseLdlt>(pattern_);
   return *ldlt_;
+}
+
+bool KktSolver::try_llt_first(double tau) const { return !(tau <= indefinite_shift_); }
+
+void KktSolver::note_inertia(double tau, bool positive_definite) {
+  if (!positive_definite) indefinite_shift_ = std::max(indefinite_shift_, tau);
+  else if (tau <= indefinite_shift_) indefinite_shift_ = -1.0;  // K has changed: forget
+}
+
+double KktSolver::first_shift(double tau_floor, double tau_min, bool inertia_control) const {
+  // Root finding takes the exact step; the trust region asks for its own regularisation.
+  if (!inertia_control || tau_floor > 0.0) return tau_floor;
+  return next_shift_ < tau_min ? 0.0 : next_shift_;
 }
 
 KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
@@ -84,9 +99,10 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
   const int m = static_cast<int>(c.cols());
   const double scale = std::max(1e-12, max_abs_diagonal(pattern_, k_values));
   const double tau_min = options.initial_shift * scale;
+  const double tau_floor = options.minimum_shift * scale;
   bool saw_singular = false;
 
-  auto finish = [&](const SparseCholesky& f, const Schur& sc, double tau, int reduced_neg) {
+  auto finish = [&](const Schur& sc, double tau, int reduced_neg, bool first_try) {
     sol.ok = true;
     sol.shift = tau;
     sol.reduced_negative = reduced_neg;
@@ -99,39 +115,66 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
       sol.dlambda = sc.s.ldlt().solve(rhs);
       sol.dx = -sc.y.col(0) - sc.y.rightCols(m) * sol.dlambda;
     }
-    last_shift_ = tau;
+    // The next search starts here; it starts lower only when this shift was not raised
+    // (header comment), so a steady shift costs one factorisation per step.
+    if (tau > tau_floor) next_shift_ = first_try ? tau / options.shift_decrease : tau;
+    else if (tau_floor == 0.0) next_shift_ = 0.0;
   };
 
-  // tau = the minimum shift (0 by default) first, then a geometric sequence starting near
-  // the last successful shift.
-  const double tau_floor = options.minimum_shift * scale;
-  double tau = tau_floor;
+  double tau = first_shift(tau_floor, tau_min, options.inertia_control);
+  const double first_tau = tau;
   const int attempts = options.inertia_control ? options.max_shift_attempts : 0;
+  // IPOPT's inertia correction: from zero to tau_min; when the search started from zero
+  // (no shift needed lately), the first raise of a nonzero shift is by first_shift_growth,
+  // otherwise every raise is by shift_growth.
+  bool first_raise = first_tau == 0.0;
+  // After one failed LL^T the LDL^T alone tries the larger shifts of this search: its
+  // inertia shows K + tau I positive definite as well.
+  bool llt_failed = false;
   for (int attempt = 0; attempt <= attempts; ++attempt) {
-    if (attempt == 1)
-      tau = std::max({tau_min, last_shift_ / 3.0, tau_floor * options.shift_growth});
-    else if (attempt > 1) tau *= options.shift_growth;
-    ++sol.factorizations;
-    const FactorStatus st = llt_.factorize(k_values, tau);
-    if (st == FactorStatus::failed) {
-      sol.failure = "factorisation failed (non-finite Hessian or CHOLMOD error)";
-      break;
+    if (attempt > 0) {
+      if (tau < tau_min) {
+        tau = tau_min;
+      } else {
+        tau *= first_raise ? options.first_shift_growth : options.shift_growth;
+        first_raise = false;
+      }
     }
-    if (st == FactorStatus::ok) {
-      const Schur sc = schur(llt_, c, r_x, options.singular_tolerance);
-      if (sc.singular) {  // dependent constraints: no shift of K helps
-        sol.failure = "singular";
+    const bool first_try = attempt == 0;
+    // The supernodal LL^T first unless K + tau I was just seen indefinite at a shift at
+    // least as large (then it would fail again: a tension keeps K indefinite for a whole
+    // solve). Without constraints only a positive definite K + tau I is acceptable.
+    if ((!llt_failed && try_llt_first(tau)) || (m == 0 && options.inertia_control)) {
+      ++sol.factorizations;
+      const FactorStatus st = llt_.factorize(k_values, tau);
+      if (st == FactorStatus::failed) {
+        sol.failure = "factorisation failed (non-finite Hessian or CHOLMOD error)";
         break;
       }
-      finish(llt_, sc, tau, 0);
+      if (st == FactorStatus::ok) {
+        note_inertia(tau, true);
+        const Schur sc = schur(llt_, c, r_x, options.singular_tolerance);
+        if (sc.singular) {  // dependent constraints: no shift of K helps
+          sol.failure = "singular";
+          break;
+        }
+        finish(sc, tau, 0, first_try);
+        break;
+      }
+      note_inertia(tau, false);
+      llt_failed = true;
+      if (m == 0 && options.inertia_control) continue;
+    }
+    // K + tau I is not PD: the LDL^T's inertia tells whether the reduced Hessian is.
+    SparseLdlt& f = ldlt();
+    ++sol.factorizations;
+    const FactorStatus st = f.factorize(k_values, tau);
+    if (st == FactorStatus::failed) {
+      sol.failure = "factorisation failed (non-finite Hessian or MUMPS error)";
       break;
     }
-    // K + tau I not PD. Without constraints, under inertia control, only a larger shift
-    // helps; otherwise the LDL^T tells whether the reduced Hessian is acceptable.
-    if (m == 0 && options.inertia_control) continue;
-    SparseCholesky& f = ldlt();
-    ++sol.factorizations;
-    if (f.factorize(k_values, tau) != FactorStatus::ok) {
+    note_inertia(tau, st == FactorStatus::ok && f.inertia().negative == 0);
+    if (st != FactorStatus::ok) {
       saw_singular = true;
       if (!options.inertia_control) break;
       continue;
@@ -144,7 +187,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     }
     const int reduced = f.inertia().negative - sc.negative;
     if (!options.inertia_control || reduced == 0) {
-      finish(f, sc, tau, reduced);
+      finish(sc, tau, reduced, first_try);
       break;
     }
   }
@@ -162,19 +205,28 @@ KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen
   const int m = static_cast<int>(c.cols());
   const int q = static_cast<int>(r_x.cols());
   // Supernodal LL^T where K is positive definite (then neg(K) = neg(S) = 0), else LDL^T.
-  SparseCholesky* f = &llt_;
-  FactorStatus st = llt_.factorize(k_values, 0.0);
-  int negative_k = 0;
-  if (st != FactorStatus::ok) {
-    f = &ldlt();
-    st = f->factorize(k_values, 0.0);
-    negative_k = f->inertia().negative;
+  FactorStatus st = FactorStatus::not_positive_definite;
+  if (try_llt_first(0.0)) {
+    st = llt_.factorize(k_values, 0.0);
+    if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok);
   }
+  const bool use_llt = st == FactorStatus::ok;
+  int negative_k = 0;
+  if (st == FactorStatus::not_positive_definite) {
+    st = ldlt().factorize(k_values, 0.0);
+    negative_k = ldlt_->inertia().negative;
+    if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok && negative_k == 0);
+  }
+  auto solve_k = [&](const Eigen::MatrixXd& b) {
+    return use_llt ? llt_.solve(b) : ldlt_->solve(b);
+  };
   if (st != FactorStatus::ok) {
-    out.failure = st == FactorStatus::failed ? "factorisation failed (non-finite Hessian or CHOLMOD error)"
-                                             : "singular";
+    out.failure = st == FactorStatus::failed
+                      ? "factorisation failed (non-finite Hessian or factorisation error)"
+                      : "singular";
   } else {
-    const Schur sc = schur(*f, c, r_x, singular_tolerance);
+    const Schur sc = use_llt ? schur(llt_, c, r_x, singular_tolerance)
+                             : schur(*ldlt_, c, r_x, singular_tolerance);
     if (sc.singular) {
       out.failure = "singular";
     } else {
@@ -193,8 +245,8 @@ KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen
         dx = -ky - sc.y.rightCols(m) * dl;
       };
       apply(sc.y.leftCols(q), r_c, out.dx, out.dlambda);
-      // Iterative refinement (two rounds at most): the LDL^T of an indefinite K has no
-      // pivoting, so near a singular point its solves can lose digits; the residual of the
+      // Iterative refinement (two rounds at most): near a singular point the Schur
+      // complement is ill-conditioned and the solves can lose digits; the residual of the
       // bordered system is cheap (one product with K) and one more solve repairs them.
       auto residual = [&](Eigen::MatrixXd& ex, Eigen::MatrixXd& ec) {
         ex = r_x + multiply_upper(pattern_, k_values, out.dx);
@@ -212,7 +264,7 @@ KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen
       double res = residual(ex, ec);
       for (int round = 0; round < 2 && res > 1e-14 * scale_r; ++round) {
         Eigen::MatrixXd cx, cl;
-        apply(f->solve(ex), ec, cx, cl);
+        apply(solve_k(ex), ec, cx, cl);
         const Eigen::MatrixXd dx0 = out.dx, dl0 = out.dlambda;
         out.dx += cx;
         if (m > 0) out.dlambda += cl;
@@ -237,19 +289,24 @@ ConstrainedInertia KktSolver::constrained_inertia(const Eigen::VectorXd& k_value
   ConstrainedInertia out;
   const int m = static_cast<int>(c.cols());
   // PD fast path: LL^T succeeds => neg(K) = 0 and S PD, so the reduced Hessian is PD.
-  if (llt_.factorize(k_values, 0.0) == FactorStatus::ok) {
-    out.hessian.positive = llt_.size();
-    if (m == 0) {
-      out.negative = 0;
+  if (try_llt_first(0.0)) {
+    const FactorStatus st = llt_.factorize(k_values, 0.0);
+    if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok);
+    if (st == FactorStatus::ok) {
+      out.hessian.positive = llt_.size();
+      if (m == 0) {
+        out.negative = 0;
+        return out;
+      }
+      const Schur sc = schur(llt_, c, Eigen::VectorXd::Zero(llt_.size()), singular_tolerance);
+      if (!sc.singular) out.negative = 0;
       return out;
     }
-    const Schur sc = schur(llt_, c, Eigen::VectorXd::Zero(llt_.size()), singular_tolerance);
-    if (!sc.singular) out.negative = 0;
-    return out;
   }
-  SparseCholesky& f = ldlt();
+  SparseLdlt& f = ldlt();
   const FactorStatus st = f.factorize(k_values, 0.0);
   out.hessian = f.inertia();
+  if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok && out.hessian.negative == 0);
   if (st != FactorStatus::ok) return out;
   if (m == 0) {
     out.negative = out.hessian.negative;

@@ -39,9 +39,9 @@ std::string format_iteration(const NewtonIteration& it) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "newton %3d  |F| %.3e  rel %.3e  E %.12e  alpha %.3g  |du| %.3e  shift %.2e  "
-                "linear %.4f s",
+                "linear %.4f s  factorisations %d",
                 it.iteration, it.residual, it.relative_residual, it.energy, it.step_length,
-                it.step_norm, it.shift, it.linear_seconds);
+                it.step_norm, it.shift, it.linear_seconds, it.factorizations);
   return buf;
 }
 
@@ -348,6 +348,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
         row = NewtonIteration{};
         row.shift = step.shift;
         row.linear_seconds = step.seconds;
+        row.factorizations = step.factorizations;
         row.line_search_trials = trials;
         continue;
       }
@@ -413,6 +414,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     row.step_norm = alpha * dx_inf;
     row.shift = step.shift;
     row.linear_seconds = step.seconds;
+    row.factorizations = step.factorizations;
     row.line_search_trials = trials;
   }
 }

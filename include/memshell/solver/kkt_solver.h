@@ -1,5 +1,5 @@
 #pragma once
-// The Newton system of the constrained problem (issue 4, "indefinite path"):
+// The Newton system of the constrained problem (the "indefinite path"):
 //
 //     [ K    C ] [ dx ]     [ r_x ]      K   = free Hessian of L = E + sum_k lambda_k (G_k - G_k0)
 //     [ C^T  0 ] [ dl ] = - [ r_c ],     C   = n x m constraint gradients dG_k/du (dense)
@@ -19,11 +19,22 @@
 // Hessian is positive definite; then the exact Newton step is used. Otherwise the
 // diagonal shift K + tau I is increased (tau = 0, tau0, tau0 * growth, ...) until the
 // reduced Hessian is positive definite — regularised Newton with inertia control in the
-// manner of IPOPT's inertia correction (Wächter & Biegler 2006, sec. 3.1). The first
-// attempt at every tau is the supernodal LL^T (if K + tau I is PD, neg(K) = neg(S) = 0);
-// the simplicial LDL^T is used only when that fails and m > 0. Without inertia control
-// (root finding on unstable branches) the exact step at tau = 0 is taken whenever K and S
-// are nonsingular.
+// manner of IPOPT's inertia correction (Wächter & Biegler 2006, sec. 3.1, Algorithm IC).
+//
+// The shift search is built to cost about one factorisation per Newton step:
+//  - it starts at the shift the last search ended with if that one was not raised within
+//    its search, divided by shift_decrease if it was accepted at once (the shift decreases
+//    only after a step that needed no raise); below initial_shift it starts at tau = 0;
+//  - a raise goes from 0 to initial_shift, then by first_shift_growth on the first raise of
+//    a search that started at 0, by shift_growth otherwise;
+//  - each attempt factorises K + tau I once: by the supernodal LL^T (if K + tau I is PD,
+//    neg(K) = neg(S) = 0), or, where K + tau I was seen indefinite at a shift at least as
+//    large (the tension of an area constraint keeps K indefinite from step to step) and
+//    m > 0, directly by the symmetric indefinite LDL^T with pivoting (SparseLdlt, MUMPS),
+//    whose inertia gives neg(K). After a failed LL^T the LDL^T follows at the same shift
+//    and alone tries the larger shifts of that search.
+// Without inertia control (root finding on unstable branches) the exact step at tau = 0 is
+// taken whenever K and S are nonsingular.
 //
 // What is reported as "negative eigenvalues of the constrained Hessian": neg(Z^T K Z) at
 // tau = 0 by the formula above; -1 when K or S is (numerically) singular, where the
@@ -36,6 +47,7 @@
 
 #include "memshell/assembly/sparse_pattern.h"
 #include "memshell/solver/sparse_cholesky.h"
+#include "memshell/solver/sparse_ldlt.h"
 
 namespace memshell::solver {
 
@@ -44,8 +56,13 @@ struct KktOptions {
   bool inertia_control = true;
   /// First nonzero shift, relative to max(1e-12, max_i |K_ii|) (dimensionless).
   double initial_shift = 1e-8;
-  /// Factor between successive shifts.
-  double shift_growth = 10.0;
+  /// Factor of a raise of a nonzero shift (IPOPT's kappa_w^+).
+  double shift_growth = 8.0;
+  /// Factor of the first raise in a search that started at tau = 0 (IPOPT's bar kappa_w^+).
+  double first_shift_growth = 100.0;
+  /// Divisor of the starting shift after a step whose shift needed no raise (IPOPT's
+  /// 1 / kappa_w^-).
+  double shift_decrease = 8.0;
   /// Shift attempts after tau = 0 before giving up.
   int max_shift_attempts = 40;
   /// A Schur complement eigenvalue with |s| <= tolerance * max|s| counts as zero.
@@ -84,20 +101,20 @@ struct KktColumns {
   double relative_residual = 0.0;
   /// Wall time of the factorisation and solves (s).
   double seconds = 0.0;
-  /// Why it failed: "singular" (K or S numerically singular) or a CHOLMOD failure.
+  /// Why it failed: "singular" (K or S numerically singular) or a factorisation failure.
   std::string failure;
 };
 
 struct ConstrainedInertia {
   /// neg(Z^T K Z), or -1 if it could not be determined (K or S singular).
   int negative = -1;
-  Inertia hessian;  ///< inertia of K itself (from LDL^T)
+  Inertia hessian;  ///< inertia of K itself (from LDL^T; (0, 0, n) when LL^T succeeds)
   bool known() const { return negative >= 0; }
 };
 
 class KktSolver {
  public:
-  /// Symbolic analyses of the pattern (LL^T now, LDL^T on first need).
+  /// Symbolic analyses of the pattern (LL^T now, the indefinite LDL^T on first need).
   explicit KktSolver(const assembly::SparsePattern& pattern);
   ~KktSolver();
 
@@ -113,8 +130,8 @@ class KktSolver {
   /// Root finding (no shift, no inertia control) for q right-hand sides at once:
   ///     [K C; C^T 0] [dx_j; dl_j] = -[r_x_j; r_c_j],   j = 0 .. q-1,
   /// with one factorisation of K (LL^T, or LDL^T if K is not positive definite) and one
-  /// dense Schur complement, then up to two rounds of iterative refinement (the LDL^T has no
-  /// pivoting). Fails ("singular") where K or S is numerically singular.
+  /// dense Schur complement, then up to two rounds of iterative refinement (near a singular
+  /// point). Fails ("singular") where K or S is numerically singular.
   /// @param[in] k_values  nnz values of K (pattern order)
   /// @param[in] c         n x m constraint gradients (m may be 0)
   /// @param[in] r_x       n x q free-dof right-hand sides (pN, or pN per parameter unit)
@@ -129,11 +146,18 @@ class KktSolver {
                                          double singular_tolerance = 1e-12);
 
  private:
-  SparseCholesky& ldlt();
+  SparseLdlt& ldlt();
+  /// The starting shift of a search (header comment).
+  double first_shift(double tau_floor, double tau_min, bool inertia_control) const;
+  /// Whether the LL^T is worth trying at tau: not if K + tau' I, tau' >= tau, was indefinite.
+  bool try_llt_first(double tau) const;
+  /// Records that K + tau I was (not) positive definite.
+  void note_inertia(double tau, bool positive_definite);
   const assembly::SparsePattern& pattern_;
   SparseCholesky llt_;
-  std::unique_ptr<SparseCholesky> ldlt_;
-  double last_shift_ = 0.0;  // start the next shift search near the last one (IPOPT)
+  std::unique_ptr<SparseLdlt> ldlt_;
+  double next_shift_ = 0.0;         // where the next shift search starts
+  double indefinite_shift_ = -1.0;  // largest tau with K + tau I seen indefinite; < 0: none
 };
 
 }  // namespace memshell::solver

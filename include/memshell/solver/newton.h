@@ -41,7 +41,8 @@
 // NewtonResult::last_iterate for diagnostics. No NaN ever reaches the returned state.
 //
 // Logging (memshell::Log, info level) one line per iteration: iteration, residual,
-// relative residual, energy, step length alpha, step norm, shift, linear-solve time.
+// relative residual, energy, step length alpha, step norm, shift, linear-solve time,
+// factorisations of that step's shift search.
 //
 // Subspace passes (set_subspace; docs/solver.md "Normal-only updates on closed surfaces"):
 // solve() then runs Newton in u = u0 + N s, N a ReducedBasis refreshed at the start of
@@ -122,6 +123,7 @@ struct NewtonIteration {
   double step_norm = 0.0;          ///< ||alpha du||_inf (nm)
   double shift = 0.0;              ///< Hessian shift tau of that step (pN/nm)
   double linear_seconds = 0.0;     ///< factorisation + solve time of that step
+  int factorizations = 0;          ///< factorisations of that step's shift search
   int line_search_trials = 0;
 };
 
