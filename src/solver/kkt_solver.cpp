@@ -85,10 +85,15 @@ void KktSolver::note_inertia(double tau, bool positive_definite) {
   else if (tau <= indefinite_shift_) indefinite_shift_ = -1.0;  // K has changed: forget
 }
 
-double KktSolver::first_shift(double tau_floor, double tau_min, bool inertia_control) const {
+double KktSolver::first_shift(double tau_floor, double tau_min, bool inertia_control,
+                              double residual) const {
   // Root finding takes the exact step; the trust region asks for its own regularisation.
   if (!inertia_control || tau_floor > 0.0) return tau_floor;
-  return next_shift_ < tau_min ? 0.0 : next_shift_;
+  // The start falls at least as fast as the residual, so that near a minimum tau = O(|F|)
+  // and the shifted steps still converge quadratically (Yamashita & Fukushima 2001).
+  double start = next_shift_;
+  if (last_residual_ > 0.0 && residual < last_residual_) start *= residual / last_residual_;
+  return start < tau_min ? 0.0 : start;
 }
 
 KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
@@ -121,7 +126,9 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     else if (tau_floor == 0.0) next_shift_ = 0.0;
   };
 
-  double tau = first_shift(tau_floor, tau_min, options.inertia_control);
+  const double residual = std::sqrt(r_x.squaredNorm() + r_c.squaredNorm());
+  double tau = first_shift(tau_floor, tau_min, options.inertia_control, residual);
+  last_residual_ = residual;
   const double first_tau = tau;
   const int attempts = options.inertia_control ? options.max_shift_attempts : 0;
   // IPOPT's inertia correction: from zero to tau_min; when the search started from zero

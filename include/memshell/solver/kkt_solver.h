@@ -24,7 +24,9 @@
 // The shift search is built to cost about one factorisation per Newton step:
 //  - it starts at the shift the last search ended with if that one was not raised within
 //    its search, divided by shift_decrease if it was accepted at once (the shift decreases
-//    only after a step that needed no raise); below initial_shift it starts at tau = 0;
+//    only after a step that needed no raise), and times |r|/|r_last| when the residual
+//    fell, so that tau = O(|F|) near a minimum keeps the convergence quadratic (Yamashita
+//    & Fukushima 2001); below initial_shift it starts at tau = 0;
 //  - a raise goes from 0 to initial_shift, then by first_shift_growth on the first raise of
 //    a search that started at 0, by shift_growth otherwise;
 //  - each attempt factorises K + tau I once: by the supernodal LL^T (if K + tau I is PD,
@@ -148,7 +150,8 @@ class KktSolver {
  private:
   SparseLdlt& ldlt();
   /// The starting shift of a search (header comment).
-  double first_shift(double tau_floor, double tau_min, bool inertia_control) const;
+  double first_shift(double tau_floor, double tau_min, bool inertia_control,
+                     double residual) const;
   /// Whether the LL^T is worth trying at tau: not if K + tau' I, tau' >= tau, was indefinite.
   bool try_llt_first(double tau) const;
   /// Records that K + tau I was (not) positive definite.
@@ -157,6 +160,7 @@ class KktSolver {
   SparseCholesky llt_;
   std::unique_ptr<SparseLdlt> ldlt_;
   double next_shift_ = 0.0;         // where the next shift search starts
+  double last_residual_ = 0.0;      // |(r_x, r_c)| of the last solve
   double indefinite_shift_ = -1.0;  // largest tau with K + tau I seen indefinite; < 0: none
 };
 
