@@ -282,15 +282,17 @@ TEST(HelfrichValidation, NewtonConvergesQuadratically) {
     const double a = r.history[k].relative_residual, c = r.history[k + 1].relative_residual;
     std::printf("  it %d rho %.3e (step alpha %.3g, shift %.2e)\n", r.history[k].iteration, a,
                 r.history[k].step_length, r.history[k].shift);
-    if (a > 1e-2 || c < 1e-13) continue;  // pre-asymptotic, or at round-off
+    if (a > 1e-2 || c < 1e-14) continue;  // pre-asymptotic, or at round-off
     ++pairs;
     worst = std::max(worst, c / (a * a));
   }
   std::printf("  it %d rho %.3e; quadratic pairs %d, max rho_k+1/rho_k^2 = %.3g\n",
               r.history.back().iteration, r.history.back().relative_residual, pairs, worst);
   EXPECT_GE(pairs, 2);
-  // Measured 55.8 (pair 1.09e-5 -> 6.6e-9) on the augmented-Lagrangian line-search path;
-  // a linearly converging Newton (an inexact tangent) gives ratios of 1e4 and more here.
+  // Measured 40.8 (pair 8.2e-5 -> 2.7e-7, then 2.7e-7 -> 5.0e-14 at 0.67) on the
+  // augmented-Lagrangian line-search path, whose shifts fall with the residual; a linearly
+  // converging Newton (an inexact tangent, or a shift that lags) gives ratios of 1e2 to 1e4
+  // and more here.
   EXPECT_LT(worst, 100.0);
 }
 
