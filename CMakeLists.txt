@@ -26,6 +26,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CHOLMOD REQUIRED)
+find_package(MUMPS REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -71,6 +72,8 @@ memshell_stage(memshell_assembly assembly DEPS memshell_physics OpenMP::OpenMP_C
 target_compile_definitions(memshell_assembly PRIVATE EIGEN_DONT_PARALLELIZE)
 memshell_stage(memshell_solver solver DEPS memshell_assembly CHOLMOD::CHOLMOD)
 target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
+# MUMPS stays in src/solver (sparse_ldlt.cpp): no public header includes it.
+target_link_libraries(memshell_solver PRIVATE MUMPS::MUMPS)
 memshell_stage(memshell_output output DEPS memshell_discretisation nlohmann_json::nlohmann_json)
 memshell_stage(memshell_scene scene
   DEPS memshell_solver memshell_output memshell_mesh_io tomlplusplus::tomlplusplus)
