@@ -68,7 +68,8 @@ memshell_stage(memshell_solver solver DEPS memshell_assembly CHOLMOD::CHOLMOD)
 target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 memshell_stage(memshell_output output DEPS memshell_discretisation nlohmann_json::nlohmann_json)
 memshell_stage(memshell_scene scene
-  DEPS memshell_solver memshell_output memshell_mesh_io tomlplusplus::tomlplusplus)
+  DEPS memshell_solver memshell_axisymmetric memshell_output memshell_mesh_io
+  tomlplusplus::tomlplusplus)
 
 file(GLOB MEMSHELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(memshell ${MEMSHELL_CLI_SOURCES})

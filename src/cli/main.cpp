@@ -114,6 +114,9 @@ int dispatch(int argc, char** argv, std::string& context) {
                     "Delete the earlier results in the output directory when the run ends "
                     "(default: kept, moved to DIR.old-N if this run succeeds, else this run "
                     "goes to DIR.failed-N)");
+  run_cmd->add_flag("--axisymmetric", run.axisymmetric,
+                    "Solve the case as an axisymmetric problem (1D, docs/axisymmetric.md); "
+                    "exit 2 naming the key if it is not axisymmetric");
 
   auto* mesh_cmd = app.add_subcommand("mesh", "Inspect, repair and convert meshes");
   mesh_cmd->require_subcommand(1);

@@ -1,11 +1,12 @@
 // `memshell run CASE.toml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet]
-// [--resume DIR] [--overwrite]`:
+// [--resume DIR] [--overwrite] [--axisymmetric]`:
 // load and validate the case (with overrides), stage the output directory
 // (output/run_directory.h: locked, written beside the target and published at the end) and
 // hand over to scene::run_case. Validation errors are InputErrors (exit 2, mapped in main).
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -16,6 +17,8 @@
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/output/run_directory.h"
+#include "memshell/scene/axisymmetric_case.h"
+#include "memshell/scene/axisymmetric_run.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/run_case.h"
 
@@ -42,6 +45,13 @@ bool same_directory(const fs::path& a, const fs::path& b) {
 int run(const RunOptions& o) {
   const scene::LoadedCase loaded = scene::load_case(o.case_file, o.set);
   const scene::Case& c = loaded.model;
+  // --axisymmetric: the case is mapped (or refused) before the output directory exists.
+  std::optional<scene::AxisymmetricCase> axisymmetric;
+  if (o.axisymmetric) {
+    if (!o.resume.empty())
+      throw InputError("--resume is not supported with --axisymmetric", "", "--resume");
+    axisymmetric = scene::axisymmetric_case(loaded);
+  }
 
   scene::RunSettings settings;
   // A resumed run writes into the directory it resumes unless --out says otherwise.
@@ -95,7 +105,8 @@ int run(const RunOptions& o) {
   const StopSignals signals;
   settings.stop = signals.token();
   try {
-    const scene::RunResult r = scene::run_case(loaded, settings, log);
+    const scene::RunResult r = axisymmetric ? scene::run_axisymmetric(*axisymmetric, settings, log)
+                                            : scene::run_case(loaded, settings, log);
     const output::RunOutcome outcome = r.interrupted ? output::RunOutcome::interrupted
                                        : r.converged ? output::RunOutcome::succeeded
                                                      : output::RunOutcome::failed;

@@ -1,0 +1,206 @@
+#include "memshell/scene/axisymmetric_run.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "memshell/axisymmetric/measures.h"
+#include "memshell/axisymmetric/shape_equations.h"
+#include "memshell/axisymmetric/solve.h"
+#include "memshell/core/error.h"
+#include "memshell/output/vtk_writer.h"
+
+namespace memshell::scene {
+
+namespace {
+
+namespace ax = axisymmetric;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSegments = 48;         // around the axis in the written surface
+constexpr int kMeridianPoints = 161;  // at most, sampled from the collocation mesh
+
+// A step that fails from the previous solution is reached in halves (the flat state at load 0
+// is the start of the first step): the built-in guess is flat, and a 25 degree slope or a
+// long tether is too far from it for Newton.
+ax::Solution advance(const ax::Problem& problem, ax::Load load, const ax::Solution* from,
+                     double from_value, double to_value, const ax::SolveOptions& options,
+                     int depth) {
+  const ax::Problem target = ax::with_load(problem, load, to_value);
+  ax::Solution s = from ? ax::solve_axisymmetric(target, *from, options)
+                        : ax::solve_axisymmetric(target, options);
+  if (s.converged || depth == 0) return s;
+  const double mid = 0.5 * (from_value + to_value);
+  const ax::Solution half = advance(problem, load, from, from_value, mid, options, depth - 1);
+  if (!half.converged) return half;
+  return advance(problem, load, &half, mid, to_value, options, depth - 1);
+}
+
+double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
+
+double measure_value(const AxisymmetricMeasure& m, const ax::Solution& s) {
+  using K = AxisymmetricMeasure::Kind;
+  const Eigen::Index last = s.z.size() - 1;
+  switch (m.kind) {
+    case K::inner_height:
+      return s.z[0];
+    case K::outer_height:
+      return s.z[last];
+    case K::inner_force:
+      return s.axial_force + 0.0;  // (+ 0.0: no "-0" in the files)
+    case K::outer_force:
+      return 0.0 - s.axial_force;
+    case K::tube_radius: {
+      // The band of the 3D measure: from above_base over the base plane z = 0 to below_tip
+      // under the highest point; an empty band gives 0, as there.
+      const double lo = m.above_base, hi = s.z.maxCoeff() - m.below_tip;
+      return hi > lo ? finite_or_zero(ax::mean_radius(s, lo, hi)) : 0.0;
+    }
+    case K::footprint:
+      return finite_or_zero(ax::footprint_radius(s, m.fraction));
+    case K::zero:
+      return 0.0;
+    case K::area:
+      return s.area + std::numbers::pi * m.cap_radius * m.cap_radius;
+    case K::max_H:
+      return s.H.maxCoeff();
+    case K::min_H:
+      return s.H.minCoeff();
+  }
+  return 0.0;
+}
+
+output::StepRecord step_record(const AxisymmetricCase& a, std::size_t k, const ax::Solution& s) {
+  output::StepRecord r;
+  r.step = static_cast<int>(k);
+  r.parameter = a.parameters[k];
+  // The displaced patch is part of the membrane in the 3D case: flat, so it adds its area,
+  // its tension energy and kB H0^2 per area to the meridian's.
+  const double cap = std::numbers::pi * a.cap_radius * a.cap_radius;
+  const double cap_bending = a.problem.kB * a.problem.H0.H0 * a.problem.H0.H0 * cap;
+  r.energy.bending = s.bending_energy + cap_bending;
+  r.energy.gaussian = s.gaussian_energy;
+  r.energy.tension = s.tension_energy + a.problem.tension * cap;
+  r.energy.constraint = 0.0;
+  r.energy.total = s.total_energy + cap_bending + a.problem.tension * cap;
+  r.area = s.area + cap;
+  r.residual = s.max_error;
+  r.newton_iterations = s.newton_iterations;
+  for (const auto& m : a.measures) r.measures.emplace_back(m.name, measure_value(m, s));
+  return r;
+}
+
+// The meridian revolved about z: kMeridianPoints rings (or the mesh's own points if fewer)
+// of kSegments points, with H and the meridian's tangent angle psi as point fields.
+void write_surface(const std::filesystem::path& file, const ax::Solution& s, bool cap) {
+  const Eigen::Index n = s.r.size();
+  std::vector<Eigen::Index> rows;
+  const Eigen::Index m = std::min<Eigen::Index>(n, kMeridianPoints);
+  for (Eigen::Index i = 0; i < m; ++i) rows.push_back(m == 1 ? 0 : (i * (n - 1)) / (m - 1));
+  const Eigen::Index ring_points = static_cast<Eigen::Index>(rows.size()) * kSegments;
+  Eigen::MatrixX3d points(ring_points + (cap ? 1 : 0), 3);
+  output::VtkField H{"H", 1, {}}, psi{"psi", 1, {}};
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (int j = 0; j < kSegments; ++j) {
+      const double t = 2.0 * std::numbers::pi * j / kSegments;
+      const Eigen::Index p = static_cast<Eigen::Index>(i) * kSegments + j;
+      points.row(p) << s.r[rows[i]] * std::cos(t), s.r[rows[i]] * std::sin(t), s.z[rows[i]];
+      H.values.push_back(s.H[rows[i]]);
+      psi.values.push_back(s.psi[rows[i]]);
+    }
+  std::vector<std::array<int, 3>> triangles;
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i)
+    for (int j = 0; j < kSegments; ++j) {
+      const int a = static_cast<int>(i) * kSegments + j;
+      const int b = static_cast<int>(i) * kSegments + (j + 1) % kSegments;
+      // Counter-clockwise seen from +z: the normal of the flat disk is +z, as in the cases.
+      triangles.push_back({a, a + kSegments, b});
+      triangles.push_back({b, a + kSegments, b + kSegments});
+    }
+  if (cap) {  // the flat patch inside the inner rim, a fan about its centre
+    const int c = static_cast<int>(ring_points);
+    points.row(c) << 0.0, 0.0, s.z[0];
+    H.values.push_back(s.H[0]);
+    psi.values.push_back(0.0);
+    for (int j = 0; j < kSegments; ++j) triangles.push_back({c, j, (j + 1) % kSegments});
+  }
+  output::write_vtp(file, points, triangles, {H, psi});
+}
+
+}  // namespace
+
+RunResult run_axisymmetric(const AxisymmetricCase& a, const RunSettings& settings, const Log& log) {
+  const auto t0 = Clock::now();
+  RunResult result;
+  output::RunSummary& summary = result.summary;
+  summary.status = "failed";
+  summary.case_name = a.name;
+  summary.case_file = a.file;
+  summary.description = a.description;
+  summary.overrides = a.overrides;
+  summary.active_terms = {"axisymmetric"};
+  const auto& dir = settings.out_dir;
+  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const auto save = [&] {
+    summary.wall_time_s = wall();
+    output::write_summary(dir / "summary.json", summary);
+    output::write_history(dir / "history.csv", summary.steps);
+  };
+  if (!a.skipped_measures.empty()) {
+    std::string names;
+    for (const auto& n : a.skipped_measures) names += (names.empty() ? "" : ", ") + n;
+    log.warning("--axisymmetric: no 1D counterpart for the measure(s) " + names +
+                "; they are left out of history.csv");
+  }
+  std::filesystem::create_directories(dir / "steps");
+  ax::SolveOptions options;
+  options.tolerance = a.tolerance;
+  std::vector<std::pair<double, std::string>> pvd;
+  ax::Solution previous;
+  double previous_load = 0.0;
+  const std::size_t n = a.loads.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (settings.stop.stop_requested()) {
+      summary.status = "interrupted";
+      summary.reason = "stopped before step " + std::to_string(k);
+      result.interrupted = true;
+      result.stop_reason = settings.stop.reason();
+      save();
+      return result;
+    }
+    const ax::Solution s = advance(a.problem, a.load, k == 0 ? nullptr : &previous, previous_load,
+                                   a.loads[k], options, 6);
+    if (!s.converged) {
+      summary.reason = "the axisymmetric solve at step " + std::to_string(k) + " (parameter " +
+                       std::to_string(a.parameters[k]) + ") did not converge: " + s.reason;
+      save();
+      throw ConvergenceError(summary.reason + "; results so far in " + dir.string(),
+                             static_cast<int>(k), s.max_error);
+    }
+    summary.steps.push_back(step_record(a, k, s));
+    if (k % static_cast<std::size_t>(a.every) == 0 || k + 1 == n) {
+      char name[32];
+      std::snprintf(name, sizeof name, "steps/step_%04d.vtp", static_cast<int>(k));
+      write_surface(dir / name, s, a.cap_radius > 0.0);
+      pvd.emplace_back(a.parameters[k], name);
+      output::write_pvd(dir / "result.pvd", pvd);
+    }
+    save();
+    log.info("step " + std::to_string(k) + ": parameter " + std::to_string(a.parameters[k]) +
+             ", energy " + std::to_string(s.total_energy) + " pN nm, " + std::to_string(s.nodes) +
+             " nodes");
+    previous = s;
+    previous_load = a.loads[k];
+  }
+  summary.status = "converged";
+  result.converged = true;
+  save();
+  return result;
+}
+
+}  // namespace memshell::scene
