@@ -96,7 +96,7 @@ void map_loads(const LoadedCase& loaded, Geometry& g) {
                    : 0.0;
     } else if (w.kind == RegionSelector::Kind::cylinder) {
       if (!centred(w.point) || !on_axis(w.axis))
-        refuse(loaded, indexed("load", i, w.key.empty() ? "axis" : w.key),
+        refuse(loaded, w.key.empty() ? indexed("load", i, "axis") : w.key,
                "the cylinder is not the z axis");
       radius = w.radius;
     } else {
