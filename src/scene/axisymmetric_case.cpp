@@ -114,7 +114,7 @@ void map_loads(const LoadedCase& loaded, Geometry& g) {
 // Which rim a boundary selects: true = inner, false = outer.
 bool selects_inner(const LoadedCase& loaded, const Geometry& g, std::size_t i) {
   const RegionSelector& w = loaded.model.boundaries[i].where;
-  const std::string key = indexed("boundary", i, "loop");
+  const std::string key = w.key.empty() ? indexed("boundary", i, "loop") : w.key;
   if (w.kind == RegionSelector::Kind::loop_name) {
     if (w.name == "outer") return false;
     if (w.name == "inner" && g.annulus) return true;
