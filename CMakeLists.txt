@@ -65,8 +65,10 @@ memshell_stage(memshell_assembly assembly DEPS memshell_physics OpenMP::OpenMP_C
 memshell_stage(memshell_solver solver DEPS memshell_assembly CHOLMOD::CHOLMOD)
 target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 memshell_stage(memshell_output output DEPS memshell_discretisation nlohmann_json::nlohmann_json)
+# The case model: every case-file section's schema and parser (read by scene and cli).
+memshell_stage(memshell_model model DEPS memshell_mesh tomlplusplus::tomlplusplus)
 memshell_stage(memshell_scene scene
-  DEPS memshell_solver memshell_output memshell_mesh_io tomlplusplus::tomlplusplus)
+  DEPS memshell_model memshell_solver memshell_output memshell_mesh_io)
 
 file(GLOB MEMSHELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(memshell ${MEMSHELL_CLI_SOURCES})

@@ -42,7 +42,7 @@
 #include "memshell/solver/arc_length.h"
 #include "memshell/solver/load_stepping.h"
 #include "memshell/solver/newton.h"
-#include "memshell/scene/overrides.h"
+#include "memshell/model/overrides.h"
 
 namespace memshell::scene {
 

@@ -1,13 +1,13 @@
 // --set overrides: TOML value syntax, dotted paths (with array indices), unknown paths
 // rejected by the schema like keys in the file, and recorded for summary.json.
-#include "memshell/scene/overrides.h"
+#include "memshell/model/overrides.h"
 
 #include <gtest/gtest.h>
 
 #include "memshell/core/error.h"
-#include "memshell/scene/case_file.h"
+#include "memshell/model/case_file.h"
 
-namespace memshell::scene {
+namespace memshell::model {
 namespace {
 
 const char* kCase = R"([mesh]
@@ -92,4 +92,4 @@ TEST(Overrides, MalformedOverrides) {
 }
 
 }  // namespace
-}  // namespace memshell::scene
+}  // namespace memshell::model

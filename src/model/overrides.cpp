@@ -1,10 +1,10 @@
-#include "memshell/scene/overrides.h"
+#include "memshell/model/overrides.h"
 
 #include <cctype>
 
 #include "memshell/core/error.h"
 
-namespace memshell::scene {
+namespace memshell::model {
 
 namespace {
 
@@ -138,4 +138,4 @@ void apply_override(toml::table& table, const Override& o) {
   set_key_path(table, o.key, std::move(*parsed.get("x")), "--set");
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::model

@@ -12,7 +12,7 @@
 
 #include <toml++/toml.h>
 
-namespace memshell::scene {
+namespace memshell::model {
 
 /// One override as given on the command line (recorded in summary.json "overrides").
 struct Override {
@@ -39,4 +39,4 @@ const toml::node* find_key_path(const toml::table& table, const std::string& pat
 void set_key_path(toml::table& table, const std::string& path, toml::node&& value,
                   const std::string& context);
 
-}  // namespace memshell::scene
+}  // namespace memshell::model

@@ -1,15 +1,15 @@
 // docs/case-reference.md is generated from the key declarations; this test fails when
 // the checked-in file is stale. Regenerate with
-//   MEMSHELL_UPDATE_DOCS=1 build/<dir>/tests/test_scene --gtest_filter=CaseReference.*
+//   MEMSHELL_UPDATE_DOCS=1 build/<dir>/tests/test_model --gtest_filter=CaseReference.*
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
-#include "memshell/scene/case_file.h"
+#include "memshell/model/case_file.h"
 
-namespace memshell::scene {
+namespace memshell::model {
 namespace {
 
 TEST(CaseReference, DocMatchesSchema) {
@@ -24,7 +24,7 @@ TEST(CaseReference, DocMatchesSchema) {
   ss << in.rdbuf();
   EXPECT_TRUE(ss.str() == expected)
       << path << " is out of date with the case-file schema; regenerate it with "
-      << "MEMSHELL_UPDATE_DOCS=1 test_scene --gtest_filter=CaseReference.*";
+      << "MEMSHELL_UPDATE_DOCS=1 test_model --gtest_filter=CaseReference.*";
 }
 
 TEST(CaseReference, EveryKeyHasHelpAndEveryDefaultParses) {
@@ -43,4 +43,4 @@ TEST(CaseReference, MentionsKbIsTwiceKappa) {
 }
 
 }  // namespace
-}  // namespace memshell::scene
+}  // namespace memshell::model

@@ -1,6 +1,6 @@
 // Case-file validation: every class of mistake gives an InputError naming file, dotted
 // key and line; good cases parse into the expected model.
-#include "memshell/scene/case_file.h"
+#include "memshell/model/case_file.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "memshell/core/error.h"
 
-namespace memshell::scene {
+namespace memshell::model {
 namespace {
 
 const char* kGood = R"([case]
@@ -338,4 +338,4 @@ TEST(CaseFile, SyntaxErrorHasLine) {
 }
 
 }  // namespace
-}  // namespace memshell::scene
+}  // namespace memshell::model

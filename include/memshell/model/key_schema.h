@@ -1,5 +1,5 @@
 #pragma once
-// Declarative key schema for case files (house rule 12, after deal.II's ParameterHandler):
+// Declarative key schema for case files (after deal.II's ParameterHandler):
 // every case-file section declares its keys once — type, default, unit, range, allowed
 // values, help — and then reads its own table through a Section, which rejects unknown
 // keys (suggesting the nearest valid one), wrong types, missing required keys and
@@ -15,7 +15,7 @@
 #include <toml++/toml.h>
 #include <Eigen/Core>
 
-namespace memshell::scene {
+namespace memshell::model {
 
 /// TOML value kinds a key accepts; combine with | (e.g. integer | string for `loop`).
 enum ValueKind : unsigned {
@@ -131,4 +131,4 @@ class Section {
 /// range/allowed, description) per section, in order.
 std::string schema_markdown(const std::vector<SectionSchema>& sections);
 
-}  // namespace memshell::scene
+}  // namespace memshell::model

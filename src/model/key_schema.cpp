@@ -1,4 +1,4 @@
-#include "memshell/scene/key_schema.h"
+#include "memshell/model/key_schema.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 
 #include "memshell/core/error.h"
 
-namespace memshell::scene {
+namespace memshell::model {
 
 const KeySpec* SectionSchema::find(const std::string& name) const {
   for (const auto& k : keys)
@@ -428,4 +428,4 @@ std::string schema_markdown(const std::vector<SectionSchema>& sections) {
   return os.str();
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::model
