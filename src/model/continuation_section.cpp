@@ -64,7 +64,8 @@ SectionSchema continuation_schema() {
        .kinds = kind_integer,
        .default_value = "1",
        .help = "Number of increments: with start/stop, steps + 1 values from start to stop",
-       .min = 1.0},
+       .min = 1.0,
+       .max = 1000000.0},
       {.name = "adaptive",
        .kinds = kind_boolean,
        .default_value = "false",
@@ -191,8 +192,8 @@ Continuation parse_continuation(const Section& s, const toml::table& table, cons
   // A ramped load's value is already stepped by its own ramp.
   const auto parts = split_key_path(k.parameter);
   if (parts.size() == 3 && parts[0] == "load" && parts[2] == "value") {
-    const std::size_t i = std::stoul(parts[1]);
-    if (i < c.loads.size() && c.loads[i].ramp)
+    const auto i = array_index(parts[1]);
+    if (i && *i < c.loads.size() && c.loads[*i].ramp)
       s.fail("parameter", "load[" + parts[1] + "] has a 'ramp'; ramp it either there or here");
   }
   const bool has_values = s.has("values");

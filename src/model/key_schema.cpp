@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "memshell/core/error.h"
@@ -277,13 +278,26 @@ std::optional<double> Section::optional_real(const std::string& key) const {
   return real(key);
 }
 
-std::int64_t Section::integer(const std::string& key) const {
+int Section::integer(const std::string& key) const {
   const toml::node* n = node(key);
   if (!n) fail(key, "no value given and no default");
   if (!n->is_integer()) fail(key, "expected an integer, got " + kind_of_text(*n));
   const std::int64_t v = n->value<std::int64_t>().value();
-  check_range(key, static_cast<double>(v));
-  return v;
+  // Every integer setting is held in an int: the allowed range is the schema's clipped to
+  // int, so a wider TOML integer is refused here instead of wrapping in a narrowing
+  // conversion. Compared as integers (a double cannot tell 2^63 - 1 from 2^63).
+  const KeySpec& declared = spec(key);
+  std::int64_t lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+  if (declared.min)
+    lo = std::max(lo, static_cast<std::int64_t>(declared.min_exclusive
+                                                     ? std::floor(*declared.min) + 1.0
+                                                     : std::ceil(*declared.min)));
+  if (declared.max) hi = std::min(hi, static_cast<std::int64_t>(std::floor(*declared.max)));
+  if (v < lo || v > hi)
+    fail(key, (v < lo ? "must be >= " + std::to_string(lo) : "must be <= " + std::to_string(hi)) +
+                  " (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                  "]), got " + std::to_string(v));
+  return static_cast<int>(v);
 }
 
 bool Section::boolean(const std::string& key) const {

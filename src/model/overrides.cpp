@@ -1,6 +1,7 @@
 #include "memshell/model/overrides.h"
 
 #include <cctype>
+#include <charconv>
 
 #include "memshell/core/error.h"
 
@@ -23,6 +24,15 @@ bool is_bare_word(const std::string& s) {
 }
 
 }  // namespace
+
+std::optional<std::size_t> array_index(const std::string& component) {
+  if (!is_index(component)) return std::nullopt;
+  std::size_t k = 0;
+  const char* end = component.data() + component.size();
+  const auto [ptr, ec] = std::from_chars(component.data(), end, k);
+  if (ec != std::errc() || ptr != end) return std::nullopt;  // more digits than size_t holds
+  return k;
+}
 
 Override parse_override(const std::string& argument) {
   const auto eq = argument.find('=');
@@ -73,7 +83,9 @@ const toml::node* find_key_path(const toml::table& table, const std::string& pat
     if (const auto* t = cur->as_table()) {
       cur = t->get(c);
     } else if (const auto* a = cur->as_array(); a && is_index(c)) {
-      cur = a->get(std::stoul(c));
+      const auto k = array_index(c);
+      if (!k) return nullptr;
+      cur = a->get(*k);
     } else {
       return nullptr;
     }
@@ -104,11 +116,12 @@ void set_key_path(toml::table& table, const std::string& path, toml::node&& valu
         throw InputError("'" + walked.substr(0, walked.size() - c.size() - 1) +
                              "' is an array; name an element by its index (e.g. .0)",
                          context, path);
-      const std::size_t k = std::stoul(c);
-      if (k > a->size() || (k == a->size() && last))
+      const auto index = array_index(c);
+      if (!index || *index > a->size() || (*index == a->size() && last))
         throw InputError("index " + c + " is out of range (the array has " +
                              std::to_string(a->size()) + " entries)",
                          context, path);
+      const std::size_t k = *index;
       if (k == a->size()) a->push_back(toml::table{});  // append a new [[entry]]
       if (last) {
         a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(k), std::move(value));

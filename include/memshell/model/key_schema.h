@@ -91,7 +91,9 @@ class Section {
 
   double real(const std::string& key) const;
   std::optional<double> optional_real(const std::string& key) const;
-  std::int64_t integer(const std::string& key) const;
+  /// An integer key, checked to lie in the schema's range and to fit the int that holds it
+  /// (a wider TOML integer is an InputError naming the key and the allowed range).
+  int integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key) const;
   std::vector<double> reals(const std::string& key) const;

@@ -7,6 +7,8 @@
 // Overriding only edits the table: unknown paths are rejected afterwards by the schema
 // exactly like keys in the file.
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,10 @@ void apply_override(toml::table& table, const Override& override_);
 
 /// Split a dotted path into components ("load[1].value" -> {"load", "1", "value"}).
 std::vector<std::string> split_key_path(const std::string& path);
+
+/// The array index a path component names ("0", "12"), or nullopt if it is not a decimal
+/// number that fits std::size_t.
+std::optional<std::size_t> array_index(const std::string& component);
 
 /// The node at a dotted path, or nullptr.
 const toml::node* find_key_path(const toml::table& table, const std::string& path);
