@@ -39,7 +39,7 @@ SectionSchema output_schema() {
        .kinds = kind_string_array,
        .default_value = "[\"displacement\", \"H\", \"K\", \"H0\", \"normal\"]",
        .help = "Point data in the .vtp files",
-       .allowed = {"displacement", "H", "K", "H0", "normal", "tension", "regions"}},
+       .allowed = {"displacement", "H", "K", "H0", "normal"}},
       {.name = "modes",
        .kinds = kind_boolean,
        .default_value = "false",

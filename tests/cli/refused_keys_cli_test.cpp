@@ -1,5 +1,5 @@
-// `memshell run` with integer keys its settings cannot hold: exit code 2, the key and its
-// allowed range on stderr, and no run directory written.
+// `memshell run` with settings it cannot honour (integer keys beyond what their setting
+// holds, point data that no run writes): exit code 2, the key on stderr, no run directory.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -78,6 +78,12 @@ TEST(IntegerKeysCli, TorusSegmentsBeyondInt) {
 TEST(IntegerKeysCli, ArrayIndexBeyondSizeT) {
   expect_names(run("index", kDisk, "--set load.99999999999999999999.value=1"),
                "load.99999999999999999999.value", "out of range");
+}
+
+TEST(IntegerKeysCli, FieldsThatAreNeverWrittenAreRefused) {
+  // Not an integer key, but the same contract: a setting the run cannot honour is exit 2.
+  expect_names(run("fields", kDisk, "--set 'output.fields=[\"tension\"]'"), "output.fields",
+               "tension");
 }
 
 }  // namespace
