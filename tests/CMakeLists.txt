@@ -1,35 +1,86 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per stage: tests/<stage>/*_test.cpp, linked with that stage's library.
-# End-to-end tests find the executable and the source tree through compile definitions.
-function(memshell_stage_tests stage dir lib)
-  cmake_parse_arguments(ARG "NEEDS_EXE" "" "" ${ARGN})
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
-  if(NOT _src)
-    return()
-  endif()
-  add_executable(test_${stage} ${_src})
-  target_link_libraries(test_${stage} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
-  target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_${stage} PRIVATE
+# Test labels: `unit` (one stage's code on small inputs), `integration` (stages together:
+# case files, runs, the executable), `validation` (physics against theory or the paper's
+# cases; the slow ones). tools/test runs them all; tools/test --quick leaves out validation.
+#
+# memshell_test_program(NAME LABEL LIB SOURCES... [NEEDS_EXE]): one GoogleTest program whose
+# tests carry LABEL. End-to-end tests find the executable and the source tree through
+# compile definitions.
+function(memshell_test_program name label lib)
+  cmake_parse_arguments(ARG "NEEDS_EXE" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
     MEMSHELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MEMSHELL_EXE="$<TARGET_FILE:memshell>")
   if(ARG_NEEDS_EXE)  # only end-to-end suites wait for the executable to link
-    add_dependencies(test_${stage} memshell)
+    add_dependencies(${name} memshell)
   endif()
-  gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS ${stage})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS ${label})
 endfunction()
 
-memshell_stage_tests(core core memshell_core)
-memshell_stage_tests(mesh mesh memshell_mesh)
-memshell_stage_tests(mesh_io mesh/io memshell_mesh_io)
-memshell_stage_tests(discretisation discretisation memshell_discretisation)
-memshell_stage_tests(physics physics memshell_physics)
-memshell_stage_tests(assembly assembly memshell_assembly)
-memshell_stage_tests(solver solver memshell_solver)
-memshell_stage_tests(output output memshell_output)
-memshell_stage_tests(model model memshell_model)
-memshell_stage_tests(scene scene memshell_scene NEEDS_EXE)
-memshell_stage_tests(cli cli memshell_scene NEEDS_EXE)
+# memshell_stage_tests(STAGE DIR LIB LABEL [UNIT files...] [VALIDATION files...] [NEEDS_EXE]):
+# the tests of one stage, tests/DIR/*_test.cpp. The files named under UNIT or VALIDATION
+# (names without directory) go into test_STAGE_unit / test_STAGE_validation with that
+# label; the others into test_STAGE with LABEL.
+function(memshell_stage_tests stage dir lib label)
+  cmake_parse_arguments(ARG "NEEDS_EXE" "" "UNIT;VALIDATION" ${ARGN})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  # Test helpers with a source file (tests/DIR/*.cpp that are not tests) join every program.
+  file(GLOB _helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  list(REMOVE_ITEM _helpers ${_src})
+  set(_unit "")
+  set(_validation "")
+  foreach(f IN LISTS ARG_UNIT ARG_VALIDATION)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${f})
+      message(FATAL_ERROR "memshell_stage_tests(${stage}): no test file ${dir}/${f}")
+    endif()
+  endforeach()
+  foreach(f IN LISTS ARG_UNIT)
+    list(APPEND _unit ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${f})
+  endforeach()
+  foreach(f IN LISTS ARG_VALIDATION)
+    list(APPEND _validation ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${f})
+  endforeach()
+  list(REMOVE_ITEM _src ${_unit} ${_validation})
+  set(_exe "")
+  if(ARG_NEEDS_EXE)
+    set(_exe NEEDS_EXE)
+  endif()
+  foreach(group IN ITEMS main unit validation)
+    if(group STREQUAL "main")
+      set(_name test_${stage})
+      set(_label ${label})
+      set(_files ${_src})
+    else()
+      set(_name test_${stage}_${group})
+      set(_label ${group})
+      set(_files ${_${group}})
+    endif()
+    if(_files)
+      memshell_test_program(${_name} ${_label} ${lib} SOURCES ${_files} ${_helpers} ${_exe})
+    endif()
+  endforeach()
+endfunction()
+
+memshell_stage_tests(core core memshell_core unit)
+memshell_stage_tests(mesh mesh memshell_mesh unit)
+memshell_stage_tests(mesh_io mesh/io memshell_mesh_io unit)
+memshell_stage_tests(discretisation discretisation memshell_discretisation unit)
+memshell_stage_tests(physics physics memshell_physics unit)
+memshell_stage_tests(assembly assembly memshell_assembly unit)
+memshell_stage_tests(solver solver memshell_solver unit)
+memshell_stage_tests(output output memshell_output unit)
+memshell_stage_tests(model model memshell_model unit)
+memshell_stage_tests(scene scene memshell_scene integration NEEDS_EXE
+  UNIT coat_coordinate_test.cpp delta_h_median_test.cpp region_selector_test.cpp
+  VALIDATION helfrich_validation_test.cpp arc_length_case_test.cpp budding_test.cpp
+    budding_snap_arc_test.cpp
+    branch_switch_arc_test.cpp tube_pulling_test.cpp tube_constriction_test.cpp
+    vesicle_pear_test.cpp piezo_footprint_test.cpp stability_test.cpp sliding_rim_test.cpp)
+memshell_stage_tests(cli cli memshell_scene integration NEEDS_EXE
+  VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp)
