@@ -67,8 +67,10 @@ target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DI
 memshell_stage(memshell_output output DEPS memshell_discretisation nlohmann_json::nlohmann_json)
 # The case model: every case-file section's schema and parser (read by scene and cli).
 memshell_stage(memshell_model model DEPS memshell_mesh tomlplusplus::tomlplusplus)
+# The paper's shape measures on a converged surface (tube radius, neck, footprint, ...).
+memshell_stage(memshell_measures measures DEPS memshell_discretisation)
 memshell_stage(memshell_scene scene
-  DEPS memshell_model memshell_solver memshell_output memshell_mesh_io)
+  DEPS memshell_model memshell_measures memshell_solver memshell_output memshell_mesh_io)
 
 file(GLOB MEMSHELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(memshell ${MEMSHELL_CLI_SOURCES})

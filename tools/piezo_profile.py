@@ -7,7 +7,7 @@ bins the out-of-plane displacement u = z - z_outer by the projected radius, and 
 linear Monge problem h = c1 + c2 ln r + c3 K0(r/l) + c4 I0(r/l), l = sqrt(kB/(2 gamma))
 (kB = 2 kappa) with the case's boundary conditions: h(a) = 0, h'(a) = -tan(phi) at the dome
 edge; zero moment (lap h = 0) and zero vertical shear (c2 = 0) at the outer roller rim
-(src/scene/monge_annulus.cpp is the same solution in C++).
+(tests/scene/monge_annulus.cpp is the same solution in C++).
 """
 import math
 import re

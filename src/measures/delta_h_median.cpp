@@ -1,4 +1,4 @@
-#include "memshell/scene/delta_h_median.h"
+#include "memshell/measures/delta_h_median.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "memshell/core/error.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 DeltaHMedian delta_h_median(const mesh::TriangleMesh& mesh, const Eigen::VectorXd& u,
                             const Eigen::VectorXd& H, int levels) {
@@ -44,4 +44,4 @@ DeltaHMedian delta_h_median(const mesh::TriangleMesh& mesh, const Eigen::VectorX
   return out;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

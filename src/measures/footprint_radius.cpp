@@ -1,11 +1,11 @@
-#include "memshell/scene/footprint_radius.h"
+#include "memshell/measures/footprint_radius.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 Footprint footprint_radius(const HeightField& field, const Eigen::Vector2d& centre, double r_start,
                            double r_end, double z_ref, double u_rim, double fraction, int rays,
@@ -45,4 +45,4 @@ Footprint footprint_radius(const HeightField& field, const Eigen::Vector2d& cent
   return out;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

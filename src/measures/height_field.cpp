@@ -1,9 +1,9 @@
-#include "memshell/scene/height_field.h"
+#include "memshell/measures/height_field.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 HeightField::HeightField(const mesh::TriangleMesh& m) {
   if (m.face_count() == 0) return;
@@ -59,4 +59,4 @@ std::optional<double> HeightField::height(double x, double y) const {
   return std::nullopt;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

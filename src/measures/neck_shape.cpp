@@ -1,4 +1,4 @@
-#include "memshell/scene/neck_shape.h"
+#include "memshell/measures/neck_shape.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 
 #include "memshell/discretisation/surface_point.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 NeckShape neck_shape(const discretisation::LoopSurface& surface,
                      const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis,
@@ -70,4 +70,4 @@ NeckShape neck_shape(const discretisation::LoopSurface& surface,
   return out;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

@@ -1,4 +1,4 @@
-#include "memshell/scene/rim_asymmetry.h"
+#include "memshell/measures/rim_asymmetry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 RimAsymmetry rim_asymmetry(const HeightField& field, const Eigen::Vector2d& centre, double radius,
                            double z_ref, int samples, int max_mode) {
@@ -38,4 +38,4 @@ RimAsymmetry rim_asymmetry(const HeightField& field, const Eigen::Vector2d& cent
   return out;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

@@ -1,4 +1,4 @@
-#include "memshell/scene/tube_radius.h"
+#include "memshell/measures/tube_radius.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "memshell/discretisation/surface_point.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 TubeRadius tube_radius(const discretisation::LoopSurface& surface,
                        const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis,
@@ -52,4 +52,4 @@ TubeRadius tube_radius(const discretisation::LoopSurface& surface,
   return out;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

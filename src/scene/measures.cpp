@@ -10,12 +10,12 @@
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/discretisation/surface_point.h"
-#include "memshell/scene/delta_h_median.h"
-#include "memshell/scene/neck_shape.h"
+#include "memshell/measures/delta_h_median.h"
+#include "memshell/measures/neck_shape.h"
 #include "memshell/scene/region_selector.h"
 #include "memshell/scene/rim_measures.h"
 #include "memshell/scene/select_controls.h"
-#include "memshell/scene/tube_radius.h"
+#include "memshell/measures/tube_radius.h"
 
 namespace memshell::scene {
 
@@ -215,10 +215,10 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         // Axis: the selector's cylinder (points within its radius), or z through the origin
         // (tube_radius.h).
         const bool cyl = m.where.kind == RegionSelector::Kind::cylinder;
-        value = cyl ? tube_radius(surf, m.where.point, m.where.axis, m.above_base, m.below_tip,
+        value = cyl ? measures::tube_radius(surf, m.where.point, m.where.axis, m.above_base, m.below_tip,
                                   m.where.radius)
                           .radius
-                    : tube_radius(surf, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(),
+                    : measures::tube_radius(surf, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(),
                                   m.above_base, m.below_tip)
                           .radius;
         break;
@@ -230,9 +230,9 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         const bool cyl = m.where.kind == RegionSelector::Kind::cylinder;
         const Eigen::Vector3d p0 = cyl ? m.where.point : Eigen::Vector3d::Zero();
         const Eigen::Vector3d ax = cyl ? m.where.axis : Eigen::Vector3d::UnitZ();
-        const TubeRadius t = tube_radius(surf, p0, ax, m.above_base, m.below_tip);
+        const measures::TubeRadius t = measures::tube_radius(surf, p0, ax, m.above_base, m.below_tip);
         if (t.band_high > t.band_low) {
-          const NeckShape n = neck_shape(surf, p0, ax, 0.5 * (t.band_low + t.band_high),
+          const measures::NeckShape n = measures::neck_shape(surf, p0, ax, 0.5 * (t.band_low + t.band_high),
                                          0.5 * (t.band_high - t.band_low));
           value = m.type == T::neck_axis_ratio ? n.axis_ratio
                   : m.type == T::neck_offset   ? n.offset
@@ -254,7 +254,7 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
         for (Eigen::Index i = 0; i < limit.rows(); ++i)
           u[i] = component((limit.row(i) - scene.reference_limit_positions().row(i)).transpose(),
                            m.component, scene.reference_limit_normals().row(i).transpose());
-        value = delta_h_median(scene.mesh(), u, H).value;
+        value = measures::delta_h_median(scene.mesh(), u, H).value;
         break;
       }
       case T::coat_area:

@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "memshell/core/error.h"
-#include "memshell/scene/footprint_radius.h"
-#include "memshell/scene/height_field.h"
+#include "memshell/measures/footprint_radius.h"
+#include "memshell/measures/height_field.h"
 #include "memshell/scene/region_selector.h"
-#include "memshell/scene/rim_asymmetry.h"
+#include "memshell/measures/rim_asymmetry.h"
 
 namespace memshell::scene {
 namespace {
@@ -61,17 +61,17 @@ double footprint_radius_measure(const Scene& scene, const Measure& m) {
   const double u_rim = f.z_rim - f.z_ref;
   // An undeformed patch has no footprint: report the rim radius.
   if (std::abs(u_rim) < 1e-12 * f.R) return f.a;
-  const HeightField field(scene.surface().limit_mesh(kSplits).mesh);
-  const Footprint fp =
-      footprint_radius(field, f.centre, f.a, f.R, f.z_ref, u_rim, m.fraction, 64, 2000);
+  const measures::HeightField field(scene.surface().limit_mesh(kSplits).mesh);
+  const measures::Footprint fp =
+      measures::footprint_radius(field, f.centre, f.a, f.R, f.z_ref, u_rim, m.fraction, 64, 2000);
   return fp.rays > 0 ? fp.mean : f.R;
 }
 
 double rim_asymmetry_measure(const Scene& scene, const Measure& m) {
   const RimFrame f = rim_frame(scene, m);
   if (std::abs(f.z_rim - f.z_ref) < 1e-12 * f.R) return 0.0;
-  const HeightField field(scene.surface().limit_mesh(kSplits).mesh);
-  const RimAsymmetry r = rim_asymmetry(field, f.centre, f.a + m.offset, f.z_ref, 360,
+  const measures::HeightField field(scene.surface().limit_mesh(kSplits).mesh);
+  const measures::RimAsymmetry r = measures::rim_asymmetry(field, f.centre, f.a + m.offset, f.z_ref, 360,
                                        std::max(6, m.mode));
   return m.mode == 0 ? r.range : r.modes[m.mode];
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "memshell/mesh/generators.h"
-#include "memshell/scene/delta_h_median.h"
+#include "memshell/measures/delta_h_median.h"
 
 namespace {
 
@@ -31,12 +31,12 @@ struct Sphere {
 TEST(DeltaHMedian, ZeroWhereHIsConstantOnEveryCut) {
   const Sphere s;
   const Eigen::VectorXd H = Eigen::VectorXd::Constant(s.z.size(), 1.0);
-  const auto r = scene::delta_h_median(s.mesh, s.z, H);
+  const auto r = measures::delta_h_median(s.mesh, s.z, H);
   EXPECT_EQ(r.heights, 20);
   EXPECT_EQ(r.value, 0.0);
   // Axisymmetric but varying with height: linear interpolation along the cut edges is exact.
   const Eigen::VectorXd Hz = (2.0 + 0.5 * s.z.array()).matrix();
-  const auto rz = scene::delta_h_median(s.mesh, s.z, Hz);
+  const auto rz = measures::delta_h_median(s.mesh, s.z, Hz);
   EXPECT_EQ(rz.heights, 20);
   EXPECT_LT(rz.value, 1e-14);
 }
@@ -44,7 +44,7 @@ TEST(DeltaHMedian, ZeroWhereHIsConstantOnEveryCut) {
 TEST(DeltaHMedian, TiltedFieldGivesTheCutRadius) {
   const Sphere s;
   const Eigen::VectorXd H = (2.0 + 0.5 * s.x.array()).matrix();
-  const auto r = scene::delta_h_median(s.mesh, s.z, H);
+  const auto r = measures::delta_h_median(s.mesh, s.z, H);
   ASSERT_EQ(r.heights, 20);
   // Expected: Δh(z) = 2 (ρ/2 · 2) / 4 = ρ/2 on the circle of radius ρ = sqrt(1 - z²); the
   // cut polygon's extreme x is ρ to within the mesh resolution (level 5: edge ≈ 0.03).
@@ -62,11 +62,11 @@ TEST(DeltaHMedian, TiltedFieldGivesTheCutRadius) {
 
 TEST(DeltaHMedian, HeightsWithNonPositiveHAreLeftOut) {
   const Sphere s;
-  const auto r = scene::delta_h_median(s.mesh, s.z, s.x);  // H = x changes sign on every cut
+  const auto r = measures::delta_h_median(s.mesh, s.z, s.x);  // H = x changes sign on every cut
   EXPECT_EQ(r.heights, 0);
   EXPECT_EQ(r.value, 0.0);
   // A flat surface has no cut at all.
-  const auto flat = scene::delta_h_median(s.mesh, Eigen::VectorXd::Zero(s.z.size()), s.x);
+  const auto flat = measures::delta_h_median(s.mesh, Eigen::VectorXd::Zero(s.z.size()), s.x);
   EXPECT_EQ(flat.heights, 0);
 }
 

@@ -17,14 +17,20 @@
 #include "memshell/mesh/generators.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/checkpoint.h"
-#include "memshell/scene/footprint_radius.h"
-#include "memshell/scene/height_field.h"
-#include "memshell/scene/monge_annulus.h"
-#include "memshell/scene/rim_asymmetry.h"
+#include "memshell/measures/footprint_radius.h"
+#include "memshell/measures/height_field.h"
+#include "scene/monge_annulus.h"
+#include "memshell/measures/rim_asymmetry.h"
 #include "memshell/scene/run_case.h"
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using measures::Footprint;
+using measures::HeightField;
+using measures::RimAsymmetry;
+using measures::footprint_radius;
+using measures::rim_asymmetry;
 namespace {
 
 constexpr double pi = std::numbers::pi;

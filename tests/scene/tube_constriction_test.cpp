@@ -4,7 +4,7 @@
 // tube of radius R0 = ½√(kB/γ) (kB = 2κ, Derényi et al. 2002) squeezed by an inward
 // band_pressure (axis form, cosine edge) on a central band, which loses its axisymmetry at
 // a located bifurcation.
-#include "memshell/scene/neck_shape.h"
+#include "memshell/measures/neck_shape.h"
 
 #include <gtest/gtest.h>
 
@@ -25,6 +25,9 @@
 #include "memshell/scene/run_case.h"
 
 namespace memshell::scene {
+
+using measures::NeckShape;
+using measures::neck_shape;
 namespace {
 
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 // cases/tube_pulling.toml checked against Derényi et al. 2002 (f0 = 2π√(kB γ),
 // R0 = ½√(kB/γ), kB = 2κ) and against its own rescaled copy (the f ∝ √(kB γ),
 // R ∝ √(kB/γ) scaling, exact for the discrete problem when every length scales with R0).
-#include "memshell/scene/tube_radius.h"
+#include "memshell/measures/tube_radius.h"
 
 #include <gtest/gtest.h>
 
@@ -21,6 +21,9 @@
 #include "memshell/scene/run_case.h"
 
 namespace memshell::scene {
+
+using measures::TubeRadius;
+using measures::tube_radius;
 namespace {
 
 namespace fs = std::filesystem;

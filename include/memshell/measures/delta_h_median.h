@@ -13,7 +13,7 @@
 
 #include "memshell/mesh/triangle_mesh.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 struct DeltaHMedian {
   double value = 0.0;  ///< the median of Δh (dimensionless); 0 if no height qualifies
@@ -27,4 +27,4 @@ struct DeltaHMedian {
 DeltaHMedian delta_h_median(const mesh::TriangleMesh& mesh, const Eigen::VectorXd& displacement,
                             const Eigen::VectorXd& H, int levels = 20);
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

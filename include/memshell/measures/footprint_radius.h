@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "memshell/scene/height_field.h"
+#include "memshell/measures/height_field.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 struct Footprint {
   double mean = 0.0;  ///< mean crossing radius over the rays that cross (nm)
@@ -32,4 +32,4 @@ Footprint footprint_radius(const HeightField& field, const Eigen::Vector2d& cent
                            double r_end, double z_ref, double u_rim, double fraction,
                            int rays = 64, int samples = 1000);
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

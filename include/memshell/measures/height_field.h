@@ -12,7 +12,7 @@
 
 #include "memshell/mesh/triangle_mesh.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 class HeightField {
  public:
@@ -36,4 +36,4 @@ class HeightField {
   std::vector<std::vector<int>> cells_;  // triangle indices per grid cell
 };
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

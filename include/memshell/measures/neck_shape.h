@@ -26,7 +26,7 @@
 
 #include "memshell/discretisation/loop_surface.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 struct NeckShape {
   double radius = 0.0;      ///< nm: 2V / ∫ n·ρ̂ dA (header comment)
@@ -49,4 +49,4 @@ NeckShape neck_shape(const discretisation::LoopSurface& surface,
                      const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis,
                      double height, double half_width);
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

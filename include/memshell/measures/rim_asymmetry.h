@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
-#include "memshell/scene/height_field.h"
+#include "memshell/measures/height_field.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 struct RimAsymmetry {
   double mean = 0.0;          ///< mean u on the circle (nm)
@@ -32,4 +32,4 @@ struct RimAsymmetry {
 RimAsymmetry rim_asymmetry(const HeightField& field, const Eigen::Vector2d& centre, double radius,
                            double z_ref, int samples = 360, int max_mode = 6);
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures

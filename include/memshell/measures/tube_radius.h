@@ -15,7 +15,7 @@
 
 #include "memshell/discretisation/loop_surface.h"
 
-namespace memshell::scene {
+namespace memshell::measures {
 
 struct TubeRadius {
   double radius = 0.0;      ///< nm: mean distance from the axis over the band (0: empty band)
@@ -40,4 +40,4 @@ TubeRadius tube_radius(const discretisation::LoopSurface& surface,
                        double above_base, double below_tip,
                        double max_distance = std::numeric_limits<double>::infinity());
 
-}  // namespace memshell::scene
+}  // namespace memshell::measures
