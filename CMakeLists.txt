@@ -2,9 +2,10 @@ cmake_minimum_required(VERSION 3.25)
 project(memshell VERSION 0.1.0 LANGUAGES CXX)
 
 # memshell: Kirchhoff-Love / Helfrich membrane solver on Loop subdivision surfaces.
-# One static library per stage of the pipeline (case -> scene -> discretisation ->
-# assembly -> solver -> output), linked in the direction of flow only, so a stage cannot
-# include a stage above it without the link failing. See ../shared/DESIGN.md.
+# One static library per stage, linked in the direction of flow only (cli -> scene ->
+# model, measures, solver -> assembly -> physics -> discretisation -> mesh -> core; output
+# reads discretisation and mesh). Each stage compiles against its own include root and
+# those of its dependencies, so an include against the flow does not compile.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -37,25 +38,45 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/memshell/version.h)
 
-# memshell_stage(NAME DIR [DEPS ...]): a static library from src/DIR/*.cpp.
+# Include roots: each stage sees its own headers and those of the stages it depends on,
+# nothing else. A stage's root in the build tree holds links to include/memshell/<dir>/*.h
+# only (mesh/io's headers are not in mesh's root), and a stage gets its dependencies' roots
+# through their PUBLIC usage requirements. An include against the flow then fails to
+# compile, also in header-only code; tests/include_flow checks that it does.
+# memshell_include_root(NAME DIR OUT): make the root of stage NAME, set OUT to its path.
+function(memshell_include_root name dir out)
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/include_roots/${name})
+  file(GLOB _headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/memshell/${dir}/*.h)
+  file(REMOVE_RECURSE ${root})
+  file(MAKE_DIRECTORY ${root}/memshell/${dir})
+  foreach(h IN LISTS _headers)
+    get_filename_component(_name ${h} NAME)
+    file(CREATE_LINK ${h} ${root}/memshell/${dir}/${_name} SYMBOLIC)
+  endforeach()
+  set(${out} ${root} PARENT_SCOPE)
+endfunction()
+
+# memshell_stage(NAME DIR [DEPS ...]): a static library from src/DIR/*.cpp that exports
+# the include root of DIR.
 function(memshell_stage name dir)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  memshell_include_root(${name} ${dir} _root)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT _src)  # a stage without sources yet (header-only so far)
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE
-      ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+    target_include_directories(${name} INTERFACE ${_root})
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
     return()
   endif()
   add_library(${name} STATIC ${_src})
-  target_include_directories(${name} PUBLIC
-    ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_include_directories(${name} PUBLIC ${_root})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
 memshell_stage(memshell_core core DEPS Eigen3::Eigen)
+# memshell/version.h, generated, for every stage (core is below all of them).
+target_include_directories(memshell_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 memshell_stage(memshell_mesh mesh DEPS memshell_core)
 # CGAL and assimp stay in mesh/io: their headers compile slowly, so nothing else sees them.
 memshell_stage(memshell_mesh_io mesh/io DEPS memshell_mesh assimp::assimp CGAL::CGAL)
@@ -74,6 +95,8 @@ memshell_stage(memshell_scene scene
 
 file(GLOB MEMSHELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(memshell ${MEMSHELL_CLI_SOURCES})
+memshell_include_root(memshell_cli cli MEMSHELL_CLI_ROOT)
+target_include_directories(memshell PRIVATE ${MEMSHELL_CLI_ROOT})
 target_link_libraries(memshell PRIVATE memshell_scene CLI11::CLI11)
 
 if(MEMSHELL_BUILD_TESTS)

@@ -85,3 +85,23 @@ memshell_stage_tests(scene scene memshell_scene integration NEEDS_EXE
     vesicle_pear_test.cpp piezo_footprint_test.cpp stability_test.cpp sliding_rim_test.cpp)
 memshell_stage_tests(cli cli memshell_scene integration NEEDS_EXE
   VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp)
+
+# The one-way flow at compile time: probes built by ctest through the build tool, with the
+# include path of the stage they pretend to be part of. The downward include must compile
+# (so the probe itself is sound); the upward ones must fail for the missing header.
+function(memshell_include_flow_probe name lib source)
+  add_library(${name} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/include_flow/${source})
+  target_link_libraries(${name} PRIVATE ${lib})
+  add_test(NAME include_flow.${name}
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ${name})
+  set_tests_properties(include_flow.${name} PROPERTIES LABELS unit)
+endfunction()
+memshell_include_flow_probe(physics_includes_discretisation memshell_physics
+  physics_includes_discretisation.cpp)
+memshell_include_flow_probe(physics_includes_assembly memshell_physics
+  physics_includes_assembly.cpp)
+set_tests_properties(include_flow.physics_includes_assembly PROPERTIES
+  PASS_REGULAR_EXPRESSION "memshell/assembly/state.h: No such file or directory")
+memshell_include_flow_probe(model_includes_scene memshell_model model_includes_scene.cpp)
+set_tests_properties(include_flow.model_includes_scene PROPERTIES
+  PASS_REGULAR_EXPRESSION "memshell/scene/case.h: No such file or directory")
