@@ -1,6 +1,6 @@
 #pragma once
 // The symmetry-breaking indicator of the source paper's budding study (Results, "coat-driven
-// budding"; issue 6 §4), Δh_med: the surface is cut at `levels` heights spread evenly
+// budding"), Δh_med: the surface is cut at `levels` heights spread evenly
 // strictly between the smallest and largest vertical displacement; on each cut (the level
 // set of the displacement, found on the mesh edges it crosses, with H interpolated linearly
 // along them) the range [h_min, h_max] of the mean curvature H is taken, and where
