@@ -29,12 +29,17 @@ TEST(GeneratorFaceCount, MeshedRegionsFollowTheAreaWithinAFifth) {
   for (const Row& r : {Row{"disk", disk_face_count(1.0, 0.05), double(disk(1.0, 0.05).face_count())},
                        Row{"graded disk", disk_face_count(1.0, 0.05, 0.1),
                            double(disk(1.0, 0.05, 0.1).face_count())},
+                       Row{"steeply graded disk", disk_face_count(20.0, 0.15, 1.5),
+                           double(disk(20.0, 0.15, 1.5).face_count())},
+                       Row{"graded annulus", annulus_face_count(0.5, 2.0, 0.04, 0.2),
+                           double(annulus(0.5, 2.0, 0.04, 0.2).face_count())},
                        Row{"annulus", annulus_face_count(0.5, 1.0, 0.04),
                            double(annulus(0.5, 1.0, 0.04).face_count())},
                        Row{"tube", tube_face_count(1.0, 4.0, 0.1), double(tube(1.0, 4.0, 0.1).face_count())}}) {
-    // A graded mesh is bounded from above by its finest edge length.
+    // Graded meshes too: the count integrates the generator's linear grading (a bound by
+    // the finest edge length overestimated the Piezo case's disk tenfold).
     EXPECT_LT(r.built, 1.2 * r.predicted) << r.what;
-    if (std::string(r.what) != "graded disk") EXPECT_GT(r.built, 0.8 * r.predicted) << r.what;
+    EXPECT_GT(r.built, 0.8 * r.predicted) << r.what;
   }
   EXPECT_TRUE(std::isinf(triangulated_face_count(1.0, 0.0)));
 }

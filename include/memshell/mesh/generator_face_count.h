@@ -22,8 +22,8 @@ double torus_face_count(int n_major, int n_minor);
 /// (sqrt(3)/4 h^2). Returns +inf for h <= 0 or non-finite inputs.
 double triangulated_face_count(double area, double h);
 
-/// Faces of the disk generator: radius R nm, edge length h nm (h_outer > 0: graded to
-/// h_outer at the rim; the finer of the two bounds the count).
+/// Faces of the disk generator: radius R nm, edge length h nm (h_outer > 0: graded linearly
+/// in the radius to h_outer at the rim, as the generator grades it).
 double disk_face_count(double R, double h, double h_outer = 0.0);
 
 /// Faces of the annulus generator: radii r < R nm, edge length h (h_outer as for the disk).
