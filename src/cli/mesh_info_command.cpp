@@ -5,8 +5,6 @@
 // do with the mesh (control_mesh.h): extraordinary vertices (control valence != 6; a boundary
 // vertex with k faces has control valence k + 3), faces with two or more of them, and
 // whether one global subdivision of the control mesh will therefore be applied.
-// "self_intersections" lists the intersecting face pairs (CGAL PMP, mesh/io/self_intersections.h)
-// with a point of each intersection; they also count as a reported problem.
 
 #include <cmath>
 #include <filesystem>
@@ -23,7 +21,6 @@
 #include "memshell/mesh/connectivity.h"
 #include "memshell/mesh/generator_spec.h"
 #include "memshell/mesh/io/read_mesh.h"
-#include "memshell/mesh/io/self_intersections.h"
 #include "memshell/mesh/quality.h"
 #include "memshell/mesh/topology.h"
 
@@ -109,14 +106,6 @@ int mesh_info(const MeshInfoOptions& o) {
   j["area"] = q.area;
   if (topo.closed && q.volume) j["volume"] = *q.volume;
   j["loop_subdivision"] = loop_facts(m);
-  const mesh::io::SelfIntersections crossings = mesh::io::find_self_intersections(m);
-  j["self_intersections"] = {{"count", crossings.count}, {"pairs", nlohmann::json::array()}};
-  for (const auto& c : crossings.pairs)
-    j["self_intersections"]["pairs"].push_back(
-        {{"faces", {c.first.value, c.second.value}},
-         {"position", {c.position.x(), c.position.y(), c.position.z()}}});
-  for (auto& p : mesh::io::self_intersection_problems(crossings, mesh::io::ProblemAction::reported))
-    imported.report.problems.push_back(std::move(p));
   j["problems"] = nlohmann::json::array();
   for (const auto& p : imported.report.problems)
     j["problems"].push_back({{"kind", p.kind},
@@ -159,12 +148,6 @@ int mesh_info(const MeshInfoOptions& o) {
        << lf["multi_extraordinary_faces"] << " faces with 2+ of them, global subdivision: "
        << (lf["global_subdivision"].get<bool>() ? "yes" : "no") << ", " << lf["control_points"]
        << " control points (" << lf["ghost_control_points"] << " ghosts)";
-  }
-  os << '\n' << "self-intersections: " << crossings.count;
-  if (!crossings.pairs.empty()) {
-    const auto& c = crossings.pairs.front();
-    os << " (first: faces " << c.first << " and " << c.second << " at "
-       << mesh::io::format_point(c.position) << ")";
   }
   os << '\n' << "problems: " << imported.report.problems.size() << '\n';
   for (const auto& p : imported.report.problems)
