@@ -68,7 +68,7 @@ nlohmann::json loop_facts(const mesh::TriangleMesh& m) {
 
 int mesh_info(const MeshInfoOptions& o) {
   const Log log = stderr_log();
-  mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
+  const mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
   const mesh::TriangleMesh& m = imported.mesh;
   std::optional<mesh::Connectivity> conn;
   try {
