@@ -104,7 +104,14 @@ RunDirectory::RunDirectory(fs::path target) {
 }
 
 RunDirectory::~RunDirectory() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
+  // The lock file goes while its flock is still held, so that a run refused for its input
+  // (exit 2) leaves nothing behind. A run that opened the old file in the instant before the
+  // unlink locks an unlinked file; the window is that instant, against runs started together.
+  if (lock_fd_ >= 0) {
+    std::error_code ec;
+    fs::remove(lock_, ec);
+    ::close(lock_fd_);  // releases the flock
+  }
 }
 
 bool RunDirectory::target_holds_results() const {
