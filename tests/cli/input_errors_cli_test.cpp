@@ -2,6 +2,8 @@
 // with a message that names the flag, key (with its line) or element, never a library's
 // raw message, a silently wrong number or a default taken in place of what was asked.
 #include <gtest/gtest.h>
+
+#include "cli_fixture.h"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -19,49 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = memshell::test::CliResult;
 
-class InputErrors : public ::testing::Test {
+class InputErrors : public memshell::test::CliTest {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("memshell_input_errors_" + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& content) const {
-    std::ofstream(file(name), std::ios::binary) << content;
-    return file(name);
-  }
-  static std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  /// Runs memshell with `args` (quoted where needed) in the test's directory.
-  Result run(const std::string& args) const {
-    const std::string out = file("stdout.txt"), err = file("stderr.txt");
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + MEMSHELL_EXE + "' " + args +
-                            " >'" + out + "' 2>'" + err + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  static std::string q(const std::string& s) { return "'" + s + "'"; }
+  InputErrors() : CliTest("memshell_input_errors_", true) {}
   static std::string demo() { return q(std::string(MEMSHELL_SOURCE_DIR) + "/cases/demo.toml"); }
-
-  fs::path dir_;
 };
 
 bool contains(const std::string& text, const std::string& part) {

@@ -2,6 +2,8 @@
 // run on files in a temporary directory; exit codes (0, 2), stderr messages naming the
 // file and element, and the JSON fields of docs/design.md are checked.
 #include <gtest/gtest.h>
+
+#include "cli_fixture.h"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -21,47 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = test::CliResult;
 
-class MeshCli : public ::testing::Test {
+class MeshCli : public test::CliTest {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("memshell_cli_" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& content) const {
-    std::ofstream(file(name), std::ios::binary) << content;
-    return file(name);
-  }
-  static std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  /// Runs memshell with `args` (already quoted where needed).
-  Result run(const std::string& args) const {
-    const std::string out = file("stdout.txt"), err = file("stderr.txt");
-    const std::string cmd = std::string("'") + MEMSHELL_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  static std::string q(const std::string& s) { return "'" + s + "'"; }
-
-  fs::path dir_;
+  MeshCli() : CliTest("memshell_cli_", false) {}
 };
 
 TEST_F(MeshCli, EnergyOnARandomDelaunaySphereUsesTheNormalFitAndWarnsForInterpolate) {
