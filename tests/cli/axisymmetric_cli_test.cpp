@@ -4,6 +4,8 @@
 // with nothing written.
 #include <gtest/gtest.h>
 
+#include "cli_fixture.h"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -24,19 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("memshell_axisymmetric_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path fresh_dir(const std::string& name) { return memshell::test::fresh_dir("axisymmetric_cli_test", name); }
+using memshell::test::read;
 
 fs::path source_case(const std::string& name) {
   return fs::path(MEMSHELL_SOURCE_DIR) / "cases" / name;

@@ -1,7 +1,7 @@
 #pragma once
-// A GoogleTest fixture for tests that run the executable (MEMSHELL_EXE): a fresh directory
-// per test, files written into it, and one run() that captures the exit code, stdout and
-// stderr.
+// Helpers for tests that run the executable (MEMSHELL_EXE): fresh directories, whole files,
+// and a GoogleTest fixture with a directory per test and one run() that captures the exit
+// code, stdout and stderr.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -14,6 +14,22 @@
 #include <utility>
 
 namespace memshell::test {
+
+/// An empty directory <tmp>/memshell_<prefix>_<name> (removed first if it exists).
+inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("memshell_" + prefix + "_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// The whole file (empty if it cannot be read).
+inline std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 struct CliResult {
   int code = -1;

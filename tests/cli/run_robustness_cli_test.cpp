@@ -4,6 +4,8 @@
 // (MEMSHELL_EXE), processes started with fork/exec so that signals can be sent to them.
 #include <gtest/gtest.h>
 
+#include "cli_fixture.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -27,19 +29,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("memshell_robust_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path fresh_dir(const std::string& name) { return memshell::test::fresh_dir("robust_cli_test", name); }
+using memshell::test::read;
 
 fs::path write_case(const fs::path& dir, const std::string& text,
                     const std::string& name = "case.toml") {
