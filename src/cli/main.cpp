@@ -89,6 +89,36 @@ void check_command_words(int argc, char** argv) {
                      "' (study commands: convergence)");
 }
 
+/// The `energy` command and its flags, bound to `energy`.
+CLI::App* add_energy_command(CLI::App& app, cli::EnergyOptions& energy) {
+  auto* energy_cmd =
+      app.add_subcommand("energy", "Area, volume, Willmore and Helfrich energy of a limit surface");
+  energy_cmd->add_option("mesh", energy.mesh, "Mesh file or generator spec")->required();
+  energy_cmd->add_option("--kB", energy.kB, "Bending modulus kB = 2 kappa (pN nm, >= 0)");
+  energy_cmd->add_option("--kG", energy.kG, "Gaussian modulus (pN nm)");
+  energy_cmd->add_option("--H0", energy.H0, "Spontaneous mean curvature (1/nm)");
+  energy_cmd
+      ->add_option("--fit", energy.fit,
+                   "normal (default: limit points moved along the normals into the vertices' "
+                   "tangent planes, rims interpolated), interpolate (limit points at the "
+                   "vertices; folds on irregular meshes), control, or quasi (one step towards "
+                   "interpolation)")
+      ->check(CLI::IsMember({"normal", "interpolate", "control", "quasi"}));
+  energy_cmd->add_option("--quadrature", energy.quadrature, "Points of the triangle rule (default: recommended)");
+  energy_cmd->add_flag("--json", energy.json, "Print JSON");
+  return energy_cmd;
+}
+
+/// `--levels A:B` of `study convergence` into o (0 <= A <= B), else InputError.
+void parse_levels(const std::string& levels, cli::ConvergenceStudyOptions& o) {
+  char colon = 0;
+  std::istringstream is(levels);
+  if (!(is >> o.level_min >> colon >> o.level_max) || colon != ':' || o.level_min < 0 ||
+      o.level_max < o.level_min)
+    throw InputError("--levels must be A:B with 0 <= A <= B, got '" + levels + "'", "",
+                     "--levels");
+}
+
 int dispatch(int argc, char** argv, std::string& context) {
   check_command_words(argc, argv);
   CLI::App app{"memshell: Helfrich membrane mechanics on Loop subdivision surfaces"};
@@ -142,21 +172,7 @@ int dispatch(int argc, char** argv, std::string& context) {
   convert_memory.add(convert_cmd);
 
   cli::EnergyOptions energy;
-  auto* energy_cmd =
-      app.add_subcommand("energy", "Area, volume, Willmore and Helfrich energy of a limit surface");
-  energy_cmd->add_option("mesh", energy.mesh, "Mesh file or generator spec")->required();
-  energy_cmd->add_option("--kB", energy.kB, "Bending modulus kB = 2 kappa (pN nm, >= 0)");
-  energy_cmd->add_option("--kG", energy.kG, "Gaussian modulus (pN nm)");
-  energy_cmd->add_option("--H0", energy.H0, "Spontaneous mean curvature (1/nm)");
-  energy_cmd
-      ->add_option("--fit", energy.fit,
-                   "normal (default: limit points moved along the normals into the vertices' "
-                   "tangent planes, rims interpolated), interpolate (limit points at the "
-                   "vertices; folds on irregular meshes), control, or quasi (one step towards "
-                   "interpolation)")
-      ->check(CLI::IsMember({"normal", "interpolate", "control", "quasi"}));
-  energy_cmd->add_option("--quadrature", energy.quadrature, "Points of the triangle rule (default: recommended)");
-  energy_cmd->add_flag("--json", energy.json, "Print JSON");
+  auto* energy_cmd = add_energy_command(app, energy);
   energy_memory.add(energy_cmd);
 
   auto* study_cmd = app.add_subcommand("study", "Parameter and convergence studies");
@@ -208,13 +224,7 @@ int dispatch(int argc, char** argv, std::string& context) {
   if (conv_cmd->parsed()) {
     context = "study convergence " + conv.case_file;
     require_non_empty(conv_out, conv.out_dir, "a directory");
-    char colon = 0;
-    std::istringstream is(levels);
-    if (!(is >> conv.level_min >> colon >> conv.level_max) || colon != ':' ||
-        conv.level_min < 0 || conv.level_max < conv.level_min) {
-      throw InputError("--levels must be A:B with 0 <= A <= B, got '" + levels + "'", "",
-                       "--levels");
-    }
+    parse_levels(levels, conv);
     conv.max_memory_bytes = conv_memory.bytes();
     return cli::study_convergence(conv);
   }
