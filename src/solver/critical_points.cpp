@@ -17,11 +17,33 @@ bool crosses_critical(const StabilitySample& a, const StabilitySample& b) {
   return false;
 }
 
+double alignment_cosine(const Eigen::VectorXd& q, const Eigen::VectorXd& f) {
+  const double scale = q.norm() * f.norm();
+  return scale > 0.0 ? std::abs(q.dot(f)) / scale : 0.0;
+}
+
+Eigen::VectorXd central_difference(const std::function<Eigen::VectorXd(double)>& F, double p,
+                                   double h) {
+  const Eigen::VectorXd plus = F(p + h);
+  const Eigen::VectorXd minus = F(p - h);
+  return (plus - minus) / (2.0 * h);
+}
+
+std::optional<double> parabola_vertex(double s0, double p0, double s1, double p1, double s2,
+                                      double p2) {
+  // Newton's form p(s) = p0 + d1 (s - s0) + a2 (s - s0)(s - s1): divided differences d1 and
+  // a2; the vertex where p'(s) = d1 + a2 (2 s - s0 - s1) = 0.
+  const double d1 = (p1 - p0) / (s1 - s0), a2 = ((p2 - p1) / (s2 - s1) - d1) / (s2 - s0);
+  if (!(a2 != 0.0 && std::isfinite(a2))) return std::nullopt;
+  const double sv = 0.5 * (s0 + s1) - d1 / (2.0 * a2);
+  if (!(sv >= s0 && sv <= s2)) return std::nullopt;
+  return p0 + d1 * (sv - s0) + a2 * (sv - s0) * (sv - s1);
+}
+
 Classification classify_critical(const Eigen::VectorXd& null_vector,
                                  const Eigen::VectorXd& dF_dp, double tolerance) {
   Classification c;
-  const double scale = null_vector.norm() * dF_dp.norm();
-  c.cosine = scale > 0.0 ? std::min(1.0, std::abs(null_vector.dot(dF_dp)) / scale) : 0.0;
+  c.cosine = std::min(1.0, alignment_cosine(null_vector, dF_dp));
   c.type = c.cosine < tolerance ? CriticalType::bifurcation : CriticalType::limit_point;
   return c;
 }

@@ -2,6 +2,7 @@
 // pitchfork, and the limit point / bifurcation classification.
 
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -171,6 +172,57 @@ TEST(CriticalPoints, FoldIsALimitPoint) {
   // No load derivative at all: nothing drives the mode -> bifurcation.
   EXPECT_EQ(classify_critical(r.vectors.col(0), Eigen::VectorXd::Zero(n + 1)).type,
             CriticalType::bifurcation);
+}
+
+TEST(ParabolaVertex, FindsTheTurnOfAParabolaThroughThreePoints) {
+  // p(s) = 0.3 - 2 (s - 1.7)^2 turns at s = 1.7, p = 0.3; points on both sides of the turn.
+  const auto p = [](double s) { return 0.3 - 2.0 * (s - 1.7) * (s - 1.7); };
+  const std::optional<double> v = parabola_vertex(1.0, p(1.0), 1.5, p(1.5), 2.25, p(2.25));
+  ASSERT_TRUE(v.has_value());
+  EXPECT_NEAR(*v, 0.3, 1e-14);
+  // Unequal spacing in the other order of the points' slopes (a minimum of p).
+  const auto q = [](double s) { return -1.0 + 0.5 * (s + 0.4) * (s + 0.4); };
+  const std::optional<double> w = parabola_vertex(-1.0, q(-1.0), -0.1, q(-0.1), 0.05, q(0.05));
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NEAR(*w, -1.0, 1e-14);
+}
+
+TEST(ParabolaVertex, NothingForAStraightLineOrAVertexOutsideThePoints) {
+  EXPECT_FALSE(parabola_vertex(0.0, 1.0, 1.0, 2.0, 3.0, 4.0).has_value());  // p = 1 + s
+  // p = (s - 10)^2: its vertex at s = 10 lies beyond s2 = 2.
+  const auto p = [](double s) { return (s - 10.0) * (s - 10.0); };
+  EXPECT_FALSE(parabola_vertex(0.0, p(0.0), 1.0, p(1.0), 2.0, p(2.0)).has_value());
+  // Two points at the same s: non-finite differences.
+  EXPECT_FALSE(parabola_vertex(0.0, 0.0, 0.0, 1.0, 1.0, 0.0).has_value());
+}
+
+TEST(CentralDifference, ExactForLinearAndSecondOrderForCubicDependence) {
+  const auto linear = [](double p) {
+    Eigen::VectorXd f(2);
+    f << 3.0 * p - 1.0, -0.5 * p;
+    return f;
+  };
+  const Eigen::VectorXd d = central_difference(linear, 0.7, 1e-6);
+  EXPECT_NEAR(d[0], 3.0, 1e-9);
+  EXPECT_NEAR(d[1], -0.5, 1e-9);
+  // F = p^3: the error of the central difference is h^2 F''' / 6 = h^2.
+  const auto cubic = [](double p) { return Eigen::VectorXd::Constant(1, p * p * p); };
+  for (double h : {1e-1, 5e-2}) {
+    const double err = central_difference(cubic, 2.0, h)[0] - 12.0;
+    EXPECT_NEAR(err, h * h, 1e-12) << "h " << h;
+  }
+}
+
+TEST(AlignmentCosine, IsTheAbsoluteCosineAndZeroForAVanishingVector) {
+  Eigen::VectorXd q(2), f(2);
+  q << 1.0, 0.0;
+  f << -1.0, 1.0;
+  EXPECT_NEAR(alignment_cosine(q, f), 1.0 / std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(alignment_cosine(q, Eigen::VectorXd::Zero(2)), 0.0);
+  // classify_critical measures with it: orthogonal -> bifurcation, aligned -> limit point.
+  f << 0.0, 2.0;
+  EXPECT_EQ(classify_critical(q, f).type, CriticalType::bifurcation);
+  EXPECT_EQ(classify_critical(q, q).type, CriticalType::limit_point);
 }
 
 }  // namespace

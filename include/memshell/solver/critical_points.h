@@ -56,6 +56,22 @@ struct Classification {
   double cosine = 0.0;
 };
 
+/// |q^T f| / (|q| |f|), 0 if either vanishes (not clamped to 1: rounding may exceed it).
+double alignment_cosine(const Eigen::VectorXd& q, const Eigen::VectorXd& f);
+
+/// dF/dp by the central difference (F(p + h) - F(p - h)) / 2h, F(p + h) evaluated first.
+/// F may change the problem (e.g. set the scene to its parameter): the caller sets it back.
+/// Exact up to rounding where F is linear in p, else with the error h^2 |F_ppp| / 6.
+Eigen::VectorXd central_difference(const std::function<Eigen::VectorXd(double)>& F, double p,
+                                   double h);
+
+/// The limit point of a path through three consecutive points (s_k, p_k), arc length s and
+/// parameter p, between which dp/ds changed sign: the vertex of the parabola p(s) through
+/// them, if its s lies within [s0, s2]; nothing if the parabola is degenerate (a straight
+/// line, or non-finite) or its vertex lies outside.
+std::optional<double> parabola_vertex(double s0, double p0, double s1, double p1, double s2,
+                                      double p2);
+
 /// @param[in] null_vector  q = [phi; nu] (n + m), the critical mode with its multipliers
 /// @param[in] dF_dp        derivative of the extended residual [r_x; r_c] w.r.t. p (n + m)
 /// @param[in] tolerance    cosines below it mean bifurcation
