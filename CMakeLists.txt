@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(memshell VERSION 0.1.0 LANGUAGES CXX)
 
 # memshell: Kirchhoff-Love / Helfrich membrane solver on Loop subdivision surfaces.
-# One static library per stage, linked in the direction of flow only (cli -> scene ->
+# One static library per stage, linked in the direction of flow only (cli -> driver -> scene ->
 # model, measures, solver -> assembly -> physics -> discretisation -> mesh -> core; output
 # reads discretisation and mesh). Each stage compiles against its own include root and
 # those of its dependencies, so an include against the flow does not compile.
@@ -98,12 +98,15 @@ memshell_stage(memshell_measures measures DEPS memshell_discretisation)
 memshell_stage(memshell_scene scene
   DEPS memshell_model memshell_measures memshell_solver memshell_axisymmetric memshell_output
   memshell_mesh_io)
+# The run driver: the paths (load stepping, arc length), the relaxation service and the
+# step services (stability check, critical points, recorder, writer, checkpointer).
+memshell_stage(memshell_driver driver DEPS memshell_scene)
 
 file(GLOB MEMSHELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(memshell ${MEMSHELL_CLI_SOURCES})
 memshell_include_root(memshell_cli cli MEMSHELL_CLI_ROOT)
 target_include_directories(memshell PRIVATE ${MEMSHELL_CLI_ROOT})
-target_link_libraries(memshell PRIVATE memshell_scene CLI11::CLI11)
+target_link_libraries(memshell PRIVATE memshell_driver CLI11::CLI11)
 
 if(MEMSHELL_BUILD_TESTS)
   enable_testing()

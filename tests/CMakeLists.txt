@@ -78,13 +78,14 @@ memshell_stage_tests(solver solver memshell_solver unit)
 memshell_stage_tests(output output memshell_output unit)
 memshell_stage_tests(model model memshell_model unit)
 memshell_stage_tests(measures measures memshell_measures unit)
-memshell_stage_tests(scene scene memshell_scene integration NEEDS_EXE
+memshell_stage_tests(scene scene memshell_driver integration NEEDS_EXE
   UNIT coat_coordinate_test.cpp region_selector_test.cpp
   VALIDATION helfrich_validation_test.cpp arc_length_case_test.cpp budding_test.cpp
     budding_snap_arc_test.cpp
     branch_switch_arc_test.cpp tube_pulling_test.cpp tube_constriction_test.cpp
     vesicle_pear_test.cpp piezo_footprint_test.cpp stability_test.cpp sliding_rim_test.cpp)
-memshell_stage_tests(cli cli memshell_scene integration NEEDS_EXE
+memshell_stage_tests(driver driver memshell_driver unit)
+memshell_stage_tests(cli cli memshell_driver integration NEEDS_EXE
   VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp)
 
 # The one-way flow at compile time: probes built by ctest through the build tool, with the
@@ -106,6 +107,9 @@ set_tests_properties(include_flow.physics_includes_assembly PROPERTIES
 memshell_include_flow_probe(model_includes_scene memshell_model model_includes_scene.cpp)
 set_tests_properties(include_flow.model_includes_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "memshell/scene/case.h: No such file or directory")
+memshell_include_flow_probe(scene_includes_driver memshell_scene scene_includes_driver.cpp)
+set_tests_properties(include_flow.scene_includes_driver PROPERTIES
+  PASS_REGULAR_EXPRESSION "memshell/driver/run_case.h: No such file or directory")
 
 add_subdirectory(docs)  # scripts that check the docs and the product text
 

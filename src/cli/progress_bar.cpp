@@ -24,7 +24,7 @@ std::string duration(double s) {
 
 }  // namespace
 
-std::string ProgressBar::text(const scene::RunProgress& p, int width) {
+std::string ProgressBar::text(const driver::RunProgress& p, int width) {
   const double done = p.steps == 0 ? 0.0
                                    : (static_cast<double>(p.step) - (p.step_done ? 0.0 : 1.0)) /
                                          static_cast<double>(p.steps);
@@ -41,7 +41,7 @@ std::string ProgressBar::text(const scene::RunProgress& p, int width) {
   return bar + buf;
 }
 
-void ProgressBar::update(const scene::RunProgress& p) {
+void ProgressBar::update(const driver::RunProgress& p) {
   std::lock_guard<std::mutex> lock(mutex_);
   last_ = text(p, width_);
   std::cerr << '\r' << last_ << "\033[K" << std::flush;

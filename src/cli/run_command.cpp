@@ -2,7 +2,7 @@
 // [--resume DIR] [--overwrite] [--axisymmetric]`:
 // load and validate the case (with overrides), stage the output directory
 // (output/run_directory.h: locked, written beside the target and published at the end) and
-// hand over to scene::run_case. Validation errors are InputErrors (exit 2, mapped in main).
+// hand over to driver::run_case. Validation errors are InputErrors (exit 2, mapped in main).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,9 +18,9 @@
 #include "memshell/core/log.h"
 #include "memshell/output/run_directory.h"
 #include "memshell/scene/axisymmetric_case.h"
-#include "memshell/scene/axisymmetric_run.h"
+#include "memshell/driver/axisymmetric_run.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::cli {
 
@@ -53,7 +53,7 @@ int run(const RunOptions& o) {
     axisymmetric = scene::axisymmetric_case(loaded);
   }
 
-  scene::RunSettings settings;
+  driver::RunSettings settings;
   // A resumed run writes into the directory it resumes unless --out says otherwise.
   const fs::path target = !o.out_dir.empty()            ? fs::path(o.out_dir)
                           : !o.resume.empty()           ? fs::path(o.resume)
@@ -78,7 +78,7 @@ int run(const RunOptions& o) {
   std::unique_ptr<ProgressBar> bar;
   if (!o.quiet && !o.verbose && ::isatty(STDERR_FILENO) == 1) {
     bar = std::make_unique<ProgressBar>();
-    settings.progress = [b = bar.get()](const scene::RunProgress& p) { b->update(p); };
+    settings.progress = [b = bar.get()](const driver::RunProgress& p) { b->update(p); };
   }
   const Log log = bar ? bar->log_sink(level) : stderr_log(level);
   log.info("memshell run: case '" + c.name + "' (" + o.case_file + "), output in " +
@@ -105,8 +105,8 @@ int run(const RunOptions& o) {
   const StopSignals signals;
   settings.stop = signals.token();
   try {
-    const scene::RunResult r = axisymmetric ? scene::run_axisymmetric(*axisymmetric, settings, log)
-                                            : scene::run_case(loaded, settings, log);
+    const driver::RunResult r = axisymmetric ? driver::run_axisymmetric(*axisymmetric, settings, log)
+                                            : driver::run_case(loaded, settings, log);
     const output::RunOutcome outcome = r.interrupted ? output::RunOutcome::interrupted
                                        : r.converged ? output::RunOutcome::succeeded
                                                      : output::RunOutcome::failed;

@@ -20,7 +20,7 @@
 #include "memshell/core/log.h"
 #include "memshell/output/atomic_file.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::cli {
 
@@ -58,7 +58,7 @@ int study_convergence(const ConvergenceStudyOptions& o) {
   for (int level = o.level_min; level <= o.level_max; ++level) {
     const scene::LoadedCase loaded =
         scene::load_case(o.case_file, {"mesh.refine=" + std::to_string(level)});
-    scene::RunSettings settings;
+    driver::RunSettings settings;
     settings.out_dir = out / ("level_" + std::to_string(level));
     std::filesystem::create_directories(settings.out_dir, ec);
     settings.quiet = true;
@@ -67,7 +67,7 @@ int study_convergence(const ConvergenceStudyOptions& o) {
               << '\n';
     // A level that does not converge throws ConvergenceError (exit 3) with its own summary
     // written in its directory; the levels before it stay in convergence.csv.
-    const scene::RunResult r = scene::run_case(loaded, settings, log);
+    const driver::RunResult r = driver::run_case(loaded, settings, log);
     if (!r.converged || r.summary.steps.empty())
       throw ConvergenceError("level " + std::to_string(level) + " did not converge: " +
                              r.summary.reason);

@@ -1,4 +1,4 @@
-#include "memshell/scene/axisymmetric_run.h"
+#include "memshell/driver/axisymmetric_run.h"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +15,10 @@
 #include "memshell/core/error.h"
 #include "memshell/output/vtk_writer.h"
 
-namespace memshell::scene {
+namespace memshell::driver {
+
+using scene::AxisymmetricCase;
+using scene::AxisymmetricMeasure;
 
 namespace {
 
@@ -203,4 +206,4 @@ RunResult run_axisymmetric(const AxisymmetricCase& a, const RunSettings& setting
   return result;
 }
 
-}  // namespace memshell::scene
+}  // namespace memshell::driver

@@ -246,85 +246,35 @@ NewtonResult as_newton_result(const Correction& c) {
   return r;
 }
 
-/// What the relaxation passes of one point did.
-struct PassOutcome {
-  int passes = 0;      // converged passes
-  int iterations = 0;  // their corrector iterations
-  int failed = 0;      // passes that did not converge (undone)
-  bool relaxed = true;
-  std::string note;    // why not relaxed
-  std::optional<Correction> last;  // the last converged pass
-};
-
-/// Relaxation passes for the converged point (s, p) on `plane` (header comment): while
-/// relax.pending, relax.apply and correct again. A pass that fails restores the point and,
-/// through relax.undo, the problem it is in equilibrium with.
-PassOutcome relax_point(ArcLengthCorrector& corrector, const ArcRelaxation& relax, int max_passes,
-                        int max_iterations, double sqrt_tol, const Hyperplane& plane,
-                        assembly::State& s, double& p, const Log& log) {
-  PassOutcome out;
-  if (!relax || max_passes <= 0) return out;
-  bool settled = false;
-  for (int pass = 0;; ++pass) {
-    if (!relax.pending(s, pass, settled)) return out;  // relaxed
-    if (pass >= max_passes) {
-      out.relaxed = false;
-      out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
-      return out;
-    }
-    const assembly::State before = s;  // in equilibrium with the problem before apply()
-    const double p_before = p;
-    relax.apply(s);
-    Correction again = corrector.correct(s, p, plane, max_iterations);
+/// The relaxation of the converged point (s, p) on `plane` (header comment): the caller's
+/// passes, each re-solved by the corrector on the same hyperplane.
+RelaxedPoint relax_point(ArcLengthCorrector& corrector, const ArcRelaxation& relax,
+                         int max_iterations, const Hyperplane& plane, assembly::State& s,
+                         double& p) {
+  if (!relax) return {};
+  double p_before = p;
+  RelaxationPasses passes;
+  passes.solve = [&](assembly::State& st) {
+    p_before = p;
+    Correction again = corrector.correct(st, p, plane, max_iterations);
+    PassSolve out;
+    out.converged = again.ok;
+    out.start_relative = again.start_relative;
+    out.result = as_newton_result(again);
     if (!again.ok) {
-      out.relaxed = false;
-      out.note = "relaxation pass " + std::to_string(pass + 1) + fmt(" at p = %.8g", p_before) +
-                 " did not converge (" + again.message +
-                 "); the point and the problem are those before it";
-      ++out.failed;
-      log.warning("arc length: " + out.note);
-      s = before;
-      const bool retry = relax.undo(s);
-      p = p_before;
-      corrector.at(p, s);
-      if (!retry) return out;
-      out.note.clear();  // a smaller change is tried (ArcRelaxation::undo)
-      out.relaxed = true;
-      continue;
+      out.result.status = again.status;
+      out.result.message = fmt("at p = %.8g: ", p_before) + again.message;
     }
-    ++out.passes;
-    out.iterations += again.iterations;
-    settled = again.iterations == 0 || again.start_relative <= sqrt_tol;
-    out.last = std::move(again);
-  }
+    return out;
+  };
+  passes.restore = [&](assembly::State& st) {
+    p = p_before;
+    corrector.at(p, st);
+  };
+  return relax.relax(s, passes);
 }
 
 }  // namespace
-
-ArcRelaxation::ArcRelaxation(ArcRelax rereference) {
-  if (!rereference) return;
-  // The configurations of the last two re-references: the one the point is in equilibrium
-  // with (unset: the initial reference, state.X) and the one before, for undo.
-  struct References {
-    std::optional<Eigen::MatrixX3d> current, previous;
-  };
-  auto refs = std::make_shared<References>();
-  auto f = std::make_shared<ArcRelax>(std::move(rereference));
-  pending = [](const assembly::State&, int, bool settled) { return !settled; };
-  apply = [refs, f](assembly::State& s) {
-    refs->previous = refs->current ? *refs->current : s.X;
-    refs->current = s.x;
-    (*f)(s);
-  };
-  undo = [refs, f](assembly::State& s) {
-    assembly::State back = s;
-    back.x = *refs->previous;
-    (*f)(back);  // the reference back where s is in equilibrium
-    s.X = back.X;
-    refs->current = refs->previous;
-    return false;  // the point keeps the reference before the pass (as before ArcRelaxation)
-  };
-}
 
 ArcLengthContinuation::ArcLengthContinuation(NewtonSolver& newton, ArcLengthOptions options,
                                              SetParameter set_parameter, ArcRelaxation relax,
@@ -369,15 +319,14 @@ bool ArcLengthContinuation::start(assembly::State& state, ArcLengthPoint& point)
     at_start.fixed_p = true;
     at_start.p0 = o_.start;
     double p = o_.start;
-    const PassOutcome passes =
-        relax_point(*corrector_, relax_, o_.relax_passes, newton_.options().max_iterations,
-                    std::sqrt(newton_.options().tolerance), at_start, state, p, log_);
+    const RelaxedPoint passes =
+        relax_point(*corrector_, relax_, newton_.options().max_iterations, at_start, state, p);
     point.passes = passes.passes;
     point.relaxed = passes.relaxed;
     point.relax_note = passes.note;
     if (passes.last) {
       const int iterations = point.newton.iterations + passes.iterations;
-      point.newton = as_newton_result(*passes.last);
+      point.newton = *passes.last;
       point.newton.iterations = iterations;
     }
   }
@@ -419,7 +368,6 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
   const double dir = o_.end >= o_.start ? 1.0 : -1.0;
   const double max_step = o_.max_step > 0.0 ? o_.max_step : std::abs(o_.end - o_.start);
   const int max_iterations = newton_.options().max_iterations;
-  const double sqrt_tol = std::sqrt(newton_.options().tolerance);
   const double theta2 = theta_ * theta_;
   if (done()) return false;
   int cutbacks = 0;
@@ -478,10 +426,9 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
     const double p_corrected = p;
     const Eigen::VectorXd l_corrected = trial.multipliers;
     // Relaxation passes on the same hyperplane (header comment).
-    const PassOutcome relaxation = relax_point(*corrector_, relax_, o_.relax_passes, max_iterations,
-                                               sqrt_tol, plane, trial, p, log_);
+    const RelaxedPoint relaxation =
+        relax_point(*corrector_, relax_, max_iterations, plane, trial, p);
     const int iterations = corr.iterations + relaxation.iterations;
-    if (relaxation.last) corr = *relaxation.last;
     // Secant tangent through the last two points (the direction of the step taken), or to
     // the point before the passes.
     const Eigen::VectorXd u = a.gather_free(trial.x);
@@ -511,7 +458,7 @@ bool ArcLengthContinuation::next(assembly::State& state, ArcLengthPoint& point) 
     point.arc_length = s_total_;
     point.step = end_step ? len : ds_;
     point.tangent_parameter = tp_;
-    point.newton = as_newton_result(corr);
+    point.newton = relaxation.last ? *relaxation.last : as_newton_result(corr);
     point.newton.iterations = iterations;
     point.cutbacks = cutbacks;
     point.passes = relaxation.passes;

@@ -16,10 +16,14 @@
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 namespace {
 
 using test::fresh_dir;

@@ -19,6 +19,9 @@
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
 namespace {
 
 using test::measure;

@@ -15,6 +15,9 @@
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
 namespace {
 
 using test::measure;

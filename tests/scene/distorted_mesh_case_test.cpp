@@ -17,6 +17,10 @@
 #include "run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 namespace {
 
 std::string disk_case(const std::string& extra) {

@@ -14,13 +14,17 @@
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/checkpoint.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 #include "memshell/scene/scene.h"
 #include "memshell/solver/newton.h"
 
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 namespace {
 
 std::filesystem::path fresh_dir(const std::string& name) { return test::fresh_dir("local_area_test", name); }

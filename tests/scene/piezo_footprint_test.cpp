@@ -21,10 +21,14 @@
 #include "memshell/measures/height_field.h"
 #include "scene/monge_annulus.h"
 #include "memshell/measures/rim_asymmetry.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 
 using measures::Footprint;
 using measures::HeightField;

@@ -16,7 +16,7 @@
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/measures.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 #include "memshell/scene/scene.h"
 #include "memshell/solver/kkt_solver.h"
 #include "memshell/solver/newton.h"
@@ -24,6 +24,10 @@
 #include "scene/run_test_helpers.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 namespace {
 
 // An ellipsoid with area and volume constraints: every kind of term and constraint.

@@ -11,9 +11,13 @@
 #include "memshell/core/log.h"
 #include "memshell/output/run_writer.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::scene::test {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 
 /// An empty directory <tmp>/memshell_<prefix>_<name> (removed first if it exists).
 inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {

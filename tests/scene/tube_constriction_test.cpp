@@ -22,9 +22,13 @@
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/mesh/generators.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 
 using measures::NeckShape;
 using measures::neck_shape;

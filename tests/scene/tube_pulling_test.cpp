@@ -18,9 +18,13 @@
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/mesh/generators.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::scene {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_case;
 
 using measures::TubeRadius;
 using measures::tube_radius;

@@ -232,6 +232,39 @@ struct AnchoredApex {
   }
 };
 
+/// Re-referencing passes (what the previous-step stabilisation's relaxation does, in its
+/// simplest form): re-reference to state.x and re-solve until a pass starts settled, at most
+/// max_passes; a failed pass takes its re-reference back and ends the passes.
+ArcRelaxation rereferencing(int max_passes, bool secant_before_passes = false) {
+  ArcRelaxation relax;
+  relax.secant_before_passes = secant_before_passes;
+  relax.relax = [max_passes](State& s, const RelaxationPasses& passes) {
+    RelaxedPoint out;
+    for (int pass = 0; pass < max_passes; ++pass) {
+      const State before = s;
+      Assembler::rereference(s);
+      PassSolve again = passes.solve(s);
+      if (!again.converged) {
+        out.relaxed = false;
+        out.note = "relaxation pass " + std::to_string(pass + 1) + " did not converge (" +
+                   again.result.message + ")";
+        s = before;  // its X too: the reference back where the point is in equilibrium
+        passes.restore(s);
+        return out;
+      }
+      ++out.passes;
+      out.iterations += again.result.iterations;
+      const bool settled = again.result.iterations == 0 || again.start_relative <= 1e-5;
+      out.last = std::move(again.result);
+      if (settled) return out;
+    }
+    out.relaxed = false;
+    out.note = "still moving after " + std::to_string(max_passes) + " relaxation passes";
+    return out;
+  };
+  return relax;
+}
+
 TEST(ArcLength, EveryPointIsAnEquilibriumOfTheProblemAsLeftWhenAPassFails) {
   // Arc length hands back points it continues from (hyperplane, secant), so each
   // must be an equilibrium of the problem as left, reference included. A failed relaxation
@@ -247,7 +280,6 @@ TEST(ArcLength, EveryPointIsAnEquilibriumOfTheProblemAsLeftWhenAPassFails) {
   o.initial_step = 0.01;
   o.max_step = 0.01;
   o.min_step = 1e-4;
-  o.relax_passes = 2;
   int failed_passes = 0, start_passes = -1;
   std::vector<double> residuals;
   const ArcLengthResult r = continue_arc_length(
@@ -258,7 +290,7 @@ TEST(ArcLength, EveryPointIsAnEquilibriumOfTheProblemAsLeftWhenAPassFails) {
         residuals.push_back(t.residual(st, pt.parameter));
         EXPECT_GE(st.x(1, 2), AnchoredApex::z_min) << "p " << pt.parameter;
       },
-      [](State& st) { Assembler::rereference(st); });
+      rereferencing(2));
   std::printf("anchored apex: %zu points, %d failed passes, last p %.5f: %s\n", residuals.size(),
               failed_passes, r.parameter, r.message.c_str());
   EXPECT_EQ(start_passes, 2);  // neither converges while p > 0 (no fixed point)
@@ -286,10 +318,7 @@ TEST(ArcLength, SecantBeforeThePassesHasNoFalseLimitPoints) {
     o.initial_step = 0.01;
     o.max_step = 0.01;
     o.min_step = 1e-4;
-    o.relax_passes = 2;
-    ArcRelaxation relax([](State& st) { Assembler::rereference(st); });
-    relax.secant_before_passes = before;
-    return continue_arc_length(newton, s, o, t.setter(), {}, relax);
+    return continue_arc_length(newton, s, o, t.setter(), {}, rereferencing(2, before));
   };
   const ArcLengthResult after = run(false), before = run(true);
   std::printf("anchored apex: limit points %d (secant after the passes), %d (before), %zu / %zu "

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "memshell/core/log.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::cli {
 
@@ -19,11 +19,11 @@ class ProgressBar {
   explicit ProgressBar(int width = 24) : width_(width) {}
   ~ProgressBar();
   /// Redraw with the latest progress (called from the solver thread).
-  void update(const scene::RunProgress& p);
+  void update(const driver::RunProgress& p);
   /// A stderr log at min_level that clears the bar before each message.
   Log log_sink(LogLevel min_level);
   /// The bar text without control characters (for tests).
-  static std::string text(const scene::RunProgress& p, int width);
+  static std::string text(const driver::RunProgress& p, int width);
 
  private:
   void clear_locked();

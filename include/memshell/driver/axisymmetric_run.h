@@ -9,10 +9,12 @@
 
 #include "memshell/core/log.h"
 #include "memshell/scene/axisymmetric_case.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
-namespace memshell::scene {
+namespace memshell::driver {
+
+using scene::AxisymmetricCase;
 
 RunResult run_axisymmetric(const AxisymmetricCase& a, const RunSettings& settings, const Log& log);
 
-}  // namespace memshell::scene
+}  // namespace memshell::driver

@@ -4,6 +4,12 @@
 // steps/*.vtp, final meshes). The command line (src/cli/run_command.cpp) only loads the
 // case, prepares RunSettings and maps the result to an exit code.
 //
+// The story of a run (run_case.cpp): set up (mesh, scene, Newton, the path), then for each
+// step solve it along the path (path.h: load stepping or arc length, each followed by the
+// relaxation passes of relaxation.h), check its stability (stability_check.h), locate the
+// critical points since the last step, record it (step_recorder.h), write it
+// (step_writer.h, checkpointer.h).
+//
 // Contract for the implementation (docs/design.md, "Command-line contract"):
 //  - checks that need the mesh (validate_case_mesh) run before any solving and throw
 //    InputError (exit 2);
@@ -25,9 +31,11 @@
 #include "memshell/core/log.h"
 #include "memshell/core/stop_token.h"
 #include "memshell/output/run_writer.h"
-#include "memshell/scene/case_file.h"
+#include "memshell/model/case_file.h"
 
-namespace memshell::scene {
+namespace memshell::driver {
+
+using model::LoadedCase;
 
 /// What a progress display needs, sent after every Newton iteration and every step.
 struct RunProgress {
@@ -82,4 +90,4 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
 /// The summary fields known before solving (case, overrides, version), status "failed".
 output::RunSummary initial_summary(const LoadedCase& loaded);
 
-}  // namespace memshell::scene
+}  // namespace memshell::driver

@@ -59,14 +59,13 @@
 // Relaxation passes (ArcRelaxation: e.g. the previous-step stabilisation, which moves the
 // equilibrium slightly when its reference is reset, or the Uzawa updates of a multiplier
 // field, lambda <- lambda + K_a (J - 1), that an augmented Lagrangian imposes J = 1 with):
-// after a point converges, relax.pending(state, pass, settled) says whether the problem is to
-// change again; if so relax.apply(state) changes it (re-reference, multiplier update) and the
-// point is corrected again on the *same* hyperplane N = 0, up to relax_passes times. `settled`
-// is true when the last pass started in equilibrium to sqrt(tolerance) (nothing left to
-// relax for a re-reference; the load-control relaxation in run_case stops on the same test).
-// Keeping the arc-length equation, not p, fixed in these re-solves keeps them well posed at a
-// limit point, where a solve at fixed p is singular. The start point gets the same passes at
-// fixed p = start (a regular point: the path starts there).
+// after a point converges, relax.relax(state, passes) runs the caller's passes; each pass
+// changes the problem and calls passes.solve(state), which corrects the point again on the
+// *same* hyperplane N = 0. The loop of passes (what is pending, how many, what a failed pass
+// does) is the caller's: this object only supplies the re-solve. Keeping the arc-length
+// equation, not p, fixed in these re-solves keeps them well posed at a limit point, where a
+// solve at fixed p is singular. The start point gets the same passes at fixed p = start (a
+// regular point: the path starts there).
 //
 // Invariant: every point handed back is an equilibrium (to tolerance) of the problem as it
 // is left, reference and multiplier fields included; the caller must not change the problem
@@ -78,14 +77,14 @@
 // H0, left |F| = 5.6e-3 pN (1.4e-4 relative) along soft in-plane modes; the corrector's full
 // steps (|du| = 1.5 nm, dp = -0.017) were all cut to 1/64 and no step down to ds = 6e-6
 // converged in 60 iterations, while the un-re-referenced start converged in 3 to 5. So a
-// pass that fails restores the state *and* the problem it was in equilibrium with:
-// relax.undo(state) is called with the point before the pass and must take back the last
-// apply() (the reference, the multipliers); it may ask for another, smaller change.
+// pass that fails restores the state *and* the problem it was in equilibrium with: the
+// caller's loop sets the point back, takes its change of the problem back, then calls
+// passes.restore(state) (the parameter back at the point's).
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -105,8 +104,6 @@ struct ArcLengthOptions : StepControl {
   double scale = 0.0;
   /// h of the central difference for dF/dp (parameter units); 0 = the default above.
   double parameter_step = 0.0;
-  /// Re-corrections on the same hyperplane after relax.apply() per point (0 = none).
-  int relax_passes = 0;
 };
 
 /// One converged point of the path.
@@ -122,9 +119,8 @@ struct ArcLengthPoint {
   /// point (status converged). For the start point: NewtonSolver's result.
   NewtonResult newton;
   int cutbacks = 0;
-  /// Relaxation passes run (converged ones), and false if they stopped at relax_passes
-  /// still moving or a pass failed (then `relax_note` says which; the point and the
-  /// reference are those before the failed pass).
+  /// Relaxation passes run (converged ones), and false if they stopped still moving or a
+  /// pass failed (then `relax_note` says which; RelaxedPoint).
   int passes = 0;
   bool relaxed = true;
   std::string relax_note;
@@ -145,42 +141,49 @@ struct ArcLengthResult {
   double scale = 0.0;  ///< theta used (nm per parameter unit)
 };
 
-/// A re-reference of the problem to state.x (e.g. the previous-step stabilisation's); state.X
-/// may change with it (Assembler::rereference).
-using ArcRelax = std::function<void(assembly::State& state)>;
+/// One re-solve of a relaxation pass (RelaxationPasses::solve).
+struct PassSolve {
+  bool converged = false;
+  /// Energies, residual, iterations and inertia of the re-solved point (or the failure).
+  NewtonResult result;
+  /// Relative residual where the re-solve started (a pass that starts in equilibrium to
+  /// sqrt(tolerance) had nothing left to relax).
+  double start_relative = 0.0;
+};
 
-/// The relaxation passes of each point (header comment). All three are set, or none.
+/// The re-solves a relaxation loop runs its passes with: at fixed parameter (load stepping)
+/// or on an arc-length point's hyperplane.
+struct RelaxationPasses {
+  /// Correct `state` again for the problem as it now is. On failure `state` holds the last
+  /// iterate (the loop restores its point).
+  std::function<PassSolve(assembly::State& state)> solve;
+  /// After a failed solve, once the loop has restored the point and taken its change of the
+  /// problem back: the problem at the point's parameter again.
+  std::function<void(assembly::State& state)> restore;
+};
+
+/// What the relaxation of one point did.
+struct RelaxedPoint {
+  int passes = 0;      ///< converged passes
+  int iterations = 0;  ///< their iterations
+  /// False if the passes stopped still moving or a pass failed (`note` says why).
+  bool relaxed = true;
+  std::string note;
+  std::optional<NewtonResult> last;  ///< the last converged pass
+};
+
+/// The relaxation passes of each point (header comment); empty = none.
 struct ArcRelaxation {
-  /// Whether the converged point `state` needs another pass. pass: passes already run at this
-  /// point (0: a new point; reset per-point counts there); settled: the last pass started in
-  /// equilibrium to sqrt(tolerance) (false for pass 0).
-  std::function<bool(const assembly::State& state, int pass, bool settled)> pending;
-  /// Change the problem for the pass that the pending() just before asked for.
-  std::function<void(assembly::State& state)> apply;
-  /// After that pass failed: take back the last apply(); `state` is the point before it
-  /// (its X may be set back too). Return true to go on with pending()/apply() (e.g. a smaller
-  /// multiplier update; the attempt counts as a pass), false to keep the point as it is.
-  std::function<bool(assembly::State& state)> undo;
+  std::function<RelaxedPoint(assembly::State& state, const RelaxationPasses& passes)> relax;
   /// Take the secant (the next tangent and dp/ds) from the last point to the corrected point
   /// *before* this point's passes, not after: both ends then lie on the path of one problem
   /// (the one the last point is an equilibrium of), while the passes change the problem and
   /// move the point along the hyperplane by their drift. Where the path is steep in u (dp/ds
   /// small) that drift can flip the sign of dp/ds: a false limit point (docs/cases/budding.md,
   /// "The snap-through by arc length": stable on both sides, a 0.3 pN nm gap between the two
-  /// "branches"). Off for the re-referencing adapter (its behaviour as before).
+  /// "branches").
   bool secant_before_passes = false;
-
-  ArcRelaxation() = default;
-  /// The re-referencing passes of the previous-step stabilisation (what every pass does:
-  /// re-reference to state.x; pending until settled; undo re-references to the
-  /// configuration of the re-reference before, the initial state.X at first).
-  explicit ArcRelaxation(ArcRelax rereference);
-  /// (a re-reference callback given directly, as before ArcRelaxation)
-  template <class F, class = std::enable_if_t<std::is_invocable_r_v<void, F&, assembly::State&> &&
-                                              !std::is_same_v<std::decay_t<F>, ArcRelaxation>>>
-  ArcRelaxation(F rereference)  // NOLINT(google-explicit-constructor)
-      : ArcRelaxation(ArcRelax(std::move(rereference))) {}
-  explicit operator bool() const { return pending && apply && undo; }
+  explicit operator bool() const { return static_cast<bool>(relax); }
 };
 /// Called after each converged point (output, re-referencing for the next step).
 using OnArcPoint = std::function<void(const ArcLengthPoint& point, assembly::State& state)>;
