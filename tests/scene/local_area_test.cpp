@@ -1,6 +1,6 @@
 // Local area incompressibility J = 1 (constraints.area = "local"): the augmented Lagrangian
 // LocalAreaTerm with Uzawa updates of its per-point multiplier field, wired into
-// `memshell run` (scene.h, run_case.cpp; docs/solver.md "Local area incompressibility").
+// `memshell run` (scene.h, driver/relaxation.cpp; docs/solver.md "Local area incompressibility").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -46,8 +46,9 @@
 //    translates rigidly by u d).
 //  * Local area incompressibility (constraints.area = "local"): LocalAreaTerm on every
 //    surface element, int [lambda (J - 1) + K_a/2 (J - 1)^2] dA with a per-quadrature-point
-//    multiplier field lambda (pN/nm, the local tension) that run_case updates between Newton
-//    solves (Uzawa, update_local_area) until max |J - 1| <= constraints.area_tolerance.
+//    multiplier field lambda (pN/nm, the local tension) that a run's relaxation passes
+//    update between Newton solves (Uzawa, update_local_area) until
+//    max |J - 1| <= constraints.area_tolerance.
 //    J is measured against the initial configuration: the dilational part above is then not
 //    added and the state is never re-referenced (the shear stabilisation keeps its own
 //    previous-step reference). K_a default max(1e4 kB / h^2, 100 gamma): Uzawa contracts

@@ -50,7 +50,7 @@
 // reduced problem has the exact Hessian N^T K N and converges quadratically. Residual
 // tested: ||[N^T F_x ; F_c]||. Passes repeat from the converged state until a pass starts
 // with relative residual <= sqrt(tolerance) (or needs no iteration), the rule of the
-// stabilisation passes (run_case.cpp); at most SubspaceUpdate::max_passes, after which the
+// stabilisation passes (driver/relaxation.cpp); at most SubspaceUpdate::max_passes, after which the
 // last converged pass is returned with a note in NewtonResult::message.
 
 #include <functional>
