@@ -79,7 +79,7 @@ memshell_stage_tests(output output memshell_output unit)
 memshell_stage_tests(model model memshell_model unit)
 memshell_stage_tests(measures measures memshell_measures unit)
 memshell_stage_tests(scene scene memshell_driver integration NEEDS_EXE
-  UNIT coat_coordinate_test.cpp region_selector_test.cpp
+  UNIT coat_coordinate_test.cpp region_selector_test.cpp scene_parameters_test.cpp
   VALIDATION helfrich_validation_test.cpp arc_length_case_test.cpp budding_test.cpp
     budding_snap_arc_test.cpp
     branch_switch_arc_test.cpp tube_pulling_test.cpp tube_constriction_test.cpp

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <string>
 
 #include "memshell/core/error.h"
@@ -23,28 +22,6 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
   char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b, c, d);
   return buf;
-}
-
-// Largest difference between two parameter sets of the same case structure, relative to the
-// largest magnitude of each kind of number (the linearity check above).
-double parameter_mismatch(const scene::SceneParameters& a, const scene::SceneParameters& b) {
-  double worst = 0.0;
-  auto check = [&](const std::vector<double>& x, const std::vector<double>& y) {
-    double size = 0.0, diff = 0.0;
-    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
-      size = std::max({size, std::abs(x[i]), std::abs(y[i])});
-      diff = std::max(diff, std::abs(x[i] - y[i]));
-    }
-    if (x.size() != y.size()) diff = std::numeric_limits<double>::infinity();
-    if (diff > 0.0) worst = std::max(worst, size > 0.0 ? diff / size : diff);
-  };
-  check({a.kB, a.tension, a.pressure, a.area_target, a.volume_target},
-        {b.kB, b.tension, b.pressure, b.area_target, b.volume_target});
-  check(a.H0, b.H0);
-  check(a.load_values, b.load_values);
-  check(a.slope_angles, b.slope_angles);
-  check(a.rim_tensions, b.rim_tensions);
-  return worst;
 }
 
 // The case with the continuation parameter set to p (loads with a `ramp` at t = (p - start) /
@@ -87,7 +64,7 @@ ArcLengthPath::ArcLengthPath(const PathContext& context)
   p1_ = c_.continuation.values.back();
   step_start_parameter_ = p0_;
   const double mid = 0.5 * (p0_ + p1_);
-  const double mismatch = parameter_mismatch(scene.parameters(case_at_parameter(ctx_.loaded, mid)),
+  const double mismatch = scene::parameter_mismatch(scene.parameters(case_at_parameter(ctx_.loaded, mid)),
                                              interpolate(from_, to_, (mid - p0_) / (p1_ - p0_)));
   linear_ = !(mismatch > 1e-9);
   if (!linear_)

@@ -91,27 +91,6 @@ double max_tension(const std::vector<Case>& all) {
 
 }  // namespace
 
-SceneParameters interpolate(const SceneParameters& a, const SceneParameters& b, double t) {
-  auto lerp = [t](double x, double y) { return x + t * (y - x); };
-  auto lerpv = [&](const std::vector<double>& x, const std::vector<double>& y) {
-    MEMSHELL_ASSERT(x.size() == y.size(), "parameter sizes differ");
-    std::vector<double> r(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) r[i] = lerp(x[i], y[i]);
-    return r;
-  };
-  SceneParameters r;
-  r.kB = lerp(a.kB, b.kB);
-  r.H0 = lerpv(a.H0, b.H0);
-  r.tension = lerp(a.tension, b.tension);
-  r.pressure = lerp(a.pressure, b.pressure);
-  r.load_values = lerpv(a.load_values, b.load_values);
-  r.area_target = lerp(a.area_target, b.area_target);
-  r.volume_target = lerp(a.volume_target, b.volume_target);
-  r.slope_angles = lerpv(a.slope_angles, b.slope_angles);
-  r.rim_tensions = lerpv(a.rim_tensions, b.rim_tensions);
-  return r;
-}
-
 Scene::~Scene() = default;
 
 Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<Case>& steps,

@@ -80,6 +80,7 @@
 #include "memshell/physics/term.h"
 #include "memshell/physics/quadrature_field.h"
 #include "memshell/scene/case.h"
+#include "memshell/scene/scene_parameters.h"
 
 namespace memshell::physics {
 class BendingTerm;
@@ -100,23 +101,6 @@ class QuadratureField;
 namespace memshell::scene {
 
 class CoatCoordinate;
-
-/// The numbers of a case that may change along a continuation, in a form that can be
-/// interpolated between two steps (load-step cut-back between case values).
-struct SceneParameters {
-  double kB = 0.0;                   ///< pN nm, kB = 2 kappa
-  std::vector<double> H0;            ///< 1/nm at every surface quadrature point (flat)
-  double tension = 0.0;              ///< pN/nm
-  double pressure = 0.0;             ///< pN/nm^2 (constraints.pressure + pressure loads)
-  std::vector<double> load_values;   ///< per [[load]]: pN, pN/nm^2 or nm
-  double area_target = 0.0;          ///< nm^2 (if area = global)
-  double volume_target = 0.0;        ///< nm^3 (if a volume constraint)
-  std::vector<double> slope_angles;  ///< rad, per [[boundary]] entry
-  std::vector<double> rim_tensions;  ///< pN/nm, per [[boundary]] entry (the frame tension)
-};
-
-/// Linear interpolation a + t (b - a) of every number (same case structure).
-SceneParameters interpolate(const SceneParameters& a, const SceneParameters& b, double t);
 
 /// Where a boundary entry or load acts, resolved on the mesh (for measures and output).
 struct RimBinding {
