@@ -30,6 +30,10 @@ void check_end(const End& e, const std::string& name) {
   require(!e.psi || std::isfinite(*e.psi), name + ".psi", "must be finite");
   require(std::isfinite(e.radial_force), name + ".radial_force", "must be finite");
   require(std::isfinite(e.axial_force), name + ".axial_force", "must be finite");
+  require(std::isfinite(e.frame_tension) && e.frame_tension >= 0.0, name + ".frame_tension",
+          "must be >= 0 (pN/nm)");
+  require(e.frame_tension == 0.0 || (e.kind == End::Kind::rim && !e.r), name + ".frame_tension",
+          "pulls only a rim whose radius r is free (unset r)");
 }
 
 }  // namespace
@@ -48,6 +52,10 @@ std::string load_name(Load load) {
       return "outer.psi";
     case Load::pressure:
       return "pressure";
+    case Load::coat_H0:
+      return "H0.coat_H0";
+    case Load::coat_area:
+      return "H0.coat_area";
   }
   return "unknown";
 }
@@ -61,6 +69,7 @@ void validate_problem(const Problem& p) {
   require(std::isfinite(p.H0.coat_H0), "H0.coat_H0", "must be finite");
   require(std::isfinite(p.H0.coat_area) && p.H0.coat_area >= 0.0, "H0.coat_area", "must be >= 0");
   require(std::isfinite(p.H0.coat_width) && p.H0.coat_width > 0.0, "H0.coat_width", "must be > 0");
+  require(!p.area || (std::isfinite(*p.area) && *p.area > 0.0), "area", "must be > 0 (nm^2)");
   check_end(p.inner, "inner");
   check_end(p.outer, "outer");
   const bool ip = p.inner.kind == End::Kind::pole, op = p.outer.kind == End::Kind::pole;
@@ -111,6 +120,10 @@ void validate_load(const Problem& p, Load load) {
               "acts only on a rim whose height is free (unset inner.z)");
       break;
     case Load::pressure:
+      break;
+    case Load::coat_H0:
+    case Load::coat_area:
+      require(p.H0.coat_area > 0.0, "H0.coat_area", "must be > 0 to ramp the coat");
       break;
   }
 }

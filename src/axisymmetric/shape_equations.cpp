@@ -15,17 +15,46 @@ constexpr double kPi = std::numbers::pi;
 
 using std::cos;
 using std::sin;
+using std::sqrt;
 using std::tanh;
 
+// The coat's value and extent, with the load parameter mu in place of the ramped one.
 template <class T>
-T coat_H0(const SpontaneousCurvature& h, const T& a, T& dH0) {
+struct Coat {
+  T value;  ///< coat_H0
+  T area;   ///< coat_area
+};
+
+template <class T>
+Coat<T> coat_of(const ScaledProblem& sp, const T& mu) {
+  const SpontaneousCurvature& h = sp.p.H0;
+  return {sp.load == Load::coat_H0 ? mu : T(h.coat_H0),
+          sp.load == Load::coat_area ? mu : T(h.coat_area)};
+}
+
+template <class T>
+T coat_H0(const SpontaneousCurvature& h, const Coat<T>& coat, const T& a, T& dH0) {
   if (h.coat_area <= 0.0) {
     dH0 = T(0.0);
     return T(h.H0);
   }
-  const T th = tanh((a - h.coat_area) / h.coat_width);
-  dH0 = -(h.coat_H0 - h.H0) * 0.5 * (1.0 - th * th) / h.coat_width;
-  return h.H0 + (h.coat_H0 - h.H0) * 0.5 * (1.0 - th);
+  T th, dth;  // tanh of the blending coordinate and its derivative in a
+  if (h.profile == SpontaneousCurvature::Profile::area) {
+    th = tanh((a - coat.area) / h.coat_width);
+    dth = (1.0 - th * th) / h.coat_width;
+  } else {
+    // rho = sqrt(a / pi + delta^2): the radius of the flat disk of area a, kept
+    // differentiable at the pole (a = 0) by delta = 1e-3 of the width; it moves the coat's
+    // edge by delta^2 / (2 rho_c), below 1e-6 of the width. Negative a (a Newton iterate
+    // before convergence) is read as the pole.
+    const double delta = 1e-3 * h.coat_width;
+    const T a_pos = value_of(a) > 0.0 ? a : T(0.0);
+    const T rho = sqrt(a_pos / kPi + delta * delta);
+    th = tanh((rho - sqrt(coat.area / kPi)) / h.coat_width);
+    dth = (1.0 - th * th) / h.coat_width / (2.0 * kPi * rho);
+  }
+  dH0 = -(coat.value - h.H0) * 0.5 * dth;
+  return h.H0 + (coat.value - h.H0) * 0.5 * (1.0 - th);
 }
 
 /// dy/ds (not yet times L) of the shape equations; `pole` uses the limits at r = 0.
@@ -39,7 +68,7 @@ void shape_rhs(const ScaledProblem& sp, const T* y, const T& mu, bool pole, T* f
   const T& lr = y[kLr];
   const T& lz = y[kLz];
   T dH0;
-  const T H0 = coat_H0(P.H0, y[kArea], dH0);
+  const T H0 = coat_H0(P.H0, coat_of(sp, mu), y[kArea], dH0);
   const T s = sin(psi), c = cos(psi);
   T sin_over_r, lz_term;
   if (pole) {
@@ -67,7 +96,7 @@ T hamiltonian_t(const ScaledProblem& sp, const T* y, const T& mu) {
   const Problem& P = sp.p;
   const T p = sp.load == Load::pressure ? mu : T(P.pressure);
   T dH0;
-  const T H0 = coat_H0(P.H0, y[kArea], dH0);
+  const T H0 = coat_H0(P.H0, coat_of(sp, mu), y[kArea], dH0);
   const T s = sin(y[kPsi]), c = cos(y[kPsi]);
   const T& r = y[kR];
   const T& Q = y[kQ];
@@ -93,7 +122,8 @@ void end_rows(const ScaledProblem& sp, const End& e, bool inner, const T* y, con
     g[2] = z0 ? y[kZ] - *z0 : y[kLz];
     return;
   }
-  g[0] = e.r ? y[kR] - *e.r : y[kLr] - sign * e.radial_force / (2.0 * kPi);
+  g[0] = e.r ? y[kR] - *e.r
+             : y[kLr] - sign * (e.radial_force / (2.0 * kPi) + e.frame_tension * y[kR]);
   g[1] = z0 ? y[kZ] - *z0 : y[kLz] - sign * Fz / (2.0 * kPi);
   g[2] = psi0 ? y[kPsi] - *psi0 : y[kR] * y[kQ] + sp.p.kG * sin(y[kPsi]);
 }
@@ -105,7 +135,9 @@ void shape_bc(const ScaledProblem& sp, const T* ya, const T* yb, const T& mu, T*
   g[2] = ya[kVol];
   g[3] = hamiltonian_t(sp, ya, mu);
   end_rows(sp, sp.p.inner, true, ya, mu, g + 4);
-  g[7] = yb[kEta];
+  // a is free at s = L (eta = 0), or held by the global area constraint, whose multiplier
+  // is then eta(L).
+  g[7] = sp.p.area ? yb[kArea] - *sp.p.area : yb[kEta];
   end_rows(sp, sp.p.outer, false, yb, mu, g + 8);
 }
 
@@ -114,7 +146,15 @@ constexpr int kBcRows = 11;
 }  // namespace
 
 void spontaneous_curvature(const SpontaneousCurvature& h, double a, double& H0, double& dH0) {
-  H0 = coat_H0(h, a, dH0);
+  H0 = coat_H0(h, Coat<double>{h.coat_H0, h.coat_area}, a, dH0);
+}
+
+SpontaneousCurvature loaded_coat(const ScaledProblem& sp, double mu) {
+  SpontaneousCurvature h = sp.p.H0;
+  const Coat<double> c = coat_of(sp, mu);
+  h.coat_H0 = c.value;
+  h.coat_area = c.area;
+  return h;
 }
 
 double hamiltonian(const ScaledProblem& sp, const Eigen::VectorXd& y, double mu) {
@@ -198,7 +238,9 @@ ScaledProblem scale_problem(const Problem& problem, Load load) {
   q.H0.H0 = problem.H0.H0 * ell;
   q.H0.coat_H0 = problem.H0.coat_H0 * ell;
   q.H0.coat_area = problem.H0.coat_area / (ell * ell);
-  q.H0.coat_width = problem.H0.coat_width / (ell * ell);
+  q.H0.coat_width = problem.H0.coat_width /
+                    (problem.H0.profile == SpontaneousCurvature::Profile::area ? ell * ell : ell);
+  if (problem.area) q.area = *problem.area / (ell * ell);
   q.guess_radius = problem.guess_radius / ell;
   for (End* e : {&q.inner, &q.outer}) {
     if (e->r) *e->r /= ell;
@@ -206,6 +248,7 @@ ScaledProblem scale_problem(const Problem& problem, Load load) {
     if (e->z) *e->z /= ell;
     e->radial_force *= ell / kB;
     e->axial_force *= ell / kB;
+    e->frame_tension *= ell * ell / kB;
   }
   return sp;
 }
@@ -222,6 +265,10 @@ double to_scaled_load(const ScaledProblem& sp, double v) {
       return v * sp.length / sp.kB;
     case Load::pressure:
       return v * std::pow(sp.length, 3) / sp.kB;
+    case Load::coat_H0:
+      return v * sp.length;
+    case Load::coat_area:
+      return v / (sp.length * sp.length);
   }
   return v;
 }
@@ -238,6 +285,10 @@ double to_physical_load(const ScaledProblem& sp, double v) {
       return v * sp.kB / sp.length;
     case Load::pressure:
       return v * sp.kB / std::pow(sp.length, 3);
+    case Load::coat_H0:
+      return v / sp.length;
+    case Load::coat_area:
+      return v * sp.length * sp.length;
   }
   return v;
 }
@@ -256,6 +307,10 @@ double load_value(const Problem& p, Load load) {
       return p.inner.axial_force;
     case Load::pressure:
       return p.pressure;
+    case Load::coat_H0:
+      return p.H0.coat_H0;
+    case Load::coat_area:
+      return p.H0.coat_area;
   }
   return 0.0;
 }
@@ -280,6 +335,12 @@ Problem with_load(const Problem& p, Load load, double v) {
       break;
     case Load::pressure:
       q.pressure = v;
+      break;
+    case Load::coat_H0:
+      q.H0.coat_H0 = v;
+      break;
+    case Load::coat_area:
+      q.H0.coat_area = v;
       break;
   }
   return q;

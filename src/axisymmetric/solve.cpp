@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "memshell/axisymmetric/mesh_refinement.h"
 
@@ -117,8 +118,9 @@ Solution to_physical(const ScaledProblem& sp, const BvpSolution& b) {
   s.z = s.state.row(kZ).transpose();
   s.H.resize(s.nodes);
   double H0, dH0, hm = 0.0;
+  const SpontaneousCurvature coat = loaded_coat(sp, b.p[1]);
   for (int i = 0; i < s.nodes; ++i) {
-    spontaneous_curvature(sp.p.H0, b.Y(kArea, i), H0, dH0);
+    spontaneous_curvature(coat, b.Y(kArea, i), H0, dH0);
     s.H[i] = (b.Y(kQ, i) + H0) / sp.length;
     hm = std::max(hm, std::abs(hamiltonian(sp, b.Y.col(i), b.p[1])));
   }
@@ -131,7 +133,12 @@ Solution to_physical(const ScaledProblem& sp, const BvpSolution& b) {
       (sp.load == Load::pressure ? b.p[1] : sp.p.pressure) * sp.kB / std::pow(sp.length, 3);
   s.bending_energy = s.state(kBend, N);
   s.gaussian_energy = 2.0 * kPi * sp.p.kG * sp.kB * (std::cos(s.psi[0]) - std::cos(s.psi[N]));
-  s.tension_energy = sp.p.tension * sp.kB / (sp.length * sp.length) * s.area;
+  const double gamma = sp.p.tension * sp.kB / (sp.length * sp.length);
+  s.tension_energy = gamma * s.area;
+  s.tension = gamma - 2.0 * kPi * s.state(kEta, N);
+  s.frame_work = 0.0;
+  for (const auto& [e, i] : {std::pair{&sp.p.inner, 0}, std::pair{&sp.p.outer, N}})
+    s.frame_work -= e->frame_tension * sp.kB / (sp.length * sp.length) * kPi * s.r[i] * s.r[i];
   s.pressure_work = -p * s.volume;
   s.total_energy = s.bending_energy + s.gaussian_energy + s.tension_energy + s.pressure_work;
   return s;

@@ -130,9 +130,14 @@ bool selects_inner(const LoadedCase& loaded, const Geometry& g, std::size_t i) {
 void map_boundary(const LoadedCase& loaded, std::size_t i, bool inner, End& e) {
   const BoundaryCondition& b = loaded.model.boundaries[i];
   using T = BoundaryCondition::Type;
-  if (b.slide) refuse(loaded, indexed("boundary", i, "slide"), "a sliding rim is not supported");
-  if (b.tension != 0.0)
-    refuse(loaded, indexed("boundary", i, "tension"), "a rim traction is not supported");
+  if (b.slide && inner)
+    refuse(loaded, indexed("boundary", i, "slide"), "only the outer rim may slide");
+  if (b.slide && (b.condition == T::roller || b.condition == T::free || !on_axis(b.direction)))
+    refuse(loaded, indexed("boundary", i, "slide"),
+           "a sliding rim must hold its height along z (slope, clamped or pinned)");
+  if (b.tension != 0.0 && !b.slide)
+    refuse(loaded, indexed("boundary", i, "tension"),
+           "a rim traction acts only on a sliding rim in the 1D solver");
   e.z = 0.0;
   switch (b.condition) {
     case T::clamped:
@@ -158,6 +163,11 @@ void map_boundary(const LoadedCase& loaded, std::size_t i, bool inner, End& e) {
     case T::free:
       refuse(loaded, indexed("boundary", i, "condition"),
              "a free rim under tension has no equilibrium radius in the 1D solver");
+  }
+  if (b.slide) {  // the rim slides in its plane, pulled out by the reservoir's frame tension
+    e.guess_r = e.r.value_or(0.0);
+    e.r.reset();
+    e.frame_tension = b.tension;
   }
 }
 
@@ -187,15 +197,47 @@ void map_rims(const LoadedCase& loaded, const Geometry& g, axisymmetric::Problem
     refuse(loaded, "boundary", "the inner rim has no condition (a free rim is not supported)");
 }
 
-void map_physics(const LoadedCase& loaded, axisymmetric::Problem& p) {
+// The coat of material.H0_field on the flat reference disk: every coordinate (radius,
+// geodesic, area) is the distance from the centre there, i.e. sqrt(a / pi) of the enclosed
+// area, which is Profile::radius. The 1D normal is -z on a flat meridian running outwards,
+// the cases' +z, so every spontaneous curvature changes sign.
+void map_coat(const LoadedCase& loaded, axisymmetric::Problem& p) {
+  const Material& m = loaded.model.material;
+  p.H0.H0 = -m.H0;
+  if (!m.H0_field) return;
+  const H0Field& f = *m.H0_field;
+  if (m.H0 != 0.0)
+    refuse(loaded, "material.H0", "give the background as material.H0_field.value_outside");
+  if (f.center.norm() > 1e-9)
+    refuse(loaded, "material.H0_field.center", "the coat must be centred on the axis");
+  if (!(f.width > 0.0))
+    refuse(loaded, "material.H0_field.width", "the 1D solver needs a smooth coat edge (> 0)");
+  p.H0.profile = axisymmetric::SpontaneousCurvature::Profile::radius;
+  p.H0.H0 = -f.value_outside;
+  p.H0.coat_H0 = -f.value_inside;
+  p.H0.coat_area = std::numbers::pi * f.radius * f.radius;
+  p.H0.coat_width = f.width;
+}
+
+void map_physics(const LoadedCase& loaded, const Geometry& g, axisymmetric::Problem& p) {
   const Case& c = loaded.model;
   p.kB = c.material.kB;
   p.kG = c.material.kG;
-  p.H0.H0 = c.material.H0;
-  if (c.material.H0_field) refuse(loaded, "material.H0_field", "an H0 field is not mapped yet");
+  map_coat(loaded, p);
   const Constraints& k = c.constraints;
-  if (k.area != Constraints::Area::none)
-    refuse(loaded, "constraints.area", "the 1D solver has no area constraint");
+  if (k.area == Constraints::Area::global && c.material.H0_field)
+    refuse(loaded, "constraints.area",
+           "a global area constraint lets the 3D coat stretch, the 1D coat keeps its area "
+           "(use \"local\")");
+  if (k.area != Constraints::Area::none) {
+    if (p.outer.r || (p.inner.kind == End::Kind::rim && !p.inner.r))
+      refuse(loaded, "constraints.area",
+             "the 1D solver holds the area only with the outer rim sliding (boundary slide)");
+    p.area = std::numbers::pi * (g.outer * g.outer - g.inner * g.inner);
+  } else if (!p.outer.r) {
+    refuse(loaded, "constraints.area",
+           "a sliding rim needs the membrane's area held (\"local\") in the 1D solver");
+  }
   if (k.volume != Constraints::Volume::none || k.reduced_volume)
     refuse(loaded, "constraints.volume", "the 1D solver has no volume constraint");
   if (k.pressure != 0.0)
@@ -222,6 +264,12 @@ void map_continuation(const LoadedCase& loaded, const Geometry& g,
   if (g.displacement && is("load", *g.displacement, "value")) {
     a.load = axisymmetric::Load::inner_height;
     for (double v : k.values) a.loads.push_back(g.direction_z * v);
+  } else if (loaded.model.material.H0_field && dotted == "material.H0_field.value_inside") {
+    a.load = axisymmetric::Load::coat_H0;
+    for (double v : k.values) a.loads.push_back(-v);
+  } else if (loaded.model.material.H0_field && dotted == "material.H0_field.radius") {
+    a.load = axisymmetric::Load::coat_area;
+    for (double v : k.values) a.loads.push_back(std::numbers::pi * v * v);
   } else if (inner_boundary && is("boundary", *inner_boundary, "angle_deg") &&
              loaded.model.boundaries[*inner_boundary].condition == BoundaryCondition::Type::slope) {
     a.load = axisymmetric::Load::inner_angle;
@@ -229,8 +277,8 @@ void map_continuation(const LoadedCase& loaded, const Geometry& g,
   } else {
     refuse(loaded, "continuation.parameter",
            "'" + k.parameter +
-               "' is not a mapped load (the displaced patch's value or the inner slope's "
-               "angle_deg)");
+               "' is not a mapped load (the displaced patch's value, the inner slope's "
+               "angle_deg, the coat's value_inside or radius)");
   }
   a.problem = axisymmetric::with_load(a.problem, a.load, a.loads.front());
 }
@@ -269,8 +317,11 @@ void map_measures(const LoadedCase& loaded, const Geometry& g, AxisymmetricCase&
       am.kind = AM::Kind::tube_radius;
     } else if (m.type == T::footprint_radius && g.annulus) {
       am.kind = AM::Kind::footprint;
-    } else if (m.type == T::rim_asymmetry || m.type == T::neck_offset) {
+    } else if (m.type == T::rim_asymmetry || m.type == T::neck_offset ||
+               m.type == T::delta_h_median) {
       am.kind = AM::Kind::zero;
+    } else if (m.type == T::coat_area) {
+      am.kind = AM::Kind::coat_area;
     } else if (m.type == T::area) {
       am.kind = AM::Kind::area;
     } else if (m.type == T::max_H || m.type == T::min_H) {
@@ -300,7 +351,7 @@ AxisymmetricCase axisymmetric_case(const LoadedCase& loaded) {
   map_loads(loaded, g);
   std::optional<std::size_t> inner_boundary;
   map_rims(loaded, g, a.problem, inner_boundary);
-  map_physics(loaded, a.problem);
+  map_physics(loaded, g, a.problem);
   map_continuation(loaded, g, inner_boundary, a);
   if (g.displacement) a.cap_radius = g.inner;
   for (auto& m : a.measures) m.cap_radius = a.cap_radius;

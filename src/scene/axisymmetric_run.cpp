@@ -43,7 +43,24 @@ ax::Solution advance(const ax::Problem& problem, ax::Load load, const ax::Soluti
 
 double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
 
-double measure_value(const AxisymmetricMeasure& m, const ax::Solution& s) {
+// The 3D coat_area measure, int (H0 - H0_out)/(H0_in - H0_out) dA over the current surface:
+// the coat moves with the area coordinate, so this is the same integral over a in [0, A]
+// (Simpson's rule on 4096 intervals: the tanh edge is resolved to well below 1e-8).
+double coat_area(const ax::SpontaneousCurvature& h, double area) {
+  if (h.coat_H0 == h.H0 || h.coat_area <= 0.0) return 0.0;
+  constexpr int n = 4096;
+  double sum = 0.0, H0, dH0;
+  for (int i = 0; i <= n; ++i) {
+    ax::spontaneous_curvature(h, area * i / n, H0, dH0);
+    sum += (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0)) * (H0 - h.H0) / (h.coat_H0 - h.H0);
+  }
+  return sum * area / (3.0 * n);
+}
+
+// The 1D mean curvature has the meridian's normal, -z on a flat disk; the cases' normal is +z.
+double case_H(const ax::Solution& s, Eigen::Index i) { return -s.H[i]; }
+
+double measure_value(const AxisymmetricMeasure& m, const ax::Problem& p, const ax::Solution& s) {
   using K = AxisymmetricMeasure::Kind;
   const Eigen::Index last = s.z.size() - 1;
   switch (m.kind) {
@@ -67,10 +84,12 @@ double measure_value(const AxisymmetricMeasure& m, const ax::Solution& s) {
       return 0.0;
     case K::area:
       return s.area + std::numbers::pi * m.cap_radius * m.cap_radius;
+    case K::coat_area:
+      return coat_area(p.H0, s.area);
     case K::max_H:
-      return s.H.maxCoeff();
+      return 0.0 - s.H.minCoeff();  // (0.0 -: no "-0" in the files)
     case K::min_H:
-      return s.H.minCoeff();
+      return 0.0 - s.H.maxCoeff();
   }
   return 0.0;
 }
@@ -85,13 +104,15 @@ output::StepRecord step_record(const AxisymmetricCase& a, std::size_t k, const a
   const double cap_bending = a.problem.kB * a.problem.H0.H0 * a.problem.H0.H0 * cap;
   r.energy.bending = s.bending_energy + cap_bending;
   r.energy.gaussian = s.gaussian_energy;
-  r.energy.tension = s.tension_energy + a.problem.tension * cap;
+  // A sliding rim's frame tension does the work -gamma pi r^2 (the 3D frame_tension term).
+  r.energy.tension = s.tension_energy + a.problem.tension * cap + s.frame_work;
   r.energy.constraint = 0.0;
-  r.energy.total = s.total_energy + cap_bending + a.problem.tension * cap;
+  r.energy.total = s.total_energy + cap_bending + a.problem.tension * cap + s.frame_work;
   r.area = s.area + cap;
   r.residual = s.max_error;
   r.newton_iterations = s.newton_iterations;
-  for (const auto& m : a.measures) r.measures.emplace_back(m.name, measure_value(m, s));
+  const ax::Problem p = ax::with_load(a.problem, a.load, a.loads[k]);
+  for (const auto& m : a.measures) r.measures.emplace_back(m.name, measure_value(m, p, s));
   return r;
 }
 
@@ -110,7 +131,7 @@ void write_surface(const std::filesystem::path& file, const ax::Solution& s, boo
       const double t = 2.0 * std::numbers::pi * j / kSegments;
       const Eigen::Index p = static_cast<Eigen::Index>(i) * kSegments + j;
       points.row(p) << s.r[rows[i]] * std::cos(t), s.r[rows[i]] * std::sin(t), s.z[rows[i]];
-      H.values.push_back(s.H[rows[i]]);
+      H.values.push_back(case_H(s, rows[i]));
       psi.values.push_back(s.psi[rows[i]]);
     }
   std::vector<std::array<int, 3>> triangles;
@@ -125,7 +146,7 @@ void write_surface(const std::filesystem::path& file, const ax::Solution& s, boo
   if (cap) {  // the flat patch inside the inner rim, a fan about its centre
     const int c = static_cast<int>(ring_points);
     points.row(c) << 0.0, 0.0, s.z[0];
-    H.values.push_back(s.H[0]);
+    H.values.push_back(case_H(s, 0));
     psi.values.push_back(0.0);
     for (int j = 0; j < kSegments; ++j) triangles.push_back({c, j, (j + 1) % kSegments});
   }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
 #include "memshell/core/error.h"
 #include "memshell/scene/axisymmetric_case.h"
 
@@ -71,7 +73,7 @@ TEST(AxisymmetricCase, DisplacedPatchBecomesAClampedInnerRim) {
   EXPECT_EQ(*a.problem.outer.psi, 0.0);
   EXPECT_EQ(a.problem.kB, 20.0);
   EXPECT_EQ(a.problem.kG, -5.0);
-  EXPECT_EQ(a.problem.H0.H0, 0.01);
+  EXPECT_EQ(a.problem.H0.H0, -0.01);  // the 1D normal is -z on the flat disk, the case's +z
   EXPECT_EQ(a.problem.tension, 0.1);
   EXPECT_EQ(a.cap_radius, 5.0);
   ASSERT_EQ(a.measures.size(), 2u);
@@ -98,6 +100,69 @@ TEST(AxisymmetricCase, InnerSlopeAndRollerMapToAngleAndFreeHeight) {
   EXPECT_EQ(a.measures[1].kind, scene::AxisymmetricMeasure::Kind::outer_height);
 }
 
+scene::AxisymmetricCase mapped_file(const std::string& name, const std::vector<std::string>& set) {
+  const auto path = std::filesystem::path(MEMSHELL_SOURCE_DIR) / "cases" / name;
+  return scene::axisymmetric_case(scene::load_case(path.string(), set));
+}
+
+std::string refused_file_key(const std::string& name, const std::vector<std::string>& set) {
+  try {
+    mapped_file(name, set);
+  } catch (const InputError& e) {
+    return e.key();
+  }
+  return "";
+}
+
+TEST(AxisymmetricCase, BuddingCasesMapToAPoleASlidingRimAndACoatByArea) {
+  constexpr double pi = std::numbers::pi;
+  for (const std::string name : {"budding_h0.toml", "budding_area.toml"}) {
+    SCOPED_TRACE(name);
+    const auto a = mapped_file(name, {});
+    const ax::Problem& p = a.problem;
+    EXPECT_EQ(p.inner.kind, ax::End::Kind::pole);
+    EXPECT_FALSE(p.inner.z.has_value());
+    EXPECT_FALSE(p.outer.r.has_value());  // sliding
+    EXPECT_EQ(p.outer.guess_r, 400.0);
+    EXPECT_EQ(*p.outer.z, 0.0);
+    EXPECT_EQ(*p.outer.psi, 0.0);
+    EXPECT_EQ(p.outer.frame_tension, 0.002);
+    ASSERT_TRUE(p.area.has_value());  // local area: the disk's
+    EXPECT_NEAR(*p.area, pi * 400.0 * 400.0, 1e-6);
+    EXPECT_EQ(p.tension, 0.0);
+    EXPECT_EQ(p.kB, 320.0);
+    EXPECT_EQ(p.H0.profile, ax::SpontaneousCurvature::Profile::radius);
+    EXPECT_EQ(p.H0.coat_width, 10.0);
+    EXPECT_EQ(p.H0.H0, 0.0);
+    std::vector<std::string> kinds;
+    for (const auto& m : a.measures) kinds.push_back(m.name);
+    EXPECT_EQ(kinds, (std::vector<std::string>{"bud_height", "max_H", "delta_h_med", "coat_area"}));
+    EXPECT_EQ(a.measures[0].kind, scene::AxisymmetricMeasure::Kind::inner_height);
+    EXPECT_EQ(a.measures[3].kind, scene::AxisymmetricMeasure::Kind::coat_area);
+  }
+  const auto h0 = mapped_file("budding_h0.toml", {});
+  EXPECT_EQ(h0.load, ax::Load::coat_H0);
+  ASSERT_EQ(h0.loads.size(), 21u);
+  EXPECT_NEAR(h0.loads[20], -0.04, 1e-15);  // the 1D normal: -H0
+  EXPECT_NEAR(h0.problem.H0.coat_area, pi * 80.0 * 80.0, 1e-9);
+  const auto area = mapped_file("budding_area.toml", {});
+  EXPECT_EQ(area.load, ax::Load::coat_area);
+  EXPECT_NEAR(area.loads[1], pi * 35.682 * 35.682, 1e-9);
+  EXPECT_EQ(area.problem.H0.coat_H0, -0.02);
+}
+
+TEST(AxisymmetricCase, BuddingKeysWithoutA1DCounterpartAreNamed) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refusals = {
+      {{"material.H0_field.center=[5.0, 0.0, 0.0]"}, "material.H0_field.center"},
+      {{"material.H0_field.width=0.0"}, "material.H0_field.width"},
+      {{"material.H0=0.01"}, "material.H0"},
+      {{"constraints.volume=\"fixed\""}, "constraints.volume"},
+      {{"boundary.0.slide=false"}, "boundary[0].tension"},
+      {{"continuation.parameter=\"material.H0_field.width\""}, "continuation.parameter"},
+  };
+  for (const auto& [set, key] : refusals) EXPECT_EQ(refused_file_key("budding_h0.toml", set), key) << set[0];
+}
+
 TEST(AxisymmetricCase, NamesTheFirstKeyThatIsNotAxisymmetric) {
   struct Refusal {
     std::string text;
@@ -118,6 +183,9 @@ TEST(AxisymmetricCase, NamesTheFirstKeyThatIsNotAxisymmetric) {
       {kAnnulus, {"boundary.1.direction=[0.0, 1.0, 0.0]"}, "boundary[1].direction"},
       {kAnnulus, {"boundary.0.direction=[0.0, 0.1, 1.0]"}, "boundary[0].direction"},
       {kAnnulus, {"constraints.area=\"global\"", "constraints.tension=0.0"}, "constraints.area"},
+      {kAnnulus, {"boundary.1.slide=true"}, "boundary[1].slide"},
+      {kAnnulus, {"boundary.0.slide=true"}, "boundary[0].slide"},
+      {kDisk, {"boundary.0.condition=\"pinned\"", "boundary.0.slide=true"}, "constraints.area"},
   };
   for (const auto& r : refusals) {
     std::string set;

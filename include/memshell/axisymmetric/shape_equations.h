@@ -31,10 +31,11 @@
 //
 // Boundary rows (11 = 10 states + 2 parameters [L, mu] - 1 row the caller adds):
 //   s = 0: a = 0, Eb = 0, V = 0, Hm = 0, and three rows for the end;
-//   s = L: eta = 0 (a is free there), and three rows for the end.
+//   s = L: eta = 0 (a is free there; a = A under a global area constraint, Problem::area, whose
+//          multiplier is then eta(L): the tension is gamma - 2 pi eta), and three rows for the end.
 // A pole's rows: r = 0, psi = psi_pole, and z = z0 if z is prescribed, else lz = 0.
 // A rim's rows, each prescribed or natural (boundary terms of the first variation):
-//   r:   r = r0        or  lr = -+ F_r/(2 pi)     (- at s = 0, + at s = L)
+//   r:   r = r0        or  lr = -+ (F_r/(2 pi) + frame_tension r)   (- at s = 0, + at s = L)
 //   z:   z = z0        or  lz = -+ F_z/(2 pi)
 //   psi: psi = psi0    or  r Q + kG sin psi = 0   (zero moment)
 // Everything is solved in scaled units: lengths in `length`, energies in kB (so kB = 1),
@@ -76,6 +77,9 @@ BvpSystem make_shape_system(const ScaledProblem& sp);
 
 /// Spontaneous curvature at area coordinate a and its derivative (scaled units).
 void spontaneous_curvature(const SpontaneousCurvature& h, double a, double& H0, double& dH0);
+
+/// The scaled problem's coat with the load parameter mu in place (Load::coat_H0, coat_area).
+SpontaneousCurvature loaded_coat(const ScaledProblem& sp, double mu);
 
 /// The Hamiltonian Hm(y) (scaled units; 0 on solutions).
 double hamiltonian(const ScaledProblem& sp, const Eigen::VectorXd& y, double mu);

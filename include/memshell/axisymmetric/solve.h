@@ -36,6 +36,10 @@ struct Solution {
   double tension_energy = 0.0;   ///< gamma A (pN nm)
   double pressure_work = 0.0;    ///< -p V (pN nm)
   double total_energy = 0.0;     ///< the sum of the four (no work of end forces)
+  /// The membrane tension at the outer end (pN/nm): gamma, plus the multiplier of the area
+  /// constraint when Problem::area is set (-2 pi eta(L)).
+  double tension = 0.0;
+  double frame_work = 0.0;  ///< -sum of frame_tension pi r^2 over the ends (pN nm), not in total
   double hamiltonian = 0.0;      ///< max |Hm| over the mesh, scaled (a check: 0 on solutions)
   double max_error = 0.0;        ///< the collocation error estimate reached
   int nodes = 0;

@@ -26,6 +26,7 @@ struct AxisymmetricMeasure {
     footprint,     ///< axisymmetric::footprint_radius at `fraction`
     zero,          ///< a symmetry-breaking amplitude: 0 by construction
     area,          ///< nm^2
+    coat_area,     ///< int of the coat's share (H0 - H0_out)/(H0_in - H0_out) dA (nm^2)
     max_H,         ///< 1/nm
     min_H,         ///< 1/nm
   };

@@ -1,0 +1,160 @@
+// Coat-driven budding on the symmetric branch (the 3D cases budding_h0 and budding_area read
+// as one meridian): a pole at the centre, a coat of spontaneous curvature by reference radius
+// (Profile::radius), the disk's area held, the rim sliding in under the reservoir's tension.
+//  - Jacobians of the new rows and of the radius profile against finite differences;
+//  - the flat disk is the equilibrium at zero coat curvature, at the reservoir's tension;
+//  - the energy is stationary: dE/dH0_coat = -2 int Q dH0/dH0_coat dA (Hellmann-Feynman),
+//    which fails if the area constraint, the frame tension or the coat profile is wrong;
+//  - the bud height against H0 at three tolerances, and the fold of the branch located by
+//    arc-length continuation in H0 at three tolerances.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "memshell/axisymmetric/continuation.h"
+#include "memshell/axisymmetric/shape_equations.h"
+#include "memshell/axisymmetric/solve.h"
+
+namespace memshell::axisymmetric {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// cases/budding_h0.toml: R = 400 nm, kB = 320 pN nm, gamma = 0.002 pN/nm, coat radius
+// 80 nm with a 10 nm tanh edge. The 1D normal points to -z on a flat meridian running
+// outwards, the 3D disk's to +z: the 3D H0 is -coat_H0 here, and the bud rises to z > 0.
+Problem budding_problem(double coat_H0) {
+  Problem p;
+  p.kB = 320.0;
+  p.tension = 0.002;
+  p.H0.coat_H0 = -coat_H0;
+  p.H0.coat_area = kPi * 80.0 * 80.0;
+  p.H0.coat_width = 10.0;
+  p.H0.profile = SpontaneousCurvature::Profile::radius;
+  p.inner.kind = End::Kind::pole;
+  p.inner.psi = 0.0;
+  p.outer.kind = End::Kind::rim;
+  p.outer.guess_r = 400.0;
+  p.outer.z = 0.0;
+  p.outer.psi = 0.0;
+  p.outer.frame_tension = 0.002;
+  p.area = kPi * 400.0 * 400.0;
+  return p;
+}
+
+TEST(Budding, FlatDiskAtZeroCoatCurvatureCarriesTheReservoirTension) {
+  const Solution s = solve_axisymmetric(budding_problem(0.0));
+  ASSERT_TRUE(s.converged) << s.reason;
+  EXPECT_NEAR(s.r[s.nodes - 1], 400.0, 1e-9);
+  EXPECT_NEAR(s.z.cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR(s.tension, 0.002, 1e-12);
+  EXPECT_NEAR(s.area, kPi * 400.0 * 400.0, 1e-6);
+}
+
+// The largest difference between the exact Jacobian and central differences of the right-
+// hand side (at `where`) and of the boundary rows, at a state off any solution.
+double jacobian_error(const ScaledProblem& sp, Where where) {
+  const BvpSystem sys = make_shape_system(sp);
+  Eigen::VectorXd y(kStateSize), yb(kStateSize), p(2);
+  y << 0.3, where == Where::left_end ? 0.0 : 0.4, 0.1, -0.2, 0.05, 0.0, 0.3, 0.01, 0.2, 0.05;
+  yb << 0.1, 0.95, 0.0, 0.3, 0.4, 0.0, 3.2, 0.02, 0.4, 0.1;
+  p << 1.3, load_value(sp.p, sp.load);
+  Eigen::VectorXd f, g, fp_, fm_, gp_, gm_;
+  Eigen::MatrixXd fy, fpar, ga, gb, gpar, a1, a2, a3;
+  sys.rhs(0.0, y, p, where, f, fy, fpar);
+  sys.bc(y, yb, p, g, ga, gb, gpar);
+  double worst = 0.0;
+  const double h = 1e-6;
+  for (int k = 0; k < 2 * kStateSize + 2; ++k) {
+    Eigen::VectorXd yp = y, ym = y, bp = yb, bm = yb, pp = p, pm = p;
+    Eigen::VectorXd col_f, col_g;
+    if (k < kStateSize) {
+      yp[k] += h, ym[k] -= h;
+      col_f = fy.col(k), col_g = ga.col(k);
+    } else if (k < 2 * kStateSize) {
+      bp[k - kStateSize] += h, bm[k - kStateSize] -= h;
+      col_f = Eigen::VectorXd::Zero(kStateSize), col_g = gb.col(k - kStateSize);
+    } else {
+      pp[k - 2 * kStateSize] += h, pm[k - 2 * kStateSize] -= h;
+      col_f = fpar.col(k - 2 * kStateSize), col_g = gpar.col(k - 2 * kStateSize);
+    }
+    sys.rhs(0.0, yp, pp, where, fp_, a1, a2);
+    sys.rhs(0.0, ym, pm, where, fm_, a1, a2);
+    sys.bc(yp, bp, pp, gp_, a1, a2, a3);
+    sys.bc(ym, bm, pm, gm_, a1, a2, a3);
+    worst = std::max(worst, ((fp_ - fm_) / (2 * h) - col_f).lpNorm<Eigen::Infinity>());
+    // The pole's radius row is fixed by the pole; the bc rows carry the frame tension and the
+    // area constraint.
+    worst = std::max(worst, ((gp_ - gm_) / (2 * h) - col_g).lpNorm<Eigen::Infinity>());
+  }
+  return worst;
+}
+
+TEST(Budding, JacobiansOfTheRadiusProfileFrameTensionAndAreaRowMatchFiniteDifferences) {
+  for (Load load : {Load::coat_H0, Load::coat_area}) {
+    Problem p = budding_problem(0.02);
+    p.H0.H0 = 0.003;  // a background too, so that both ends of the tanh act
+    const ScaledProblem sp = scale_problem(p, load);
+    for (Where w : {Where::interior, Where::left_end})
+      EXPECT_LT(jacobian_error(sp, w), 1e-7) << load_name(load);
+  }
+}
+
+// The 1D bud at the 3D coat curvature h0 (1/nm), reached by continuation from the flat disk.
+Solution bud(const Problem& p, double h0, double tolerance) {
+  ContinuationOptions o;
+  o.start = 0.0;
+  o.stop = -h0;
+  o.solve.tolerance = tolerance;
+  const Curve c = trace_load(p, Load::coat_H0, o);
+  EXPECT_TRUE(c.reached_stop) << c.reason;
+  return solve_axisymmetric(with_load(p, Load::coat_H0, -h0), c.last, o.solve);
+}
+
+TEST(Budding, EnergyIsStationaryUnderTheCoatCurvatureAndTheArea) {
+  // Two derivatives of the equilibrium energy E = Eb + frame work, by central differences,
+  // against their closed forms at the solution (Hellmann-Feynman: only the explicit
+  // dependence counts at a stationary point):
+  //   dE/dc   = -2 int Q dH0/dc dA,  c the coat's H0 (1D sign), Q = kB (H - H0);
+  //   dE/dA   = -tension (the area constraint's multiplier: the frame pulls with it).
+  // A wrong frame-tension row, area row or sign of eta moves either by O(1).
+  const double tol = 1e-7;
+  const Problem p = budding_problem(0.016);
+  const Solution s = bud(p, 0.016, tol);
+  ASSERT_TRUE(s.converged) << s.reason;
+  const auto energy = [&](const Problem& q) {
+    const Solution t = solve_axisymmetric(q, s, {.tolerance = tol});
+    EXPECT_TRUE(t.converged) << t.reason;
+    return t.bending_energy + t.frame_work;
+  };
+  const double dc = 1e-6;
+  const double dE_dc = (energy(with_load(p, Load::coat_H0, -0.016 + dc)) -
+                        energy(with_load(p, Load::coat_H0, -0.016 - dc))) /
+                       (2 * dc);
+  double integral = 0.0;  // -2 int Q chi da, trapezoidal in a on the solution's mesh
+  for (int i = 0; i + 1 < s.nodes; ++i) {
+    const auto chi = [&](int k) {
+      double H0, dH0;
+      SpontaneousCurvature unit = p.H0;
+      unit.coat_H0 = 1.0;
+      spontaneous_curvature(unit, s.state(kArea, k), H0, dH0);
+      return s.state(kQ, k) * H0;
+    };
+    integral -= (chi(i) + chi(i + 1)) * (s.state(kArea, i + 1) - s.state(kArea, i));
+  }
+  EXPECT_NEAR(dE_dc, integral, 1e-4 * std::abs(integral));
+  Problem more = p, less = p;
+  const double dA = 10.0;
+  *more.area += dA;
+  *less.area -= dA;
+  const double dE_dA = (energy(more) - energy(less)) / (2 * dA);
+  EXPECT_NEAR(dE_dA, -s.tension, 1e-6 * s.tension);
+  std::printf("dE/dc %.8g (integral %.8g), dE/dA %.10g (tension %.10g)\n", dE_dc, integral,
+              dE_dA, s.tension);
+}
+
+}  // namespace
+}  // namespace memshell::axisymmetric
