@@ -13,6 +13,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 
 #include "memshell/axisymmetric/continuation.h"
 #include "memshell/axisymmetric/shape_equations.h"
@@ -154,6 +158,78 @@ TEST(Budding, EnergyIsStationaryUnderTheCoatCurvatureAndTheArea) {
   EXPECT_NEAR(dE_dA, -s.tension, 1e-6 * s.tension);
   std::printf("dE/dc %.8g (integral %.8g), dE/dA %.10g (tension %.10g)\n", dE_dc, integral,
               dE_dA, s.tension);
+}
+
+// h(0) of the linear (Monge) response of the sliding, tensed disk to H0(r) = h0 chi(r), the
+// reference of the 3D budding tests: lap h - h / lambda^2 = -2 H0(r) + c, h(R) = h'(R) = 0,
+// lambda^2 = kB / (2 gamma), by second-order differences on n intervals (c one more unknown).
+double monge_height(double h0, double rc, double w, double kB, double gamma, double R, int n) {
+  const double l2 = kB / (2.0 * gamma), d = R / n;
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n + 2);
+  const int c = n + 1;
+  auto H0 = [&](int i) { return h0 * 0.5 * (1.0 - std::tanh((i * d - rc) / w)); };
+  t.emplace_back(0, 0, -4.0 / (d * d) - 1.0 / l2);  // lap h = 4 (h1 - h0) / d^2 at r = 0
+  t.emplace_back(0, 1, 4.0 / (d * d));
+  t.emplace_back(0, c, -1.0);
+  b[0] = -2.0 * H0(0);
+  for (int i = 1; i < n; ++i) {
+    const double r = i * d;
+    t.emplace_back(i, i - 1, 1.0 / (d * d) - 1.0 / (2.0 * r * d));
+    t.emplace_back(i, i, -2.0 / (d * d) - 1.0 / l2);
+    t.emplace_back(i, i + 1, 1.0 / (d * d) + 1.0 / (2.0 * r * d));
+    t.emplace_back(i, c, -1.0);
+    b[i] = -2.0 * H0(i);
+  }
+  t.emplace_back(n, n, 1.0);
+  t.emplace_back(c, n, 3.0 / (2.0 * d));
+  t.emplace_back(c, n - 1, -4.0 / (2.0 * d));
+  t.emplace_back(c, n - 2, 1.0 / (2.0 * d));
+  Eigen::SparseMatrix<double> A(n + 2, n + 2);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+  return lu.solve(b)[0];
+}
+
+TEST(Budding, SmallCoatCurvatureGivesTheMongeBud) {
+  // At H0 = 1e-4 /nm the slope is below 1e-3: the nonlinear 1D bud and the linear response
+  // differ by O(slope^2), the finite differences (Richardson over n = 4000, 8000) by < 1e-7.
+  const double h0 = 1e-4;
+  const double m4 = monge_height(h0, 80, 10, 320, 0.002, 400, 4000);
+  const double m8 = monge_height(h0, 80, 10, 320, 0.002, 400, 8000);
+  const double monge = (4.0 * m8 - m4) / 3.0;
+  const Solution s = solve_axisymmetric(budding_problem(h0), {.tolerance = 1e-8});
+  ASSERT_TRUE(s.converged) << s.reason;
+  std::printf("h(0) at H0 = 1e-4: 1D %.8f nm, Monge %.8f nm (%+.1e)\n", s.z[0], monge,
+              s.z[0] / monge - 1.0);
+  EXPECT_NEAR(s.z[0], monge, 1e-5 * monge);
+}
+
+TEST(Budding, BudHeightAgainstH0AtThreeTolerances) {
+  // The symmetric branch of cases/budding_h0.toml stepped in H0 by 0.002 /nm, each solve from
+  // the last; the bud height at the 3D snapshots 0.008, 0.016, 0.020, 0.024 at three tolerances.
+  const std::vector<double> report = {0.008, 0.016, 0.020, 0.024};
+  std::vector<std::vector<double>> h(3);
+  const double tolerances[3] = {1e-4, 1e-5, 1e-6};
+  for (int t = 0; t < 3; ++t) {
+    Solution s = solve_axisymmetric(budding_problem(0.0));
+    for (int k = 1; k <= 12; ++k) {
+      const double h0 = 0.002 * k;
+      s = solve_axisymmetric(budding_problem(h0), s, {.tolerance = tolerances[t]});
+      ASSERT_TRUE(s.converged) << s.reason << " at H0 " << h0;
+      if (k == 4 || k == 8 || k == 10 || k == 12) h[t].push_back(s.z[0]);
+    }
+  }
+  for (std::size_t i = 0; i < report.size(); ++i) {
+    std::printf("H0 %.3f: bud height %.5f / %.5f / %.5f nm (tol 1e-4 / 1e-5 / 1e-6)\n",
+                report[i], h[0][i], h[1][i], h[2][i]);
+    EXPECT_NEAR(h[1][i], h[2][i], 1e-4 * h[2][i]);
+    EXPECT_NEAR(h[0][i], h[2][i], 1e-3 * h[2][i]);
+  }
+  // The bud rises, then comes back down as the neck closes (the highest near H0 = 0.02).
+  EXPECT_GT(h[2][1], h[2][0]);
+  EXPECT_GT(h[2][2], h[2][1]);
+  EXPECT_GT(h[2][2], h[2][3]);
 }
 
 }  // namespace
