@@ -298,9 +298,11 @@ void map_measures(const LoadedCase& loaded, const Geometry& g, AxisymmetricCase&
     if (m.type == T::displacement && z && w.kind == RegionSelector::Kind::nearest_vertex) {
       // Material points are tracked only where the 1D problem pins them: the patch (or the
       // pole) and the rims.
-      if (rho <= g.inner + 1e-9 || (g.annulus && std::abs(rho - g.inner) < 1e-6 * g.outer))
+      // A point beyond a rim selects the rim vertex nearest to it, as in 3D (the Piezo case's
+      // point at R = 200 nm with --set mesh.outer=50).
+      if (rho <= g.inner + 1e-9 || (g.annulus && rho < g.inner + 1e-6 * g.outer))
         am.kind = AM::Kind::inner_height;
-      else if (std::abs(rho - g.outer) < 1e-6 * g.outer)
+      else if (rho > g.outer - 1e-6 * g.outer)
         am.kind = AM::Kind::outer_height;
       else
         mapped = false;
