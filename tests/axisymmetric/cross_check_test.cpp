@@ -1,0 +1,137 @@
+// The 3D solver against the 1D one on the same problem: each case file (with overrides that
+// make the 3D run small) is run by run_case and, read by axisymmetric_case, by
+// run_axisymmetric, and the shared measures are compared at the last step:
+//  - the Piezo dome at 70 degrees (cases/piezo_footprint.toml, gamma = 0.1 pN/nm, the
+//    annulus cut to R = 50 nm): u(a) and the footprint;
+//  - the tether pulled to 7 R0 (cases/tube_pulling.toml on a coarser mesh): the plateau
+//    force and the tube radius;
+//  - coat-driven budding, case (ii) (cases/budding_h0.toml on its coarse mesh): the bud
+//    height on the symmetric branch, where the 3D run is cheap (small H0).
+// The bounds are about twice the measured 3D discretisation error of these meshes, which the
+// printed table shows (docs/axisymmetric.md quotes it); a 1D or 3D change in the physics
+// that moves either answer by more fails the test.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "memshell/core/log.h"
+#include "memshell/scene/axisymmetric_case.h"
+#include "memshell/scene/axisymmetric_run.h"
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/run_case.h"
+
+namespace memshell::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Pair {
+  RunResult three_d;
+  RunResult one_d;
+};
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("memshell_cross_check_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// The case file with `set`, solved in 3D and in 1D.
+Pair run_both(const std::string& file, const std::vector<std::string>& set,
+              const std::string& name) {
+  const LoadedCase lc =
+      load_case((fs::path(MEMSHELL_SOURCE_DIR) / "cases" / file).string(), set);
+  RunSettings rs;
+  rs.quiet = true;
+  rs.threads = 1;
+  Pair p;
+  rs.out_dir = fresh(name + "_1d");
+  p.one_d = run_axisymmetric(axisymmetric_case(lc), rs, Log());
+  rs.out_dir = fresh(name + "_3d");
+  p.three_d = run_case(lc, rs, Log());
+  return p;
+}
+
+double measure(const output::StepRecord& r, const std::string& name) {
+  for (const auto& [n, v] : r.measures)
+    if (n == name) return v;
+  ADD_FAILURE() << "no measure " << name;
+  return 0.0;
+}
+
+/// Prints and returns 3D / 1D - 1 of a measure at step k.
+double relative(const Pair& p, std::size_t k, const std::string& name) {
+  const double a = measure(p.three_d.summary.steps.at(k), name);
+  const double b = measure(p.one_d.summary.steps.at(k), name);
+  std::printf("%-12s step %zu: 3D %.6f  1D %.6f  3D/1D - 1 = %+.2e\n", name.c_str(), k, a, b,
+              a / b - 1.0);
+  return a / b - 1.0;
+}
+
+TEST(CrossCheck, PiezoSeventyDegreesFootprint) {
+  // The fast steep-rim mesh of the 3D Piezo tests (R = 50 nm, edge 4 -> 10 nm at lambda =
+  // 12.2 nm, the augmented slope rim). Measured 3D/1D - 1: u(a) -7.5 % (9.0548 against
+  // 9.7856 nm), footprint -2.2 % (29.618 against 30.285 nm): this mesh does not resolve the
+  // 70 degree rim, where the case mesh (edge 1.5 nm) is within 0.2 % (docs/axisymmetric.md).
+  const Pair p = run_both(
+      "piezo_footprint.toml",
+      {"mesh.outer=50.0", "mesh.edge_length=4.0", "mesh.edge_length_outer=10.0",
+       "boundary.0.penalty=10.0", "boundary.0.enforcement=\"augmented\"",
+       "material.stabilisation.reference=\"initial\"", "material.stabilisation.mu=0.2",
+       "continuation.values=[25.0, 50.0, 70.0]", "output.formats=[]"},
+      "piezo");
+  ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
+  ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
+  // The 3D dome is lower and narrower than the 1D one, never higher (a coarse rim is stiffer).
+  const double u = relative(p, 2, "z_outer"), fp = relative(p, 2, "footprint");
+  EXPECT_LT(u, 0.0);
+  EXPECT_GT(u, -0.15);
+  EXPECT_LT(fp, 0.0);
+  EXPECT_GT(fp, -0.045);
+}
+
+TEST(CrossCheck, TetherPlateauForceAndRadius) {
+  // cases/tube_pulling.toml on a coarser mesh (centre edge 2.1 nm = 0.3 R0, rim edge 8.5 nm),
+  // pulled to 70 nm = 9.9 R0 in steps of 5 nm and held for two more. Measured 3D/1D - 1:
+  // force on the patch +0.21 % (8.90500 against 8.88646 pN; the 1D one is 1.00008 f0), on the
+  // rim -0.06 %, tube radius +1.16 % (7.1409 against 7.0588 nm).
+  std::string values = "continuation.values=[";
+  for (int k = 0; k <= 14; ++k) values += std::to_string(5 * k) + ", ";
+  values += "70, 70]";
+  const Pair p = run_both("tube_pulling.toml",
+                          {"mesh.edge_length=2.1", "mesh.edge_length_outer=8.5", values,
+                           "solver.stability=false", "output.formats=[]", "output.every=100"},
+                          "tether");
+  ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
+  ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
+  const std::size_t last = p.one_d.summary.steps.size() - 1;
+  EXPECT_LT(std::abs(relative(p, last, "force")), 0.005);
+  EXPECT_LT(std::abs(relative(p, last, "rim_force")), 0.005);
+  EXPECT_LT(std::abs(relative(p, last, "radius")), 0.025);
+}
+
+TEST(CrossCheck, BuddingHeightOnTheSymmetricBranch) {
+  // The 3D budding tests' coarse mesh (16 -> 64 nm, coat edge w = 20 nm), H0 = 0 .. 0.004.
+  // Measured 3D/1D - 1: bud height -0.062 %, -0.064 % (18.7848 against 18.7964 nm, 37.6861
+  // against 37.7101 nm); coat area +0.033 %, +0.023 %.
+  const Pair p = run_both("budding_h0.toml",
+                          {"mesh.edge_length=16.0", "mesh.edge_length_outer=64.0",
+                           "material.H0_field.width=20.0", "continuation.stop=0.004",
+                           "continuation.steps=2", "output.formats=[]"},
+                          "budding");
+  ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
+  ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
+  for (std::size_t k = 1; k < p.one_d.summary.steps.size(); ++k) {
+    EXPECT_LT(std::abs(relative(p, k, "bud_height")), 0.002);
+    EXPECT_LT(std::abs(relative(p, k, "coat_area")), 0.002);
+  }
+}
+
+}  // namespace
+}  // namespace memshell::scene
