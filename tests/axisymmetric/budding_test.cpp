@@ -3,16 +3,20 @@
 // (Profile::radius), the disk's area held, the rim sliding in under the reservoir's tension.
 //  - Jacobians of the new rows and of the radius profile against finite differences;
 //  - the flat disk is the equilibrium at zero coat curvature, at the reservoir's tension;
-//  - the energy is stationary: dE/dH0_coat = -2 int Q dH0/dH0_coat dA (Hellmann-Feynman),
-//    which fails if the area constraint, the frame tension or the coat profile is wrong;
-//  - the bud height against H0 at three tolerances, and the fold of the branch located by
-//    arc-length continuation in H0 at three tolerances.
+//  - the energy is stationary: dE/dH0_coat = -2 int Q dH0/dH0_coat dA (Hellmann-Feynman) and
+//    dE/dA = -tension, which fail if the area constraint, the frame tension or the coat
+//    profile is wrong;
+//  - h(0) at small H0 against the linear (Monge) bud;
+//  - the bud height against H0 at three tolerances (the branch through the closing neck, by
+//    arc length: budding_branch_test.cpp and bench_axisymmetric_budding);
+//  - invalid frame tensions, areas and coat loads are named.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -21,6 +25,7 @@
 #include "memshell/axisymmetric/continuation.h"
 #include "memshell/axisymmetric/shape_equations.h"
 #include "memshell/axisymmetric/solve.h"
+#include "memshell/core/error.h"
 
 namespace memshell::axisymmetric {
 namespace {
@@ -230,6 +235,32 @@ TEST(Budding, BudHeightAgainstH0AtThreeTolerances) {
   EXPECT_GT(h[2][1], h[2][0]);
   EXPECT_GT(h[2][2], h[2][1]);
   EXPECT_GT(h[2][2], h[2][3]);
+}
+
+std::string refused_key(const Problem& p, Load load) {
+  try {
+    validate_problem(p);
+    validate_load(p, load);
+  } catch (const InputError& e) {
+    return e.key();
+  }
+  return "";
+}
+
+TEST(Budding, InvalidFrameTensionAreaAndCoatLoadAreNamed) {
+  EXPECT_EQ(refused_key(budding_problem(0.01), Load::coat_H0), "");
+  Problem held = budding_problem(0.01);
+  held.outer.r = 400.0;  // a frame tension pulls only a rim that can move
+  EXPECT_EQ(refused_key(held, Load::coat_H0), "outer.frame_tension");
+  Problem negative = budding_problem(0.01);
+  negative.outer.frame_tension = -0.002;
+  EXPECT_EQ(refused_key(negative, Load::coat_H0), "outer.frame_tension");
+  Problem no_area = budding_problem(0.01);
+  no_area.area = 0.0;
+  EXPECT_EQ(refused_key(no_area, Load::coat_H0), "area");
+  Problem no_coat = budding_problem(0.01);
+  no_coat.H0.coat_area = 0.0;
+  EXPECT_EQ(refused_key(no_coat, Load::coat_area), "H0.coat_area");
 }
 
 }  // namespace
