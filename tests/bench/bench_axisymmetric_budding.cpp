@@ -1,8 +1,9 @@
 // Coat-driven budding, case (ii) in 1D (cases/budding_h0.toml: disk R = 400 nm, kB = 320 pN nm
 // (kB = 2 kappa), gamma = 0.002 pN/nm, the rim sliding in under the frame tension, the disk's
 // area held, a coat of radius 80 nm with a tanh edge of width w): the symmetric branch followed
-// by pseudo-arc-length continuation in the coat's H0, at two edge widths and three collocation
-// tolerances. Prints the limit points of H0 (folds) and the narrowest neck with the H0 where it
+// by pseudo-arc-length continuation in the coat's H0: w = 10 nm (the case file) at three
+// collocation tolerances, w = 20 nm (the 3D tests' coarse meshes) at one, to where its neck
+// pinches off. Prints the limit points of H0 (folds) and the narrowest neck with the H0 where it
 // occurs (a parabola through the three narrowest sampled points).
 //   build/release/tests/bench/bench_axisymmetric_budding --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -93,7 +94,7 @@ void BM_BuddingBranch(benchmark::State& state) {
 // {coat edge width (nm), tolerance exponent, last H0 in 1e-4 /nm}
 BENCHMARK(BM_BuddingBranch)
     ->ArgsProduct({{10}, {4, 5, 6}, {320}})
-    ->ArgsProduct({{20}, {4, 5, 6}, {400}})
+    ->ArgsProduct({{20}, {4}, {400}})  // to the pinch-off near 0.0398: 600 points, minutes
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
