@@ -6,7 +6,7 @@
 //  - the tether pulled to 7 R0 (cases/tube_pulling.toml on a coarser mesh): the plateau
 //    force and the tube radius;
 //  - coat-driven budding, case (ii) (cases/budding_h0.toml on its coarse mesh): the bud
-//    height on the symmetric branch, where the 3D run is cheap (small H0).
+//    height on the symmetric branch, where the 3D run is cheap (H0 up to 0.008 /nm).
 // The bounds are about twice the measured 3D discretisation error of these meshes, which the
 // printed table shows (docs/axisymmetric.md quotes it); a 1D or 3D change in the physics
 // that moves either answer by more fails the test.
@@ -117,13 +117,15 @@ TEST(CrossCheck, TetherPlateauForceAndRadius) {
 }
 
 TEST(CrossCheck, BuddingHeightOnTheSymmetricBranch) {
-  // The 3D budding tests' coarse mesh (16 -> 64 nm, coat edge w = 20 nm), H0 = 0 .. 0.004.
-  // Measured 3D/1D - 1: bud height -0.062 %, -0.064 % (18.7848 against 18.7964 nm, 37.6861
-  // against 37.7101 nm); coat area +0.033 %, +0.023 %.
+  // The 3D budding tests' coarse mesh (16 -> 64 nm, coat edge w = 20 nm), H0 = 0 .. 0.008 in
+  // four steps (the last bud 76 nm high, h(0.008) / h(0.002) = 4.063 in 1D: past the linear
+  // regime). Measured
+  // 3D/1D - 1: bud height -0.062 %, -0.064 %, -0.077 %, -0.104 % (76.2942 against 76.3737 nm
+  // at 0.008); coat area +0.033 % .. -0.017 %.
   const Pair p = run_both("budding_h0.toml",
                           {"mesh.edge_length=16.0", "mesh.edge_length_outer=64.0",
-                           "material.H0_field.width=20.0", "continuation.stop=0.004",
-                           "continuation.steps=2", "output.formats=[]"},
+                           "material.H0_field.width=20.0", "continuation.stop=0.008",
+                           "continuation.steps=4", "output.formats=[]"},
                           "budding");
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
