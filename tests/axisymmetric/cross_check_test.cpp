@@ -2,7 +2,7 @@
 // make the 3D run small) is run by run_case and, read by axisymmetric_case, by
 // run_axisymmetric, and the shared measures are compared at the last step:
 //  - the Piezo dome at 70 degrees (cases/piezo_footprint.toml, gamma = 0.1 pN/nm, the
-//    annulus cut to R = 50 nm): u(a) and the footprint;
+//    annulus cut to R = 50 nm, relaxation passes at 70 degrees): u(a) and the footprint;
 //  - the tether pulled to 7 R0 (cases/tube_pulling.toml on a coarser mesh): the plateau
 //    force and the tube radius;
 //  - coat-driven budding, case (ii) (cases/budding_h0.toml on its coarse mesh): the bud
@@ -75,25 +75,24 @@ double relative(const Pair& p, std::size_t k, const std::string& name) {
 }
 
 TEST(CrossCheck, PiezoSeventyDegreesFootprint) {
-  // The fast steep-rim mesh of the 3D Piezo tests (R = 50 nm, edge 4 -> 10 nm at lambda =
-  // 12.2 nm, the augmented slope rim). Measured 3D/1D - 1: u(a) -7.5 % (9.0548 against
-  // 9.7856 nm), footprint -2.2 % (29.618 against 30.285 nm): this mesh does not resolve the
-  // 70 degree rim, where the case mesh (edge 1.5 nm) is within 0.2 % (docs/axisymmetric.md).
-  const Pair p = run_both(
-      "piezo_footprint.toml",
-      {"mesh.outer=50.0", "mesh.edge_length=4.0", "mesh.edge_length_outer=10.0",
-       "boundary.0.penalty=10.0", "boundary.0.enforcement=\"augmented\"",
-       "material.stabilisation.reference=\"initial\"", "material.stabilisation.mu=0.2",
-       "continuation.values=[25.0, 50.0, 70.0]", "output.formats=[]"},
-      "piezo");
+  // The case's rim (plain slope penalty) and stabilisation (shear against the previous step),
+  // the annulus cut to R = 50 nm on a 4 -> 10 nm mesh, and 70 degrees solved five times: each
+  // re-solve relaxes the shear stabilisation's pull towards the previous state (u(a) 9.3783,
+  // 9.7232, 9.7541, 9.7575, 9.7583 nm). Measured 3D/1D - 1 at the last: u(a) -0.28 % (against
+  // 9.7856 nm), footprint +0.03 % (30.2955 against 30.2850 nm). After the first 70 degree
+  // solve u(a) is still 4.2 % low, and with the shear referred to the initial state
+  // (mu = 0.2 pN/nm, the augmented rim) 7.5 % low: the in-plane stiffness holds the dome down.
+  const Pair p = run_both("piezo_footprint.toml",
+                          {"mesh.outer=50.0", "mesh.edge_length=4.0", "mesh.edge_length_outer=10.0",
+                           "continuation.values=[25.0, 50.0, 70.0, 70.0, 70.0, 70.0, 70.0]",
+                           "output.formats=[]"},
+                          "piezo");
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
-  // The 3D dome is lower and narrower than the 1D one, never higher (a coarse rim is stiffer).
-  const double u = relative(p, 2, "z_outer"), fp = relative(p, 2, "footprint");
-  EXPECT_LT(u, 0.0);
-  EXPECT_GT(u, -0.15);
-  EXPECT_LT(fp, 0.0);
-  EXPECT_GT(fp, -0.045);
+  EXPECT_LT(std::abs(relative(p, 6, "z_outer")), 0.006);
+  EXPECT_LT(std::abs(relative(p, 6, "footprint")), 0.002);
+  // The first 70 degree solve is measurably off: the passes are what the agreement needs.
+  EXPECT_LT(relative(p, 2, "z_outer"), -0.02);
 }
 
 TEST(CrossCheck, TetherPlateauForceAndRadius) {
