@@ -18,6 +18,14 @@ endif()
 
 option(MEMSHELL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MEMSHELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python package (python/): ON when pybind11 is installed. The interpreter is Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise (its numpy and pytest are the
+# python3-* packages).
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the memshell package")
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+option(MEMSHELL_PYTHON "Build the Python package memshell (python/)" ${pybind11_FOUND})
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -104,6 +112,13 @@ add_executable(memshell ${MEMSHELL_CLI_SOURCES})
 memshell_include_root(memshell_cli cli MEMSHELL_CLI_ROOT)
 target_include_directories(memshell PRIVATE ${MEMSHELL_CLI_ROOT})
 target_link_libraries(memshell PRIVATE memshell_scene CLI11::CLI11)
+
+if(MEMSHELL_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "MEMSHELL_PYTHON needs pybind11 (tools/setup-deps installs pybind11-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(MEMSHELL_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,201 @@
+// memshell._core.run: scene::run_case on a worker thread while the calling thread, holding
+// the GIL only between waits, watches for Ctrl-C. Python's own SIGINT handler only marks the
+// signal; PyErr_CheckSignals() turns the mark into KeyboardInterrupt on the main thread,
+// and that sets the run's stop flag (RunSettings::stop), so the run drops the step being
+// solved and returns with the converged steps, exactly as `memshell run` does on SIGINT.
+// The solve itself never holds the GIL: other Python threads run meanwhile, and the
+// progress callback takes the GIL only for the call.
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "json_convert.h"
+#include "memshell/core/error.h"
+#include "memshell/output/run_directory.h"
+#include "memshell/scene/run_case.h"
+
+namespace memshell::python {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// How often the waiting thread looks for a pending Ctrl-C: the stop then reaches the run
+/// within this time plus the run's own latency (at most one factorisation).
+constexpr auto signal_poll = std::chrono::milliseconds(50);
+
+py::dict progress_dict(const scene::RunProgress& p) {
+  py::dict d;
+  d["step"] = p.step;
+  d["steps"] = p.steps;
+  d["parameter"] = p.parameter;
+  d["newton_iteration"] = p.newton_iteration;
+  d["relative_residual"] = p.relative_residual;
+  d["elapsed_s"] = p.elapsed_s;
+  d["eta_s"] = p.eta_s >= 0 ? py::object(py::float_(p.eta_s)) : py::object(py::none());
+  d["step_done"] = p.step_done;
+  return d;
+}
+
+/// A fresh private directory for a run whose files are not kept (out=None).
+fs::path temporary_directory() {
+  std::string pattern = (fs::temp_directory_path() / "memshell-run-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw Error("cannot create a temporary run directory in " +
+                                              fs::temp_directory_path().string());
+  return pattern;
+}
+
+/// What a solve on the worker thread left: its result or exception, and whether the
+/// progress callback raised.
+struct WorkerOutcome {
+  std::optional<scene::RunResult> result;
+  std::exception_ptr error;
+  std::optional<py::error_already_set> callback_error;
+  bool keyboard_interrupt = false;
+};
+
+/// Runs the case on a worker thread; returns when it has finished.
+WorkerOutcome solve(const model::LoadedCase& loaded, scene::RunSettings settings, const Log& log,
+                    const py::object& progress) {
+  WorkerOutcome w;
+  std::atomic<int> stop{0};
+  settings.stop = StopToken(&stop);
+  if (!progress.is_none())
+    settings.progress = [&](const scene::RunProgress& p) {
+      py::gil_scoped_acquire gil;
+      if (stop.load() != 0) return;
+      try {
+        progress(progress_dict(p));
+      } catch (py::error_already_set& e) {
+        // KeyboardInterrupt raised inside the callback is a Ctrl-C like any other.
+        if (e.matches(PyExc_KeyboardInterrupt)) w.keyboard_interrupt = true;
+        else w.callback_error = std::move(e);
+        stop.store(SIGINT);
+      }
+    };
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool done = false;
+  std::thread worker([&] {
+    try {
+      w.result = scene::run_case(loaded, settings, log);
+    } catch (...) {
+      w.error = std::current_exception();
+    }
+    std::lock_guard lock(mutex);
+    done = true;
+    cv.notify_all();
+  });
+  for (;;) {
+    {
+      py::gil_scoped_release nogil;
+      std::unique_lock lock(mutex);
+      if (cv.wait_for(lock, signal_poll, [&] { return done; })) break;
+    }
+    if (stop.load() == 0 && PyErr_CheckSignals() != 0) {
+      // The KeyboardInterrupt (or whatever a Python signal handler raised) is replaced by
+      // the run's own "interrupted" result; the package raises memshell.Interrupted.
+      if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
+        PyErr_Clear();
+        w.keyboard_interrupt = true;
+      } else {
+        w.callback_error.emplace();
+      }
+      stop.store(SIGINT);
+    }
+  }
+  worker.join();
+  return w;
+}
+
+py::dict run(const py::handle& case_, const std::optional<std::string>& out, int threads,
+             const py::object& progress, bool overwrite, bool verbose, std::size_t max_steps) {
+  const model::LoadedCase loaded = loaded_case(case_);  // a copy: the caller may change its case
+  scene::RunSettings settings;
+  settings.threads = threads > 0 ? threads : loaded.model.solver.threads;
+  settings.quiet = !verbose;
+  settings.max_steps = max_steps;
+  const Log log = stderr_log(verbose ? LogLevel::info : LogLevel::warning);
+
+  std::optional<output::RunDirectory> dir;
+  fs::path scratch;
+  if (out) {
+    dir.emplace(fs::path(*out));
+    settings.out_dir = dir->staging();
+  } else {
+    scratch = temporary_directory();
+    settings.out_dir = scratch;
+  }
+  WorkerOutcome w = solve(loaded, settings, log, progress);
+
+  py::dict r;
+  auto publish = [&](output::RunOutcome outcome) {
+    r["out"] = dir ? py::object(py::str(dir->publish(outcome, overwrite).string())) : py::none();
+  };
+  auto finish_scratch = [&] {
+    std::error_code ec;
+    if (!scratch.empty()) fs::remove_all(scratch, ec);
+  };
+  r["keyboard_interrupt"] = w.keyboard_interrupt;
+  r["convergence_error"] = py::none();
+  if (w.error) {
+    try {
+      std::rethrow_exception(w.error);
+    } catch (const InputError&) {
+      if (dir) dir->discard();  // refused before any work: nothing to keep
+      finish_scratch();
+      throw;
+    } catch (const ConvergenceError& e) {
+      publish(output::RunOutcome::failed);
+      std::string message = e.what();
+      if (dir && r["out"].cast<std::string>() != dir->staging().string())
+        for (auto at = message.find(dir->staging().string()); at != std::string::npos;
+             at = message.find(dir->staging().string(), at + 1))
+          message.replace(at, dir->staging().string().size(), r["out"].cast<std::string>());
+      r["convergence_error"] = py::dict(py::arg("message") = message, py::arg("step") = e.step(),
+                                        py::arg("residual") = e.residual());
+    } catch (...) {
+      publish(output::RunOutcome::failed);
+      finish_scratch();
+      throw;
+    }
+  } else {
+    publish(w.result->interrupted  ? output::RunOutcome::interrupted
+            : w.result->converged ? output::RunOutcome::succeeded
+                                  : output::RunOutcome::failed);
+  }
+  // The summary as written: summary.json of the run (the converged steps so far).
+  const fs::path summary_file = (dir ? fs::path(r["out"].cast<std::string>()) : scratch) / "summary.json";
+  std::error_code ec;
+  if (w.result) {
+    r["summary"] = to_python(nlohmann::json::parse(output::summary_json(w.result->summary)));
+  } else if (fs::exists(summary_file, ec)) {
+    std::ifstream in(summary_file);
+    r["summary"] = to_python(nlohmann::json::parse(in));
+  } else {
+    r["summary"] = py::none();
+  }
+  finish_scratch();
+  if (w.callback_error) throw std::move(*w.callback_error);
+  return r;
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  m.def("run", &run, py::arg("case"), py::arg("out"), py::arg("threads"), py::arg("progress"),
+        py::arg("overwrite"), py::arg("verbose"), py::arg("max_steps"));
+}
+
+}  // namespace memshell::python
