@@ -115,3 +115,8 @@ add_test(NAME fuzz_corpus
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_corpus.py
                  $<TARGET_FILE:memshell> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties(fuzz_corpus PROPERTIES LABELS integration TIMEOUT 1800)
+
+# The Python package's pytest suite (tests/python), when it is built.
+if(MEMSHELL_PYTHON)
+  add_subdirectory(python)
+endif()
