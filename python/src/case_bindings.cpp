@@ -53,7 +53,7 @@ void put(toml::table& t, const std::string& key, py::handle v, const std::string
     const py::object seq = py::hasattr(v, "tolist") ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
     toml::array arr;
     std::size_t i = 0;
-    for (const auto item : seq) push(arr, item, path + "." + std::to_string(i++), file);
+    for (const auto item : seq) push(arr, item, path + "[" + std::to_string(i++) + "]", file);
     t.insert_or_assign(key, std::move(arr));
   } else if (py::hasattr(v, "__index__") && !py::isinstance<py::float_>(v)) {
     PyObject* index = PyNumber_Index(v.ptr());

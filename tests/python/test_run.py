@@ -1,0 +1,156 @@
+"""memshell.run: the same files and numbers as `memshell run`, progress, Ctrl-C, and the
+refusals and failures of a run."""
+import glob
+import json
+import os
+import signal
+import tempfile
+import threading
+
+import pytest
+
+import memshell
+from conftest import cli, source
+
+DEMO = source("cases", "demo.toml")
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+def steps_of(summary):
+    return summary["steps"]
+
+
+def test_run_equals_the_command_line_bitwise(in_tmp):
+    cli("run", DEMO, "--out", "cli", "--threads", "1", "--quiet", "--set", "material.kB=30")
+    case = memshell.Case.load(DEMO)
+    case.set("material.kB", 30)
+    r = memshell.run(case, out="py", threads=1)
+    assert r.status == "converged" and r.converged and r.out == "py"
+    assert read("py/history.csv") == read("cli/history.csv")
+    cli_summary = json.loads(read("cli/summary.json"))
+    py_summary = json.loads(read("py/summary.json"))
+    assert r.steps == steps_of(py_summary) == steps_of(cli_summary)
+    assert r.final == cli_summary["final"] and len(r.steps) == 6
+    assert py_summary["overrides"] == cli_summary["overrides"] == {"material.kB": "30"}
+    assert sorted(os.listdir("py")) == sorted(os.listdir("cli"))
+
+
+def test_run_takes_a_path_and_keeps_no_files_without_out(in_tmp):
+    pattern = os.path.join(tempfile.gettempdir(), "memshell-run-*")
+    before = set(glob.glob(pattern))
+    r = memshell.run(DEMO, threads=1)
+    assert r.out is None and r.status == "converged"
+    assert set(glob.glob(pattern)) == before
+    assert os.listdir(in_tmp) == []
+    assert r.final["measures"]["tip"] == pytest.approx(9.449, abs=1e-3)  # README's number
+    assert r.summary["case"] == "demo" and r.critical_points == [] and r.reason == ""
+
+
+def test_earlier_results_move_aside_unless_overwritten(in_tmp):
+    memshell.run(DEMO, out="o", threads=1)
+    memshell.run(DEMO, out="o", threads=1)
+    assert os.path.isdir("o.old-1") and os.path.isfile("o/summary.json")
+    memshell.run(DEMO, out="o", threads=1, overwrite=True)
+    assert not os.path.exists("o.old-2")
+
+
+def test_progress_reports_every_step():
+    seen = []
+    r = memshell.run(DEMO, threads=1, progress=seen.append)
+    done = [p for p in seen if p["step_done"]]
+    assert [p["parameter"] for p in done] == [s["parameter"] for s in r.steps]
+    assert all(p["steps"] == 6 for p in seen)
+    assert set(seen[0]) == {"step", "steps", "parameter", "newton_iteration", "relative_residual",
+                            "elapsed_s", "eta_s", "step_done"}
+    assert any(p["newton_iteration"] > 0 for p in seen)
+
+
+def test_ctrl_c_stops_the_run_and_keeps_the_converged_steps(in_tmp):
+    def ctrl_c_after_two_steps(p):
+        if p["step_done"] and p["step"] == 2:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(memshell.Interrupted) as e:
+        memshell.run(DEMO, out="o", threads=1, progress=ctrl_c_after_two_steps)
+    assert isinstance(e.value, KeyboardInterrupt)
+    r = e.value.result
+    assert r.status == "interrupted" and len(r.steps) == 2 and r.out == "o"
+    assert json.loads(read("o/summary.json"))["status"] == "interrupted"
+    assert len(read("o/history.csv").splitlines()) == 3
+    # The steps kept are those of an uninterrupted run.
+    assert r.steps == memshell.run(DEMO, threads=1).steps[:2]
+
+
+def test_a_keyboard_interrupt_in_the_callback_is_a_ctrl_c():
+    def stop(p):
+        if p["step"] == 3:
+            raise KeyboardInterrupt
+
+    with pytest.raises(memshell.Interrupted) as e:
+        memshell.run(DEMO, threads=1, progress=stop)
+    assert e.value.result.status == "interrupted" and len(e.value.result.steps) == 2
+
+
+def test_an_exception_in_the_callback_stops_the_run_and_is_raised():
+    def fail(p):
+        if p["step"] == 2:
+            raise ValueError("from the callback")
+
+    with pytest.raises(ValueError, match="from the callback"):
+        memshell.run(DEMO, threads=1, progress=fail)
+
+
+def test_a_case_that_does_not_fit_its_mesh_writes_nothing(in_tmp):
+    case = memshell.Case.load(DEMO, set=['boundary.0.loop="nowhere"'])
+    with pytest.raises(memshell.InputError) as e:
+        memshell.run(case, out="o")
+    assert e.value.key == "boundary[0].loop" and "nowhere" in str(e.value)
+    assert os.listdir(in_tmp) == []
+    with pytest.raises(memshell.InputError) as e:
+        memshell.run(DEMO, threads=-1)
+    assert e.value.key == "threads"
+
+
+def test_a_step_that_does_not_converge_raises_with_the_steps_before(in_tmp):
+    case = memshell.Case.load(DEMO, set=["solver.max_iterations=1"])
+    with pytest.raises(memshell.ConvergenceError) as e:
+        memshell.run(case, out="o", threads=1)
+    assert e.value.step == 0 and "did not converge" in str(e.value)
+    assert e.value.result.status == "failed" and e.value.result.steps == []
+    assert "in o)" in str(e.value)  # the message names where the files went
+    assert json.loads(read("o/summary.json"))["status"] == "failed"
+
+
+def test_runs_in_threads_release_the_gil():
+    # Two runs at once from two Python threads: each solve runs without the GIL, so neither
+    # waits for the other, and the numbers are those of one run alone.
+    alone = memshell.run(DEMO, threads=1).steps
+    results = [None, None]
+
+    def one(i):
+        case = memshell.Case.load(DEMO)
+        results[i] = memshell.run(case, threads=1).steps
+
+    workers = [threading.Thread(target=one, args=(i,)) for i in range(2)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    assert results[0] == alone and results[1] == alone
+
+
+def test_dataframe_needs_pandas():
+    r = memshell.run(DEMO, threads=1)
+    try:
+        import pandas  # noqa: F401
+    except ImportError:
+        with pytest.raises(ImportError):
+            r.dataframe()
+    else:
+        df = r.dataframe()
+        assert list(df["energy.total"]) == [s["energy"]["total"] for s in r.steps]
+    assert "converged" in repr(r)
