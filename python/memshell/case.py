@@ -56,7 +56,13 @@ class Case:
     def set(self, key: str, value: Any) -> None:
         """Set one key (dotted path, array entries by index: "boundary.0.kind") and validate
         the case again, as ``--set key=value``; on an error the case is left unchanged."""
-        self._c.set(key, value, _toml_text(value))
+        self._c.set([(key, value, _toml_text(value))])
+
+    def update(self, values: dict) -> None:
+        """Set several keys at once ({dotted key: value}, applied in order) and validate the
+        case once, as several ``--set`` arguments: for changes that are only valid together
+        (a mesh radius and its edge lengths). On an error the case is left unchanged."""
+        self._c.set([(k, v, _toml_text(v)) for k, v in values.items()])
 
     def get(self, key: str) -> Any:
         """The value at a dotted key path as given (KeyError if absent; defaults are not

@@ -98,17 +98,19 @@ PyCase from_dict(const py::dict& d, const std::string& file) {
   return PyCase{std::move(lc)};
 }
 
-/// Sets one key as `--set key=value` does (recorded among the overrides as `text`) and
-/// validates the whole case again; on an error the case stays as it was.
-void set(PyCase& c, const std::string& key, const py::handle& value, const std::string& text) {
-  toml::table holder;
-  put(holder, "v", value, key, c.loaded.file);
+/// Sets keys as `--set key=value` arguments do, in order (each recorded among the overrides
+/// with its text), then validates the whole case once; on an error the case stays as it was.
+void set(PyCase& c, const std::vector<std::tuple<std::string, py::object, std::string>>& items) {
   toml::table table = c.loaded.table;
-  model::set_key_path(table, key, std::move(*holder.get("v")), c.loaded.file);
+  for (const auto& [key, value, text] : items) {
+    toml::table holder;
+    put(holder, "v", value, key, c.loaded.file);
+    model::set_key_path(table, key, std::move(*holder.get("v")), c.loaded.file);
+  }
   model::Case parsed = model::parse_case(table, c.loaded.file);
   c.loaded.table = std::move(table);
   c.loaded.model = std::move(parsed);
-  c.loaded.overrides.push_back({key, text});
+  for (const auto& [key, value, text] : items) c.loaded.overrides.push_back({key, text});
 }
 
 py::object get(const PyCase& c, const std::string& key) {
@@ -128,7 +130,7 @@ void bind_case(py::module_& m) {
           },
           py::arg("path"), py::arg("set") = std::vector<std::string>{})
       .def_static("from_dict", &from_dict, py::arg("data"), py::arg("file"))
-      .def("set", &set, py::arg("key"), py::arg("value"), py::arg("text"))
+      .def("set", &set, py::arg("items"))
       .def("get", &get, py::arg("key"))
       .def("to_dict", [](const PyCase& c) { return to_python(c.loaded.table); })
       .def("to_toml",

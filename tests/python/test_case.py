@@ -124,3 +124,16 @@ def test_copy_is_independent():
     c = copy.copy(a)
     assert c.to_dict() == a.to_dict()
     assert "demo" in repr(a) and "6 steps" in repr(a)
+
+
+def test_update_validates_the_keys_together():
+    c = memshell.Case.load(DEMO)
+    with pytest.raises(memshell.InputError) as e:
+        c.set("mesh.radius", 10.0)  # the edge length 20 nm does not fit a 10 nm disk
+    assert e.value.key.startswith("mesh.")
+    c.update({"mesh.radius": 10.0, "mesh.edge_length": 2.5})
+    assert c.get("mesh.radius") == 10.0 and c.get("mesh.edge_length") == 2.5
+    assert c.overrides == [("mesh.radius", "10.0"), ("mesh.edge_length", "2.5")]
+    with pytest.raises(memshell.InputError):
+        c.update({"mesh.edge_length": 1.0, "material.kB": -1})
+    assert c.get("mesh.edge_length") == 2.5 and len(c.overrides) == 2
