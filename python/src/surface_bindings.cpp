@@ -26,6 +26,7 @@ struct PySurface {
   std::string source;
   std::size_t vertices = 0, faces = 0;
   double setup_s = 0;  ///< time to build the surface (control mesh, basis, fit)
+  double estimate_s = 0;  ///< time of the resource estimate before it (for benchmarks)
 };
 
 PySurface make_surface(const PyMesh& pm, const std::string& fit, int quadrature) {
@@ -35,13 +36,17 @@ PySurface make_surface(const PyMesh& pm, const std::string& fit, int quadrature)
   discretisation::LoopSurfaceOptions lo;
   lo.fit = discretisation::parse_fit_mode(fit);
   lo.quadrature = quadrature;
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   scene::require_within_budget(scene::estimate_run(scene::mesh_size(pm.mesh), 0), 0,
                                pm.mesh.source, "mesh");
   py::gil_scoped_release nogil;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t1 = clock::now();
   discretisation::LoopSurface s(pm.mesh, lo);
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return PySurface{std::move(s), pm.mesh.source, pm.mesh.vertex_count(), pm.mesh.face_count(), setup};
+  const auto t2 = clock::now();
+  return PySurface{std::move(s), pm.mesh.source, pm.mesh.vertex_count(), pm.mesh.face_count(),
+                   std::chrono::duration<double>(t2 - t1).count(),
+                   std::chrono::duration<double>(t1 - t0).count()};
 }
 
 std::string text(double v) {
@@ -156,7 +161,8 @@ void bind_surface(py::module_& m) {
       .def_property_readonly("fit_residual", [](const PySurface& s) { return s.surface.fit_residual(); })
       .def_property_readonly("fit_amplification",
                              [](const PySurface& s) { return s.surface.fit_amplification(); })
-      .def_property_readonly("source", [](const PySurface& s) { return s.source; });
+      .def_property_readonly("source", [](const PySurface& s) { return s.source; })
+      .def_property_readonly("estimate_time_s", [](const PySurface& s) { return s.estimate_s; });
 }
 
 }  // namespace memshell::python
