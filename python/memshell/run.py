@@ -2,13 +2,25 @@
 from __future__ import annotations
 
 import os
-from typing import Callable, Optional
+import shutil
+import tempfile
+from typing import Callable, NamedTuple, Optional
+
 
 from . import _core
 from .case import Case
-from .errors import ConvergenceError, Interrupted
+from .errors import ConvergenceError, InputError, Interrupted
+from .mesh import Mesh
+from .vtp import read_vtp
 
-__all__ = ["run", "Result"]
+__all__ = ["run", "Result", "StepSurface"]
+
+
+class StepSurface(NamedTuple):
+    """The deformed limit surface of one converged step, as steps/step_NNNN.vtp holds it."""
+    mesh: Mesh           #: the refined limit surface at the step (nm)
+    fields: dict         #: point data by name: displacement (n, 3), H, K, H0, normal, ...
+    cell_fields: dict    #: cell data by name
 
 
 class Result:
@@ -18,13 +30,36 @@ class Result:
     (dicts with parameter, energy {bending, gaussian, tension, constraint, total}, area,
     volume, residual, newton_iterations, negative_eigenvalues, min_eigenvalue,
     smallest_eigenvalues, measures); ``final`` the last of them (or None); ``out`` the
-    directory holding the run's files (None when run without ``out``)."""
+    directory holding the run's files (without ``out``: a temporary directory that lives as
+    long as this Result)."""
 
-    __slots__ = ("summary", "out")
+    __slots__ = ("summary", "out", "_temporary")
 
-    def __init__(self, summary: Optional[dict], out: Optional[str]):
+    def __init__(self, summary: Optional[dict], out: Optional[str], temporary=None):
         self.summary = summary or {"status": "failed", "steps": [], "final": None}
         self.out = out
+        self._temporary = temporary  # removed with the Result
+
+    def _vtp(self, step: int) -> str:
+        if not self.steps:
+            raise IndexError("the run has no converged step")
+        record = self.steps[step]  # IndexError past the end; -1 is the last
+        path = os.path.join(self.out, "steps", "step_%04d.vtp" % record["step"])
+        if not os.path.isfile(path):
+            raise FileNotFoundError("%s: not written (output.every skips it, or the run's files "
+                                    "were moved)" % path)
+        return path
+
+    def surface(self, step: int = -1) -> StepSurface:
+        """The deformed limit surface of a converged step (index into ``steps``; -1: the
+        last), read from the run's steps/*.vtp, with its point fields."""
+        path = self._vtp(step)
+        points, triangles, fields, cells = read_vtp(path)
+        return StepSurface(Mesh.from_arrays(points, triangles, source=path), fields, cells)
+
+    def write_vtp(self, path: str | os.PathLike, step: int = -1) -> None:
+        """Copy a converged step's VTK file (ParaView) to ``path``."""
+        shutil.copyfile(self._vtp(step), os.fspath(path))
 
     @property
     def status(self) -> str:
@@ -68,7 +103,7 @@ def run(case: Case | str | os.PathLike, out: Optional[str | os.PathLike] = None,
 
     ``out``: the run directory, written as ``memshell run --out`` writes it (staged,
     published at the end; earlier results move to ``out.old-<n>`` unless ``overwrite``);
-    None: the files go to a temporary directory that is removed, only the Result stays.
+    None: a temporary directory, removed when the Result is.
     ``threads``: cores (None: the case's solver.threads, 0 = all). ``progress``: called
     after every Newton iteration and step with a dict (step, steps, parameter,
     newton_iteration, relative_residual, elapsed_s, eta_s, step_done); an exception it
@@ -81,12 +116,19 @@ def run(case: Case | str | os.PathLike, out: Optional[str | os.PathLike] = None,
     if not isinstance(case, Case):
         case = Case.load(case)
     if threads is not None and threads < 0:
-        from .errors import InputError
-
         raise InputError("needs a number of threads >= 0 (0: all cores)", key="threads")
-    r = _core.run(case._c, None if out is None else os.fspath(out),
-                  0 if threads is None else threads, progress, overwrite, verbose, 0)
-    result = Result(r["summary"], r["out"])
+    temporary = None
+    if out is None:
+        temporary = tempfile.TemporaryDirectory(prefix="memshell-run-")
+        out = os.path.join(temporary.name, "run")
+    try:
+        r = _core.run(case._c, os.fspath(out), 0 if threads is None else threads, progress,
+                      overwrite, verbose, 0)
+    except BaseException:
+        if temporary is not None:
+            temporary.cleanup()
+        raise
+    result = Result(r["summary"], r["out"], temporary)
     if r["convergence_error"] is not None:
         e = r["convergence_error"]
         raise ConvergenceError(e["message"], e["step"], e["residual"], result)

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -46,14 +45,6 @@ py::dict progress_dict(const scene::RunProgress& p) {
   d["eta_s"] = p.eta_s >= 0 ? py::object(py::float_(p.eta_s)) : py::object(py::none());
   d["step_done"] = p.step_done;
   return d;
-}
-
-/// A fresh private directory for a run whose files are not kept (out=None).
-fs::path temporary_directory() {
-  std::string pattern = (fs::temp_directory_path() / "memshell-run-XXXXXX").string();
-  if (!::mkdtemp(pattern.data())) throw Error("cannot create a temporary run directory in " +
-                                              fs::temp_directory_path().string());
-  return pattern;
 }
 
 /// What a solve on the worker thread left: its result or exception, and whether the
@@ -119,7 +110,7 @@ WorkerOutcome solve(const model::LoadedCase& loaded, scene::RunSettings settings
   return w;
 }
 
-py::dict run(const py::handle& case_, const std::optional<std::string>& out, int threads,
+py::dict run(const py::handle& case_, const std::string& out, int threads,
              const py::object& progress, bool overwrite, bool verbose, std::size_t max_steps) {
   const model::LoadedCase loaded = loaded_case(case_);  // a copy: the caller may change its case
   scene::RunSettings settings;
@@ -128,65 +119,51 @@ py::dict run(const py::handle& case_, const std::optional<std::string>& out, int
   settings.max_steps = max_steps;
   const Log log = stderr_log(verbose ? LogLevel::info : LogLevel::warning);
 
-  std::optional<output::RunDirectory> dir;
-  fs::path scratch;
-  if (out) {
-    dir.emplace(fs::path(*out));
-    settings.out_dir = dir->staging();
-  } else {
-    scratch = temporary_directory();
-    settings.out_dir = scratch;
-  }
+  output::RunDirectory dir{fs::path(out)};
+  settings.out_dir = dir.staging();
   WorkerOutcome w = solve(loaded, settings, log, progress);
 
   py::dict r;
-  auto publish = [&](output::RunOutcome outcome) {
-    r["out"] = dir ? py::object(py::str(dir->publish(outcome, overwrite).string())) : py::none();
-  };
-  auto finish_scratch = [&] {
-    std::error_code ec;
-    if (!scratch.empty()) fs::remove_all(scratch, ec);
-  };
   r["keyboard_interrupt"] = w.keyboard_interrupt;
   r["convergence_error"] = py::none();
+  fs::path where;
   if (w.error) {
     try {
       std::rethrow_exception(w.error);
     } catch (const InputError&) {
-      if (dir) dir->discard();  // refused before any work: nothing to keep
-      finish_scratch();
+      dir.discard();  // refused before any work: nothing to keep
       throw;
     } catch (const ConvergenceError& e) {
-      publish(output::RunOutcome::failed);
+      where = dir.publish(output::RunOutcome::failed, overwrite);
+      // The message names where the files are now, not the staging directory.
       std::string message = e.what();
-      if (dir && r["out"].cast<std::string>() != dir->staging().string())
-        for (auto at = message.find(dir->staging().string()); at != std::string::npos;
-             at = message.find(dir->staging().string(), at + 1))
-          message.replace(at, dir->staging().string().size(), r["out"].cast<std::string>());
+      const std::string staging = dir.staging().string();
+      for (auto at = message.find(staging); at != std::string::npos;
+           at = message.find(staging, at + where.string().size()))
+        message.replace(at, staging.size(), where.string());
       r["convergence_error"] = py::dict(py::arg("message") = message, py::arg("step") = e.step(),
                                         py::arg("residual") = e.residual());
     } catch (...) {
-      publish(output::RunOutcome::failed);
-      finish_scratch();
+      dir.publish(output::RunOutcome::failed, overwrite);
       throw;
     }
   } else {
-    publish(w.result->interrupted  ? output::RunOutcome::interrupted
-            : w.result->converged ? output::RunOutcome::succeeded
-                                  : output::RunOutcome::failed);
+    where = dir.publish(w.result->interrupted  ? output::RunOutcome::interrupted
+                        : w.result->converged ? output::RunOutcome::succeeded
+                                              : output::RunOutcome::failed,
+                        overwrite);
   }
-  // The summary as written: summary.json of the run (the converged steps so far).
-  const fs::path summary_file = (dir ? fs::path(r["out"].cast<std::string>()) : scratch) / "summary.json";
+  r["out"] = where.string();
+  // The summary as written to summary.json (the converged steps so far).
   std::error_code ec;
   if (w.result) {
     r["summary"] = to_python(nlohmann::json::parse(output::summary_json(w.result->summary)));
-  } else if (fs::exists(summary_file, ec)) {
-    std::ifstream in(summary_file);
+  } else if (fs::exists(where / "summary.json", ec)) {
+    std::ifstream in(where / "summary.json");
     r["summary"] = to_python(nlohmann::json::parse(in));
   } else {
     r["summary"] = py::none();
   }
-  finish_scratch();
   if (w.callback_error) throw std::move(*w.callback_error);
   return r;
 }

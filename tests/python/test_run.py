@@ -1,6 +1,6 @@
 """memshell.run: the same files and numbers as `memshell run`, progress, Ctrl-C, and the
 refusals and failures of a run."""
-import glob
+import gc
 import json
 import os
 import signal
@@ -39,15 +39,38 @@ def test_run_equals_the_command_line_bitwise(in_tmp):
     assert sorted(os.listdir("py")) == sorted(os.listdir("cli"))
 
 
-def test_run_takes_a_path_and_keeps_no_files_without_out(in_tmp):
-    pattern = os.path.join(tempfile.gettempdir(), "memshell-run-*")
-    before = set(glob.glob(pattern))
-    r = memshell.run(DEMO, threads=1)
-    assert r.out is None and r.status == "converged"
-    assert set(glob.glob(pattern)) == before
+def test_without_out_the_files_live_as_long_as_the_result(in_tmp):
+    r = memshell.run(DEMO, threads=1)  # a path is loaded as a case
+    assert r.status == "converged" and r.out.startswith(tempfile.gettempdir())
+    assert os.path.isfile(os.path.join(r.out, "summary.json"))
     assert os.listdir(in_tmp) == []
     assert r.final["measures"]["tip"] == pytest.approx(9.449, abs=1e-3)  # README's number
     assert r.summary["case"] == "demo" and r.critical_points == [] and r.reason == ""
+    out = r.out
+    del r
+    gc.collect()
+    assert not os.path.exists(out) and not os.path.exists(os.path.dirname(out))
+
+
+def test_surface_of_a_step_is_its_vtp_file(in_tmp):
+    r = memshell.run(DEMO, out="o", threads=1)
+    last = r.surface()
+    assert last.mesh.face_count > 0 and last.mesh.source.endswith("step_0005.vtp")
+    assert set(last.fields) >= {"displacement", "H", "K", "normal"}
+    assert last.fields["displacement"].shape == (last.mesh.vertex_count, 3)
+    # The tip's deflection: the largest z displacement is the point force's measure.
+    assert last.fields["displacement"][:, 2].max() == pytest.approx(r.final["measures"]["tip"],
+                                                                     rel=1e-3)
+    first = r.surface(0)
+    assert abs(first.fields["displacement"]).max() < 1e-2
+    r.write_vtp("copy.vtp", step=2)
+    assert read("copy.vtp") == read("o/steps/step_0002.vtp")
+    with pytest.raises(IndexError):
+        r.surface(6)
+    sparse = memshell.run(memshell.Case.load(DEMO, set=["output.every=2"]), threads=1)
+    with pytest.raises(FileNotFoundError, match="step_0001.vtp"):
+        sparse.surface(1)
+    assert sparse.surface(2).mesh.vertex_count == first.mesh.vertex_count
 
 
 def test_earlier_results_move_aside_unless_overwritten(in_tmp):
