@@ -33,3 +33,23 @@ def test_tether_sweep_equals_tools_tether_sweep(in_tmp):
         assert sa["status"] == sb["status"] == "converged"
         assert sa["steps"] == sb["steps"] and len(sa["steps"]) == 4
         assert sa["overrides"] == sb["overrides"]
+
+
+def test_vesicle_shapes_equals_memshell_run(in_tmp):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    short = ["--level", "2", "--stop", "0.9", "--steps", "3", "--threads", "1"]
+    py = subprocess.run([sys.executable, source("examples", "python", "vesicle_shapes.py"),
+                         *short, "--out", "py", "--png", "shapes.png"],
+                        capture_output=True, text=True, env=env)
+    assert py.returncode == 0, py.stderr
+    assert os.path.getsize("shapes.png") > 1000
+    lines = [l for l in py.stdout.splitlines() if l.startswith("v = ")]
+    assert len(lines) == 4 and lines[0].startswith("v = 0.9900")
+    energies = [float(l.split("=")[2].split()[0]) for l in lines]
+    assert energies == sorted(energies) and 1.0 < energies[0] < 1.05  # above the sphere's
+    subprocess.run([EXE, "run", source("cases", "vesicle_reduced_volume.toml"), "--out", "cli",
+                    "--threads", "1", "--quiet", "--set", "mesh.level=2", "--set",
+                    "continuation.stop=0.9", "--set", "continuation.steps=3", "--set",
+                    "output.formats=[]"], check=True)
+    with open("py/history.csv") as a, open("cli/history.csv") as b:
+        assert a.read() == b.read()
