@@ -83,14 +83,17 @@ class Case:
 
     @property
     def name(self) -> str:
+        """The case name ([case] name; the default run directory is out/<name>)."""
         return self._c.name
 
     @property
     def file(self) -> str:
+        """The case file path as given ("<dict>" or the file= of from_dict)."""
         return self._c.file
 
     @property
     def description(self) -> str:
+        """The [case] description."""
         return self._c.description
 
     @property

@@ -54,10 +54,12 @@ class Mesh:
 
     @property
     def vertex_count(self) -> int:
+        """Number of vertices."""
         return self._m.vertex_count
 
     @property
     def face_count(self) -> int:
+        """Number of triangles."""
         return self._m.face_count
 
     @property

@@ -63,26 +63,32 @@ class Result:
 
     @property
     def status(self) -> str:
+        """"converged", "failed" or "interrupted" (summary.json status)."""
         return self.summary["status"]
 
     @property
     def converged(self) -> bool:
+        """Whether every step converged (status "converged")."""
         return self.status == "converged"
 
     @property
     def reason(self) -> str:
+        """Why the run failed or stopped ("" when it converged)."""
         return self.summary.get("reason", "")
 
     @property
     def steps(self) -> list:
+        """The converged steps, in order: the dicts of summary.json "steps"."""
         return self.summary["steps"]
 
     @property
     def final(self) -> Optional[dict]:
+        """The last converged step (summary.json "final"), or None."""
         return self.summary["final"]
 
     @property
     def critical_points(self) -> list:
+        """Limit points and bifurcations found between steps (summary.json "critical_points")."""
         return self.summary.get("critical_points", [])
 
     def dataframe(self):

@@ -68,10 +68,12 @@ class LoopSurface:
 
     @property
     def closed(self) -> bool:
+        """Whether the surface is closed (no boundary)."""
         return self._s.closed
 
     @property
     def fit(self) -> str:
+        """The fit mode: "normal", "interpolate", "control" or "quasi"."""
         return self._s.fit
 
     @property
