@@ -35,8 +35,8 @@ void bind_run(py::module_& m);
 /// The loaded case held by a memshell._core.Case (case_bindings.cpp).
 const model::LoadedCase& loaded_case(const py::handle& c);
 
-/// A Log whose warnings go to Python's warnings.warn (category memshell.MemshellWarning).
-/// Only for calls made with the GIL held.
+/// A Log whose warnings go to Python's warnings.warn (category memshell.MemshellWarning);
+/// it takes the GIL for each message, so it also serves code running without it.
 Log python_warning_log();
 
 }  // namespace memshell::python

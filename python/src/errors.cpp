@@ -42,6 +42,7 @@ void bind_errors(py::module_& m) {
 Log python_warning_log() {
   return Log(
       [](LogLevel, const std::string& message) {
+        py::gil_scoped_acquire gil;  // the import may run without the GIL
         const py::object category = py::module_::import("memshell.errors").attr("MemshellWarning");
         py::module_::import("warnings").attr("warn")(message, category, 2);
       },

@@ -111,7 +111,9 @@ PyMesh read(const std::string& path, bool remove_degenerate, bool check_self_int
   mesh::io::CleanOptions options;
   options.remove_degenerate = remove_degenerate;
   options.check_self_intersections = check_self_intersections;
-  mesh::io::ImportResult r = mesh::io::import_mesh(path, python_warning_log(), options);
+  const Log log = python_warning_log();
+  py::gil_scoped_release nogil;  // a large file takes a while; other threads go on
+  mesh::io::ImportResult r = mesh::io::import_mesh(path, log, options);
   return PyMesh{std::move(r.mesh), std::move(r.report)};
 }
 

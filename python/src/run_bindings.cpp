@@ -94,14 +94,19 @@ WorkerOutcome solve(const model::LoadedCase& loaded, scene::RunSettings settings
       std::unique_lock lock(mutex);
       if (cv.wait_for(lock, signal_poll, [&] { return done; })) break;
     }
-    if (stop.load() == 0 && PyErr_CheckSignals() != 0) {
-      // The KeyboardInterrupt (or whatever a Python signal handler raised) is replaced by
-      // the run's own "interrupted" result; the package raises memshell.Interrupted.
+    if (PyErr_CheckSignals() != 0) {
+      // The KeyboardInterrupt is replaced by the run's own "interrupted" result (the
+      // package raises memshell.Interrupted); what another Python signal handler raised is
+      // raised after the run. Once the stop is set, a second Ctrl-C is dropped: the run is
+      // already unwinding (within one factorisation), and its result is what the caller
+      // wants.
       if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
         PyErr_Clear();
-        w.keyboard_interrupt = true;
-      } else {
+        if (stop.load() == 0) w.keyboard_interrupt = true;
+      } else if (!w.callback_error) {
         w.callback_error.emplace();
+      } else {
+        PyErr_Clear();
       }
       stop.store(SIGINT);
     }

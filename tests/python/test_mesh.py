@@ -1,5 +1,7 @@
 """memshell.Mesh: files, arrays, generators, info (against `memshell mesh info --json`),
 repair and write, and the refusals of meshes that cannot be used."""
+import warnings
+
 import numpy as np
 import pytest
 
@@ -169,3 +171,15 @@ def test_read_can_remove_degenerate_faces(in_tmp):
     with pytest.warns(memshell.MemshellWarning, match="face 4"):
         m = memshell.Mesh.read("degenerate.obj", remove_degenerate=True)
     assert m.face_count == 4 and m.vertex_count == 4
+
+
+def test_repairs_are_warnings_that_filters_can_turn_into_errors(in_tmp):
+    lines = ["v %g %g %g" % tuple(p) for p in TETRA_V]
+    lines += ["f %d %d %d" % tuple(f[::-1] + 1) for f in TETRA_F]  # inward
+    (in_tmp / "inward.obj").write_text("\n".join(lines) + "\n")
+    with pytest.warns(memshell.MemshellWarning, match="inward.obj: face 0: .*flipped"):
+        assert memshell.Mesh.read("inward.obj").info()["volume"] == pytest.approx(1 / 6)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(memshell.MemshellWarning):
+            memshell.Mesh.read("inward.obj")
