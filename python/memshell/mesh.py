@@ -116,30 +116,30 @@ def _spec(name: str, **options) -> Mesh:
 # left at None takes the generator's default. jitter (fraction of the shortest edge), flips
 # (fraction of interior edges) and seed perturb any of them.
 
-def icosphere(R: float = None, level: int = None, *, jitter=None, flips=None, seed=None) -> Mesh:
+def icosphere(R: Optional[float] = None, level: Optional[int] = None, *, jitter=None, flips=None, seed=None) -> Mesh:
     """Subdivided icosahedron on the sphere of radius R (default 1), 10*4^level + 2 vertices
     (default level 3)."""
     return _spec("icosphere", R=R, level=level, jitter=jitter, flips=flips, seed=seed)
 
 
-def cube_sphere(R: float = None, n: int = None, *, jitter=None, flips=None, seed=None) -> Mesh:
+def cube_sphere(R: Optional[float] = None, n: Optional[int] = None, *, jitter=None, flips=None, seed=None) -> Mesh:
     """Cube with an n x n grid per face (default 8) projected onto the sphere of radius R."""
     return _spec("cube_sphere", R=R, n=n, jitter=jitter, flips=flips, seed=seed)
 
 
-def torus(R: float = None, r: float = None, n: int = None, m: int = None, *, jitter=None,
+def torus(R: Optional[float] = None, r: Optional[float] = None, n: Optional[int] = None, m: Optional[int] = None, *, jitter=None,
           flips=None, seed=None) -> Mesh:
     """Torus of major radius R (default sqrt 2) and minor radius r (default 1), n x m grid."""
     return _spec("torus", R=R, r=r, n=n, m=m, jitter=jitter, flips=flips, seed=seed)
 
 
-def tube(R: float = None, L: float = None, h: float = None, *, jitter=None, flips=None,
+def tube(R: Optional[float] = None, L: Optional[float] = None, h: Optional[float] = None, *, jitter=None, flips=None,
          seed=None) -> Mesh:
     """Open cylinder of radius R and length L, edge length h; loops "bottom" and "top"."""
     return _spec("tube", R=R, L=L, h=h, jitter=jitter, flips=flips, seed=seed)
 
 
-def disk(R: float = None, h: float = None, h_outer: float = None, regular_rims: bool = None, *,
+def disk(R: Optional[float] = None, h: Optional[float] = None, h_outer: Optional[float] = None, regular_rims: Optional[bool] = None, *,
          jitter=None, flips=None, seed=None) -> Mesh:
     """Flat unstructured disk of radius R, edge length h (graded to h_outer at the rim);
     loop "outer"."""
@@ -147,14 +147,14 @@ def disk(R: float = None, h: float = None, h_outer: float = None, regular_rims: 
                  flips=flips, seed=seed)
 
 
-def annulus(r: float = None, R: float = None, h: float = None, h_outer: float = None,
-            regular_rims: bool = None, *, jitter=None, flips=None, seed=None) -> Mesh:
+def annulus(r: Optional[float] = None, R: Optional[float] = None, h: Optional[float] = None, h_outer: Optional[float] = None,
+            regular_rims: Optional[bool] = None, *, jitter=None, flips=None, seed=None) -> Mesh:
     """Flat annulus r <= |x| <= R, edge length h (graded to h_outer); loops "inner", "outer"."""
     return _spec("annulus", r=r, R=R, h=h, h_outer=h_outer, regular_rims=regular_rims,
                  jitter=jitter, flips=flips, seed=seed)
 
 
-def random_sphere(R: float = None, n: int = None, separation: float = None, *, jitter=None,
+def random_sphere(R: Optional[float] = None, n: Optional[int] = None, separation: Optional[float] = None, *, jitter=None,
                   flips=None, seed=None) -> Mesh:
     """Delaunay triangulation of n random points on the sphere of radius R."""
     return _spec("random_sphere", R=R, n=n, separation=separation, jitter=jitter, flips=flips,

@@ -44,3 +44,11 @@ def test_pip_install_of_the_checkout(tmp_path):
     version, path, area = out.split()
     assert version == memshell.__version__ and path.startswith(str(target))
     assert float(area) > 12.0
+
+
+def test_the_api_reference_is_the_docstrings():
+    # docs/reference/python-api.md is generated; a changed docstring must be regenerated.
+    p = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "tools", "python-api-doc"),
+                        "--check"], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=os.environ.get("PYTHONPATH", "")))
+    assert p.returncode == 0, p.stdout + p.stderr
