@@ -25,7 +25,13 @@ set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the memshell p
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 CONFIG QUIET)
-option(MEMSHELL_PYTHON "Build the Python package memshell (python/)" ${pybind11_FOUND})
+# Off by default in sanitizer builds: an instrumented module cannot be loaded by the
+# uninstrumented interpreter (the sanitizer runtime must come first).
+set(_memshell_python_default ${pybind11_FOUND})
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(_memshell_python_default OFF)
+endif()
+option(MEMSHELL_PYTHON "Build the Python package memshell (python/)" ${_memshell_python_default})
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
