@@ -4,7 +4,7 @@ python/memshell with the extension module it builds. Debian's setuptools drives 
 download is needed (without a pyproject.toml pip builds in the current environment), e.g.
 
     /usr/bin/python3 -m venv --system-site-packages env && env/bin/pip install .
-    MEMSHELL_BUILD_DIR=build/release /usr/bin/python3 -m pip install --target DIR .
+    MEMSHELL_BUILD_DIR=build/release /usr/bin/python3 -m pip install --target DIR .  # built
 """
 import os
 import re
@@ -27,19 +27,23 @@ class CMakeBuild(build_ext):
     """Configures and builds the module with CMake, then copies it where setuptools wants it."""
 
     def build_extension(self, ext):
-        # MEMSHELL_BUILD_DIR: an already configured build tree (e.g. build/release) whose
-        # module is built and taken as it is configured.
-        build = os.environ.get("MEMSHELL_BUILD_DIR") or os.path.join(ROOT, "build", "pip")
-        if not os.environ.get("MEMSHELL_BUILD_DIR"):
+        # MEMSHELL_BUILD_DIR: a build tree whose module is already built (e.g. build/release
+        # after tools/demo): taken as it is, nothing is configured or built.
+        build = os.environ.get("MEMSHELL_BUILD_DIR")
+        if not build:
+            build = os.path.join(ROOT, "build", "pip")
             subprocess.check_call(["cmake", "-S", ROOT, "-B", build, "-G", "Ninja",
                                    "-DCMAKE_BUILD_TYPE=Release", "-DMEMSHELL_PYTHON=ON",
                                    "-DMEMSHELL_BUILD_TESTS=OFF",
                                    "-DMEMSHELL_BUILD_BENCHMARKS=OFF",
                                    "-DPython_EXECUTABLE=" + sys.executable])
-        subprocess.check_call(["cmake", "--build", build, "--target", "memshell_python",
-                               "-j", str(os.cpu_count() or 1)])
+            subprocess.check_call(["cmake", "--build", build, "--target", "memshell_python",
+                                   "-j", str(os.cpu_count() or 1)])
         package = os.path.join(build, "python", "memshell")
         built = [f for f in os.listdir(package) if f.startswith("_core") and f.endswith(".so")]
+        if not built:
+            raise RuntimeError("no memshell/_core module in " + package + ": build it first "
+                               "(cmake --build " + build + " --target memshell_python)")
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
         shutil.copyfile(os.path.join(package, built[0]), target)
