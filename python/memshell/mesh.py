@@ -72,6 +72,16 @@ class Mesh:
         """Named boundary loops ("outer", "inner", "bottom", "top"), each by one vertex."""
         return self._m.named_loops
 
+    @property
+    def group_names(self) -> list:
+        """Names of the face groups (OBJ "g" groups), for region selectors; [] if none."""
+        return self._m.group_names
+
+    @property
+    def face_groups(self) -> np.ndarray:
+        """(m,) index into group_names per face (empty when the mesh has no groups)."""
+        return self._m.face_groups
+
     def info(self) -> dict:
         """Topology, quality and import problems: the fields of ``memshell mesh info --json``
         (vertices, faces, edges, boundary_loops, components, genus, euler_characteristic,

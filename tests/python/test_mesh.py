@@ -183,3 +183,16 @@ def test_repairs_are_warnings_that_filters_can_turn_into_errors(in_tmp):
         warnings.simplefilter("error")
         with pytest.raises(memshell.MemshellWarning):
             memshell.Mesh.read("inward.obj")
+
+
+def test_face_groups_of_an_obj_file(in_tmp):
+    lines = ["v %g %g %g" % tuple(p) for p in TETRA_V]
+    lines += ["g base", "f 1 3 2", "g sides"]
+    lines += ["f %d %d %d" % tuple(f + 1) for f in TETRA_F[1:]]
+    (in_tmp / "groups.obj").write_text("\n".join(lines) + "\n")
+    m = memshell.Mesh.read("groups.obj")
+    assert sorted(m.group_names) == ["base", "sides"]
+    names = [m.group_names[g] for g in m.face_groups]
+    assert sorted(names) == ["base", "sides", "sides", "sides"]
+    assert memshell.icosphere(level=1).group_names == []
+    assert len(memshell.icosphere(level=1).face_groups) == 0

@@ -177,3 +177,11 @@ def test_dataframe_needs_pandas():
         df = r.dataframe()
         assert list(df["energy.total"]) == [s["energy"]["total"] for s in r.steps]
     assert "converged" in repr(r)
+
+
+def test_verbose_prints_the_runs_log(capfd):
+    memshell.run(DEMO, threads=1)
+    assert capfd.readouterr().err == ""
+    memshell.run(DEMO, threads=1, verbose=True)
+    err = capfd.readouterr().err
+    assert "scene: " in err and "step 1/6" in err and "step 6/6" in err
