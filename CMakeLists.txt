@@ -18,6 +18,20 @@ endif()
 
 option(MEMSHELL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MEMSHELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python package (python/): ON when pybind11 is installed. The interpreter is Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise (its numpy and pytest are the
+# python3-* packages).
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the memshell package")
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+# Off by default in sanitizer builds: an instrumented module cannot be loaded by the
+# uninstrumented interpreter (the sanitizer runtime must come first).
+set(_memshell_python_default ${pybind11_FOUND})
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(_memshell_python_default OFF)
+endif()
+option(MEMSHELL_PYTHON "Build the Python package memshell (python/)" ${_memshell_python_default})
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -107,6 +121,13 @@ add_executable(memshell ${MEMSHELL_CLI_SOURCES})
 memshell_include_root(memshell_cli cli MEMSHELL_CLI_ROOT)
 target_include_directories(memshell PRIVATE ${MEMSHELL_CLI_ROOT})
 target_link_libraries(memshell PRIVATE memshell_driver CLI11::CLI11)
+
+if(MEMSHELL_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "MEMSHELL_PYTHON needs pybind11 (tools/setup-deps installs pybind11-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(MEMSHELL_BUILD_TESTS)
   enable_testing()
