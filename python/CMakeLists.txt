@@ -7,7 +7,7 @@
 
 file(GLOB MEMSHELL_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(memshell_python MODULE NO_EXTRAS ${MEMSHELL_PYTHON_SOURCES})
-target_link_libraries(memshell_python PRIVATE memshell_scene)
+target_link_libraries(memshell_python PRIVATE memshell_driver)
 target_include_directories(memshell_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(MEMSHELL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(memshell_python PROPERTIES

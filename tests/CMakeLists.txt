@@ -71,7 +71,7 @@ memshell_stage_tests(core core memshell_core unit)
 memshell_stage_tests(axisymmetric axisymmetric memshell_axisymmetric unit
   VALIDATION cross_check_test.cpp budding_branch_test.cpp)
 # The 1D solver against the 3D runs of the same case files (run_case, axisymmetric_case).
-target_link_libraries(test_axisymmetric_validation PRIVATE memshell_scene)
+target_link_libraries(test_axisymmetric_validation PRIVATE memshell_driver)
 memshell_stage_tests(mesh mesh memshell_mesh unit)
 memshell_stage_tests(mesh_io mesh/io memshell_mesh_io unit)
 memshell_stage_tests(discretisation discretisation memshell_discretisation unit)

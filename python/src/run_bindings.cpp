@@ -1,4 +1,4 @@
-// memshell._core.run: scene::run_case on a worker thread while the calling thread, holding
+// memshell._core.run: driver::run_case on a worker thread while the calling thread, holding
 // the GIL only between waits, watches for Ctrl-C. Python's own SIGINT handler only marks the
 // signal; PyErr_CheckSignals() turns the mark into KeyboardInterrupt on the main thread,
 // and that sets the run's stop flag (RunSettings::stop), so the run drops the step being
@@ -22,7 +22,7 @@
 #include "json_convert.h"
 #include "memshell/core/error.h"
 #include "memshell/output/run_directory.h"
-#include "memshell/scene/run_case.h"
+#include "memshell/driver/run_case.h"
 
 namespace memshell::python {
 
@@ -34,7 +34,7 @@ namespace fs = std::filesystem;
 /// within this time plus the run's own latency (at most one factorisation).
 constexpr auto signal_poll = std::chrono::milliseconds(50);
 
-py::dict progress_dict(const scene::RunProgress& p) {
+py::dict progress_dict(const driver::RunProgress& p) {
   py::dict d;
   d["step"] = p.step;
   d["steps"] = p.steps;
@@ -50,20 +50,20 @@ py::dict progress_dict(const scene::RunProgress& p) {
 /// What a solve on the worker thread left: its result or exception, and whether the
 /// progress callback raised.
 struct WorkerOutcome {
-  std::optional<scene::RunResult> result;
+  std::optional<driver::RunResult> result;
   std::exception_ptr error;
   std::optional<py::error_already_set> callback_error;
   bool keyboard_interrupt = false;
 };
 
 /// Runs the case on a worker thread; returns when it has finished.
-WorkerOutcome solve(const model::LoadedCase& loaded, scene::RunSettings settings, const Log& log,
+WorkerOutcome solve(const model::LoadedCase& loaded, driver::RunSettings settings, const Log& log,
                     const py::object& progress) {
   WorkerOutcome w;
   std::atomic<int> stop{0};
   settings.stop = StopToken(&stop);
   if (!progress.is_none())
-    settings.progress = [&](const scene::RunProgress& p) {
+    settings.progress = [&](const driver::RunProgress& p) {
       py::gil_scoped_acquire gil;
       if (stop.load() != 0) return;
       try {
@@ -80,7 +80,7 @@ WorkerOutcome solve(const model::LoadedCase& loaded, scene::RunSettings settings
   bool done = false;
   std::thread worker([&] {
     try {
-      w.result = scene::run_case(loaded, settings, log);
+      w.result = driver::run_case(loaded, settings, log);
     } catch (...) {
       w.error = std::current_exception();
     }
@@ -118,7 +118,7 @@ WorkerOutcome solve(const model::LoadedCase& loaded, scene::RunSettings settings
 py::dict run(const py::handle& case_, const std::string& out, int threads,
              const py::object& progress, bool overwrite, bool verbose, std::size_t max_steps) {
   const model::LoadedCase loaded = loaded_case(case_);  // a copy: the caller may change its case
-  scene::RunSettings settings;
+  driver::RunSettings settings;
   settings.threads = threads > 0 ? threads : loaded.model.solver.threads;
   settings.quiet = !verbose;
   settings.max_steps = max_steps;

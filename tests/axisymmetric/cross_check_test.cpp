@@ -21,12 +21,17 @@
 
 #include "memshell/core/log.h"
 #include "memshell/scene/axisymmetric_case.h"
-#include "memshell/scene/axisymmetric_run.h"
+#include "memshell/driver/axisymmetric_run.h"
+#include "memshell/driver/run_case.h"
 #include "memshell/scene/case_file.h"
-#include "memshell/scene/run_case.h"
 
 namespace memshell::scene {
 namespace {
+
+using driver::RunResult;
+using driver::RunSettings;
+using driver::run_axisymmetric;
+using driver::run_case;
 
 namespace fs = std::filesystem;
 

@@ -56,7 +56,7 @@ struct RunOptions {
   std::string resume;  ///< directory of an earlier run to continue
   double max_memory_bytes = 0;
   bool overwrite = false;  ///< the run's files replace earlier results, whatever the outcome
-  bool axisymmetric = false;  ///< solve with the 1D stage (scene/axisymmetric_run.h)
+  bool axisymmetric = false;  ///< solve with the 1D stage (driver/axisymmetric_run.h)
 };
 int run(const RunOptions& o);
 
