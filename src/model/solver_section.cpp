@@ -75,8 +75,11 @@ SectionSchema solver_schema() {
                "`constraints.area = \"local\"`): each control point moves along its unit normal, "
                "normals frozen per solve and re-computed over passes until a pass starts in "
                "equilibrium to √tolerance (replaces the stabilisation passes; μ may be 0). "
-               "docs/solver.md \"Normal-only updates on closed surfaces\"",
-       .allowed = {"full", "normal"}},
+               "docs/solver.md \"Normal-only updates on closed surfaces\"; `gauge`: Newton on "
+               "every free dof with the mesh gauge (control points at the tangential centroids "
+               "of their neighbours) instead of the shear stabilisation (docs/solver.md \"The "
+               "mesh gauge\")",
+       .allowed = {"full", "normal", "gauge"}},
       {.name = "normals",
        .kinds = kind_string,
        .default_value = "\"limit\"",
@@ -107,8 +110,10 @@ SolverSettings parse_solver(const Section& s) {
   k.eigenvalues = s.integer("eigenvalues");
   k.locate_critical = s.boolean("locate_critical");
   k.inertia_control = s.boolean("inertia_control");
-  k.update = s.string("update") == "normal" ? SolverSettings::Update::normal
-                                             : SolverSettings::Update::full;
+  const std::string update = s.string("update");
+  k.update = update == "normal"  ? SolverSettings::Update::normal
+             : update == "gauge" ? SolverSettings::Update::gauge
+                                 : SolverSettings::Update::full;
   k.normals = s.string("normals") == "control" ? SolverSettings::Normals::control
                                                 : SolverSettings::Normals::limit;
   k.normal_passes = s.integer("normal_passes");

@@ -37,6 +37,7 @@
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/checkpoint.h"
 #include "memshell/scene/measures.h"
+#include "memshell/assembly/mesh_gauge.h"
 #include "memshell/scene/normal_subspace.h"
 #include "memshell/scene/scene.h"
 #include "memshell/scene/step_stability.h"
@@ -315,6 +316,14 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
           c.solver.normals == SolverSettings::Normals::control ? NormalSource::control
                                                                : NormalSource::limit,
           c.solver.normal_passes, c.file, c.line("solver.update"), newton_log));
+    std::unique_ptr<assembly::MeshGauge> gauge;
+    if (c.solver.update == SolverSettings::Update::gauge) {
+      gauge = std::make_unique<assembly::MeshGauge>(scene.surface().control_mesh(),
+                                                    scene.assembler());
+      newton.set_gauge(gauge.get());
+      log.info("mesh gauge: " + std::to_string(gauge->gauged_count()) +
+               " control points held at the tangential centroids of their neighbours");
+    }
     if (c.solver.update == SolverSettings::Update::normal && c.solver.stability)
       log.warning(c.file + ": solver.update = \"normal\" with solver.stability: "
                   "negative_eigenvalues is the inertia of the normal (reduced) problem, but the "

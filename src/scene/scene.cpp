@@ -210,7 +210,12 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     pressure_ = p.get();
     bind(std::move(p));
   }
-  {
+  if (c.solver.update == SolverSettings::Update::gauge) {
+    // The mesh gauge (assembly/mesh_gauge.h) places the control points instead: no
+    // stabilisation term, nothing to re-reference.
+    mu_ = 0.0;
+    stab_follows_ = false;
+  } else {
     const double h2 = h_ * h_;
     // A tension gamma A has an indefinite in-plane Hessian (shear lowers the area at second
     // order), of size gamma: mu below gamma leaves shear modes unstable and Newton needs
@@ -785,7 +790,7 @@ void Scene::apply(const SceneParameters& p) {
 }
 
 void Scene::set_reference_configuration(const Eigen::MatrixX3d& x) {
-  if (stab_follows_) stabilisation_->set_previous_configuration(x);
+  if (stab_follows_ && stabilisation_) stabilisation_->set_previous_configuration(x);
   if (projection_) projection_->set_base(x, control_mesh_normals(surface_->control_mesh(), x));
 }
 

@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "memshell/core/error.h"
+
 namespace memshell::solver {
 
 namespace {
@@ -107,8 +109,11 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
   const double tau_floor = options.minimum_shift * scale;
   bool saw_singular = false;
 
+  last_factor_ = LastFactor::none;
   auto finish = [&](const Schur& sc, double tau, int reduced_neg, bool first_try) {
     sol.ok = true;
+    last_kinv_c_ = sc.y.rightCols(m);
+    if (m > 0) last_schur_.compute(sc.s);
     sol.shift = tau;
     sol.reduced_negative = reduced_neg;
     if (m == 0) {
@@ -166,6 +171,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
           sol.failure = "singular";
           break;
         }
+        last_factor_ = LastFactor::llt;
         finish(sc, tau, 0, first_try);
         break;
       }
@@ -196,6 +202,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     }
     const int reduced = f.inertia().negative - sc.negative;
     if (!options.inertia_control || reduced == 0) {
+      last_factor_ = LastFactor::ldlt;
       finish(sc, tau, reduced, first_try);
       break;
     }
@@ -206,10 +213,25 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
   return sol;
 }
 
+void KktSolver::resolve(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c,
+                        Eigen::VectorXd& dx, Eigen::VectorXd& dlambda) const {
+  MEMSHELL_ASSERT(last_factor_ != LastFactor::none, "resolve without an accepted solve");
+  const Eigen::VectorXd y =
+      last_factor_ == LastFactor::llt ? llt_.solve(r_x) : ldlt_->solve(r_x);
+  if (last_kinv_c_.cols() == 0) {
+    dx = -y;
+    dlambda.resize(0);
+    return;
+  }
+  dlambda = last_schur_.solve(r_c - last_kinv_c_.transpose() * r_x);
+  dx = -y - last_kinv_c_ * dlambda;
+}
+
 KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
                                    const Eigen::MatrixXd& r_x, const Eigen::MatrixXd& r_c,
                                    double singular_tolerance) {
   const auto t0 = std::chrono::steady_clock::now();
+  last_factor_ = LastFactor::none;
   KktColumns out;
   const int m = static_cast<int>(c.cols());
   const int q = static_cast<int>(r_x.cols());
@@ -296,6 +318,7 @@ ConstrainedInertia KktSolver::constrained_inertia(const Eigen::VectorXd& k_value
                                                   const Eigen::MatrixXd& c,
                                                   double singular_tolerance) {
   ConstrainedInertia out;
+  last_factor_ = LastFactor::none;
   const int m = static_cast<int>(c.cols());
   // PD fast path: LL^T succeeds => neg(K) = 0 and S PD, so the reduced Hessian is PD.
   if (try_llt_first(0.0)) {

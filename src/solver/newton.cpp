@@ -1,5 +1,7 @@
 #include "memshell/solver/newton.h"
 
+#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -56,7 +58,8 @@ NewtonSolver::NewtonSolver(const assembly::Assembler& assembler, NewtonOptions o
       trial_(assembler.make_values()) {}
 
 NewtonSolver::Residual NewtonSolver::residual(const assembly::State& s,
-                                              const assembly::SystemValues& v) const {
+                                              const assembly::SystemValues& v,
+                                              const GaugeValues* g) const {
   Residual r;
   const int m = assembler_.constraint_count();
   r.r_x = v.gradient;
@@ -65,13 +68,125 @@ NewtonSolver::Residual NewtonSolver::residual(const assembly::State& s,
     r.r_x += s.multipliers[k] * v.constraint_gradients.col(k);
     r.r_c[k] = v.constraint_values[k] - assembler_.constraint_target(k);
   }
-  r.full_norm = std::sqrt(r.r_x.squaredNorm() + r.r_c.squaredNorm());
+  if (gauge_ && g) {
+    gauge_->add_transpose_product(g->jacobian, s.gauge, r.r_x);
+    r.r_g = g->c;
+  }
+  r.full_norm = std::sqrt(r.r_x.squaredNorm() + r.r_c.squaredNorm() + r.r_g.squaredNorm());
   r.norm = r.full_norm;
   if (subspace_.basis) {
     subspace_.basis->reduce(r.r_x, r.r_s);
     r.norm = std::sqrt(r.r_s.squaredNorm() + r.r_c.squaredNorm());
   }
   return r;
+}
+
+namespace {
+/// Mean |K_ii| over the diagonal entries of an upper-triangular CSC matrix (pN/nm).
+double mean_abs_diagonal(const assembly::SparsePattern& p, const Eigen::VectorXd& v) {
+  double sum = 0.0;
+  int count = 0;
+  for (int j = 0; j < p.size; ++j) {
+    const int end = p.column_starts[j + 1];
+    if (end > p.column_starts[j] && p.row_indices[end - 1] == j) {
+      sum += std::abs(v[end - 1]);
+      ++count;
+    }
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+}  // namespace
+
+void NewtonSolver::assemble_at(const assembly::State& s, const assembly::AssemblyRequest& request,
+                               bool gauge_jacobian, assembly::SystemValues& v, GaugeValues& g) {
+  assembler_.assemble(s, request, v);
+  if (!gauge_) return;
+  if (gauge_scale_ == 0.0 && request.hessian) {
+    // The rows' scale only conditions the system (mesh_gauge.h): that of the Hessian's
+    // diagonal, so the bordered matrix is balanced; fixed once, so that every solve of a
+    // run poses the same rows.
+    gauge_scale_ = mean_abs_diagonal(assembler_.pattern(), v.hessian);
+    if (!(gauge_scale_ > 0.0) || !std::isfinite(gauge_scale_)) gauge_scale_ = 1.0;
+  }
+  const double kappa = gauge_scale_ > 0.0 ? gauge_scale_ : 1.0;
+  gauge_->evaluate(s.x, kappa, g.c, gauge_jacobian ? &g.jacobian : nullptr, &s.gauge,
+                   request.hessian ? &v.hessian : nullptr);
+}
+
+void NewtonSolver::augment_hessian() {
+  // rho J^T J lifts every direction the gauge rows see far above the Hessian's scale, so
+  // that K + rho J^T J is positive definite exactly where K is on the gauge manifold (and
+  // the inertia of the constrained problem is that of K + rho J^T J with the global
+  // constraints); rho = 100 max K_ii / max (J^T J)_ii keeps the Schur complement of the
+  // gauge rows within 1 % of I / rho, so its CG converges in a few iterations.
+  const double kmax = std::max(mean_abs_diagonal(assembler_.pattern(), values_.hessian), 1e-300);
+  const double gmax = gauge_->gram_diagonal_max(gauge_values_.jacobian);
+  const double omega = std::getenv("MEMSHELL_GAUGE_RHO") ? std::atof(std::getenv("MEMSHELL_GAUGE_RHO")) : 100.0;
+  gauge_rho_ = gmax > 0.0 ? omega * kmax / gmax : 0.0;
+  gauge_hessian_ = values_.hessian;
+  gauge_->add_gram(gauge_values_.jacobian, gauge_rho_, gauge_hessian_);
+}
+
+KktSolution NewtonSolver::gauge_step(const Residual& r, const KktOptions& linear,
+                                     Eigen::VectorXd& deta) {
+  // The bordered system [K C J^T; C^T 0 0; J 0 0] (dx, dl, deta) = -(r_x, r_c, c) is, row 1
+  // plus rho J^T times row 3, the same as [K + rho J^T J, C, J^T; ...] with r_x + rho J^T c:
+  //  1. factorise K_rho = K + rho J^T J (with the global constraints' Schur complement and
+  //     the inertia control of KktSolver) and solve for (dx0, dl0) with deta = 0;
+  //  2. the gauge rows then ask J dx = -c, i.e. S deta = c + J dx0 with S = J M J^T, M the
+  //     x block of the inverse of [K_rho C; C^T 0] (symmetric positive semi-definite where
+  //     K_rho is positive definite on null(C^T)); S is close to I / rho, so preconditioned
+  //     CG converges in a few iterations, each one resolve() with the same factorisation;
+  //  3. dx = dx0 - M J^T deta.
+  augment_hessian();
+  Eigen::VectorXd rhs = r.r_x;
+  gauge_->add_transpose_product(gauge_values_.jacobian, gauge_rho_ * r.r_g, rhs);
+  KktSolution step = kkt_.solve(gauge_hessian_, values_.constraint_gradients, rhs, r.r_c, linear);
+  deta = Eigen::VectorXd::Zero(gauge_->rows());
+  if (!step.ok) return step;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::VectorXd zero_c = Eigen::VectorXd::Zero(r.r_c.size());
+  const int n = assembler_.free_dof_count();
+  // S v = J M J^T v, through one resolve: the step of right-hand side (J^T v, 0) is -M J^T v.
+  auto apply_s = [&](const Eigen::VectorXd& v, Eigen::VectorXd& sv, Eigen::VectorXd& dx,
+                     Eigen::VectorXd& dl) {
+    Eigen::VectorXd jt = Eigen::VectorXd::Zero(n);
+    gauge_->add_transpose_product(gauge_values_.jacobian, v, jt);
+    kkt_.resolve(jt, zero_c, dx, dl);
+    gauge_->multiply(gauge_values_.jacobian, -dx, sv);
+  };
+  Eigen::VectorXd b;
+  gauge_->multiply(gauge_values_.jacobian, step.dx, b);
+  b += r.r_g;
+  const double b_norm = b.norm();
+  Eigen::VectorXd res = b, z = gauge_rho_ * res, p = z, sp, dx, dl;
+  double rz = res.dot(z);
+  for (int it = 0; it < 100 && res.norm() > 1e-13 * b_norm; ++it) {
+    apply_s(p, sp, dx, dl);
+    const double psp = p.dot(sp);
+    if (!(psp > 0.0)) break;  // S is not definite along p: keep what converged
+    const double a = rz / psp;
+    deta += a * p;
+    res -= a * sp;
+    z = gauge_rho_ * res;
+    const double rz_new = res.dot(z);
+    p = z + (rz_new / rz) * p;
+    rz = rz_new;
+  }
+  // dx = dx0 + (the step of right-hand side J^T deta), dl likewise.
+  Eigen::VectorXd jt = Eigen::VectorXd::Zero(n);
+  gauge_->add_transpose_product(gauge_values_.jacobian, deta, jt);
+  kkt_.resolve(jt, zero_c, dx, dl);
+  step.dx += dx;
+  if (dl.size() > 0) step.dlambda += dl;
+  step.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return step;
+}
+
+void NewtonSolver::set_gauge(assembly::MeshGauge* gauge) {
+  MEMSHELL_ASSERT(!gauge || !subspace_.basis, "the mesh gauge does not combine with a subspace");
+  gauge_ = gauge;
+  gauge_scale_ = 0.0;
 }
 
 void NewtonSolver::reduce_system() {
@@ -134,8 +249,9 @@ double NewtonSolver::residual_norm(const assembly::State& s) {
   assembler_.apply_fixed(t.x);
   if (t.multipliers.size() != assembler_.constraint_count())
     t.multipliers = Eigen::VectorXd::Zero(assembler_.constraint_count());
-  assembler_.assemble(t, assembly::AssemblyRequest{true, false}, trial_);
-  return residual(t, trial_).full_norm;
+  if (gauge_ && t.gauge.size() != gauge_->rows()) t.gauge = Eigen::VectorXd::Zero(gauge_->rows());
+  assemble_at(t, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
+  return residual(t, trial_, &gauge_trial_).full_norm;
 }
 
 NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
@@ -146,6 +262,9 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
   assembly::State current = state;
   assembler_.apply_fixed(current.x);
   if (current.multipliers.size() != m) current.multipliers = Eigen::VectorXd::Zero(m);
+  // The gauge's frames follow the start of every solve (its multipliers carried over).
+  if (gauge_) gauge_->set_frames(current.x, current.gauge);
+  GaugeValues* const gv = gauge_ ? &gauge_values_ : nullptr;
 
   auto fail = [&](NewtonStatus status, std::string message) {
     result.status = status;
@@ -157,13 +276,13 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
   };
 
   const assembly::AssemblyRequest full{true, true};
-  assembler_.assemble(current, full, values_);
+  assemble_at(current, full, true, values_, gauge_values_);
   if (!current.x.allFinite() || !current.multipliers.allFinite() ||
       !finite_values(values_, true)) {
     result.energy = values_.energy;
     return fail(NewtonStatus::nan_detected, "non-finite state, energy, gradient or Hessian at the start");
   }
-  Residual r = residual(current, values_);
+  Residual r = residual(current, values_, gv);
   const double ref = std::max({r.norm, o.residual_scale, values_.force_scale,
                                std::numeric_limits<double>::min()});
   result.reference_residual = ref;
@@ -203,6 +322,9 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
           reduce_system();
           result.inertia =
               reduced_kkt_->constrained_inertia(reduced_hessian_, reduced_constraints_);
+        } else if (gauge_) {
+          augment_hessian();
+          result.inertia = kkt_.constrained_inertia(gauge_hessian_, values_.constraint_gradients);
         } else {
           result.inertia =
               kkt_.constrained_inertia(values_.hessian, values_.constraint_gradients);
@@ -226,6 +348,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
 
     // Newton step (in the subspace: solve for ds, then du = N ds).
     KktSolution step;
+    Eigen::VectorXd deta;  // the gauge multipliers' step
     KktOptions linear = o.linear;
     if (o.trust_region) linear.minimum_shift = tr_shift;
     if (subspace_.basis) {
@@ -235,13 +358,15 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
         const Eigen::VectorXd ds = std::move(step.dx);
         subspace_.basis->expand(ds, step.dx);
       }
+    } else if (gauge_) {
+      step = gauge_step(r, linear, deta);
     } else {
       step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, linear);
     }
     if (!step.ok)
       return fail(NewtonStatus::singular, "linear system " + step.failure + " at iteration " +
                                               std::to_string(it));
-    if (!step.dx.allFinite() || !step.dlambda.allFinite())
+    if (!step.dx.allFinite() || !step.dlambda.allFinite() || !deta.allFinite())
       return fail(NewtonStatus::nan_detected, "non-finite Newton step at iteration " + std::to_string(it));
     double scale = 1.0;
     const double dx_inf = step.dx.lpNorm<Eigen::Infinity>();
@@ -250,19 +375,26 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     // Line search on the merit function (header comment).
     const double e0 = values_.energy.total;
     const double slope = values_.gradient.dot(step.dx) * scale;  // dE/dalpha at alpha = 0
-    const bool energy_merit = m == 0 && slope < 0.0;
+    const bool constrained = m > 0 || gauge_;
+    const bool energy_merit = !constrained && slope < 0.0;
     // With constraints: the augmented Lagrangian phi = E + lambda^T c + rho/2 |c|^2,
     // c = G - G0, along (dx, dlambda). Its slope at alpha = 0 is
     //     D = r_x^T dx + c^T dlambda + rho (C c)^T dx = a - rho |c|^2   (C^T dx = -c),
     // so rho >= 2a / |c|^2 makes the step a descent direction (Nocedal & Wright 2006,
     // sec. 18.3 and 17.3); rho never decreases within a solve.
-    const bool lagrangian_merit = m > 0 && o.linear.inertia_control;
+    // The gauge rows are constraints like the others: eta^T c + rho/2 |c|^2 in phi.
+    const bool lagrangian_merit = constrained && o.linear.inertia_control;
     double phi0 = 0.0, phi_slope = 0.0;
     if (lagrangian_merit) {
-      const double a = (r.r_x.dot(step.dx) + r.r_c.dot(step.dlambda)) * scale;
-      const double cc = r.r_c.squaredNorm();
+      double a = (r.r_x.dot(step.dx) + r.r_c.dot(step.dlambda)) * scale;
+      double cc = r.r_c.squaredNorm();
+      if (gauge_) {
+        a += r.r_g.dot(deta) * scale;
+        cc += r.r_g.squaredNorm();
+      }
       if (a > 0.0 && cc > 0.0) penalty = std::max(penalty, 2.0 * a / (cc * scale));
       phi0 = e0 + current.multipliers.dot(r.r_c) + 0.5 * penalty * cc;
+      if (gauge_) phi0 += current.gauge.dot(r.r_g);
       phi_slope = a - penalty * cc * scale;
     }
     auto merit = [&](const assembly::State& s, const assembly::SystemValues& v) {
@@ -271,6 +403,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
         const double ck = v.constraint_values[k] - assembler_.constraint_target(k);
         phi += s.multipliers[k] * ck + 0.5 * penalty * ck * ck;
       }
+      if (gauge_) phi += s.gauge.dot(gauge_trial_.c) + 0.5 * penalty * gauge_trial_.c.squaredNorm();
       return phi;
     };
     double alpha = scale;
@@ -281,9 +414,9 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     // a term like sqrt(1 + d^2) - 1 is absolute, not relative to E): then a trial is judged
     // by the residual norm instead.
     auto residual_decreases = [&](const assembly::State& t) {
-      assembler_.assemble(t, assembly::AssemblyRequest{true, false}, trial_);
+      assemble_at(t, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
       return finite_values(trial_, false) &&
-             residual(t, trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm;
+             residual(t, trial_, &gauge_trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm;
     };
     // The merit at a trial state (energy-only assembly into trial_); NaN where it is not
     // finite. Used only where the step descends the merit (energy or augmented Lagrangian).
@@ -291,7 +424,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     const double f0 = energy_merit ? e0 : phi0;
     const double d0 = energy_merit ? slope : phi_slope;
     auto merit_at = [&](const assembly::State& t) {
-      assembler_.assemble_energy(t, trial_);
+      assemble_at(t, assembly::AssemblyRequest{false, false}, false, trial_, gauge_trial_);
       const double f = energy_merit ? trial_.energy.total : merit(t, trial_);
       return std::isfinite(f) && trial_.constraint_values.allFinite()
                  ? f
@@ -311,6 +444,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
       trial.x = current.x;
       assembler_.add_to_free(step.dx, scale, trial.x);
       trial.multipliers = current.multipliers + scale * step.dlambda;
+      if (gauge_) trial.gauge = current.gauge + scale * deta;
       double rho = -1.0;
       if (descent) {
         const double f = merit_at(trial);
@@ -323,10 +457,10 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
             rho = (f0 - f) / pred;
         }
       } else {  // root finding (no inertia control): the residual must fall
-        assembler_.assemble(trial, assembly::AssemblyRequest{true, false}, trial_);
+        assemble_at(trial, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
         if (finite_values(trial_, false)) {
           any_finite = true;
-          rho = residual(trial, trial_).norm < r.norm ? 1.0 : -1.0;
+          rho = residual(trial, trial_, &gauge_trial_).norm < r.norm ? 1.0 : -1.0;
         }
       }
       // Shrink: tau from 1e-3 max |K_ii| (Marquardt's start), then by nu = 4, 8, 16, ...
@@ -362,6 +496,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
       trial.x = current.x;
       assembler_.add_to_free(step.dx, alpha, trial.x);
       trial.multipliers = current.multipliers + alpha * step.dlambda;
+      if (gauge_) trial.gauge = current.gauge + alpha * deta;
       if (!o.line_search) {
         accepted = trial.x.allFinite();
         break;
@@ -382,10 +517,10 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
           }
         }
       } else {
-        assembler_.assemble(trial, assembly::AssemblyRequest{true, false}, trial_);
+        assemble_at(trial, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
         if (finite_values(trial_, false)) {
           any_finite = true;
-          const double rn = residual(trial, trial_).norm;
+          const double rn = residual(trial, trial_, &gauge_trial_).norm;
           if (rn <= (1.0 - o.armijo * alpha / scale) * r.norm) {
             accepted = true;
             break;
@@ -406,12 +541,12 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
                     it, alpha);
       return fail(o.line_search ? NewtonStatus::line_search_failed : NewtonStatus::nan_detected, buf);
     }
-    assembler_.assemble(trial, full, values_);
+    assemble_at(trial, full, true, values_, gauge_values_);
     if (!finite_values(values_, true))
       return fail(NewtonStatus::nan_detected,
                   "non-finite gradient or Hessian after the step of iteration " + std::to_string(it));
     current = std::move(trial);
-    r = residual(current, values_);
+    r = residual(current, values_, gv);
     row = NewtonIteration{};
     row.step_length = alpha;
     row.step_norm = alpha * dx_inf;

@@ -20,6 +20,9 @@ struct State {
   /// energy / quantity: pN/nm for an area constraint (a tension), pN/nm^2 for a volume
   /// constraint (a pressure). Sign: L = E + sum_k lambda_k (G_k - G_k0).
   Eigen::VectorXd multipliers;
+  /// Multipliers of the mesh gauge's rows (assembly/mesh_gauge.h; empty without a gauge),
+  /// in the tangent frames of the solve that made them (pN per pN of row value).
+  Eigen::VectorXd gauge;
 };
 
 }  // namespace memshell::assembly

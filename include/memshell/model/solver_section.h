@@ -25,7 +25,7 @@ struct SolverSettings {
   /// Newton update: full (every free dof) or normal (closed surfaces: each control point
   /// along its unit normal, re-chosen per pass; docs/solver.md "Normal-only updates on
   /// closed surfaces").
-  enum class Update { full, normal };
+  enum class Update { full, normal, gauge };
   Update update = Update::full;
   /// update = normal: the normals, limit-surface (limit masks) or area-weighted control mesh.
   enum class Normals { limit, control };

@@ -46,6 +46,7 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/Dense>
 
 #include "memshell/assembly/sparse_pattern.h"
 #include "memshell/core/stop_token.h"
@@ -133,6 +134,12 @@ class KktSolver {
                     const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c,
                     const KktOptions& options);
 
+  /// Another right-hand side of the system the last successful solve() accepted (same
+  /// factorisation, shift and Schur complement): [K + tau I, C; C^T 0] [dx; dl] = -[r_x; r_c].
+  /// The other methods factorise again: call it before them.
+  void resolve(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c, Eigen::VectorXd& dx,
+               Eigen::VectorXd& dlambda) const;
+
   /// Root finding (no shift, no inertia control) for q right-hand sides at once:
   ///     [K C; C^T 0] [dx_j; dl_j] = -[r_x_j; r_c_j],   j = 0 .. q-1,
   /// with one factorisation of K (LL^T, or LDL^T if K is not positive definite) and one
@@ -166,6 +173,11 @@ class KktSolver {
   double next_shift_ = 0.0;         // where the next shift search starts
   double last_residual_ = 0.0;      // |(r_x, r_c)| of the last solve
   double indefinite_shift_ = -1.0;  // largest tau with K + tau I seen indefinite; < 0: none
+  // What resolve() needs of the last accepted solve: the factor, K^{-1} C and S.
+  enum class LastFactor { none, llt, ldlt };
+  LastFactor last_factor_ = LastFactor::none;
+  Eigen::MatrixXd last_kinv_c_;
+  Eigen::LDLT<Eigen::MatrixXd> last_schur_;
 };
 
 }  // namespace memshell::solver

@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "memshell/assembly/assembler.h"
+#include "memshell/assembly/mesh_gauge.h"
 #include "memshell/core/log.h"
 #include "memshell/core/stop_token.h"
 #include "memshell/solver/kkt_solver.h"
@@ -186,15 +187,36 @@ class NewtonSolver {
   /// its reduced pattern is analysed here). An empty basis switches back to full updates.
   void set_subspace(SubspaceUpdate update);
   bool has_subspace() const { return subspace_.basis != nullptr; }
+  /// Newton on the Lagrangian with the mesh gauge's rows (assembly/mesh_gauge.h) from now
+  /// on: unknowns (u, lambda, eta), with the gauge step solved through K + rho J^T J
+  /// (gauge_step). Not with a subspace. The gauge must outlive the solver; null switches it
+  /// off.
+  void set_gauge(assembly::MeshGauge* gauge);
+  bool has_gauge() const { return gauge_ != nullptr; }
 
  private:
   struct Residual {
     Eigen::VectorXd r_x, r_c;
+    Eigen::VectorXd r_g;  ///< the gauge rows c (with a gauge)
     Eigen::VectorXd r_s;  ///< N^T r_x (subspace passes only)
     double norm = 0.0;    ///< the tested norm (reduced with a subspace)
     double full_norm = 0.0;
   };
-  Residual residual(const assembly::State& s, const assembly::SystemValues& v) const;
+  /// The gauge's values at a state: rows c and their Jacobian.
+  struct GaugeValues {
+    Eigen::VectorXd c, jacobian;
+  };
+  Residual residual(const assembly::State& s, const assembly::SystemValues& v,
+                    const GaugeValues* g = nullptr) const;
+  /// Assembly at s, with the gauge's rows (and, with the Hessian, its eta-weighted Hessian
+  /// added to v.hessian) when there is a gauge; gauge_jacobian = false evaluates c only.
+  void assemble_at(const assembly::State& s, const assembly::AssemblyRequest& request,
+                   bool gauge_jacobian, assembly::SystemValues& v, GaugeValues& g);
+  /// The Newton step with the gauge rows (newton.cpp, gauge_step): dx, dlambda in the
+  /// returned solution, the gauge multipliers' step in deta.
+  KktSolution gauge_step(const Residual& r, const KktOptions& linear, Eigen::VectorXd& deta);
+  /// K + rho J^T J into gauge_hessian_ at values_ / gauge_values_ (rho chosen there).
+  void augment_hessian();
   /// One Newton solve (in the current subspace if there is one).
   NewtonResult solve_pass(assembly::State& state);
   /// N^T K N and N^T C of values_ into reduced_hessian_ / reduced_constraints_.
@@ -210,6 +232,11 @@ class NewtonSolver {
   std::unique_ptr<KktSolver> reduced_kkt_;
   Eigen::VectorXd reduced_hessian_;
   Eigen::MatrixXd reduced_constraints_;
+  assembly::MeshGauge* gauge_ = nullptr;
+  double gauge_scale_ = 0.0;  ///< kappa of the gauge rows (pN/nm), fixed at the first solve
+  double gauge_rho_ = 0.0;    ///< rho of the last augment_hessian
+  GaugeValues gauge_values_, gauge_trial_;
+  Eigen::VectorXd gauge_hessian_;
 };
 
 }  // namespace memshell::solver

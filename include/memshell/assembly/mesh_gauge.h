@@ -1,0 +1,99 @@
+#pragma once
+// The mesh gauge: where the control points sit along the surface.
+//
+// The Helfrich energy is invariant under reparametrisation, so in the continuum a tangential
+// motion of the material points changes nothing, and discretely the tangential placement of
+// the control points is a near-null direction of the Hessian (docs/solver.md, "The mesh
+// gauge"). The gauge fixes it by constraints that say nothing about the shape:
+//     c_i = kappa T_i^T g_i(x) = 0,   g_i the tangential umbrella (physics/tangential_umbrella.h)
+// at every gauged control point i: two rows per point, T_i = (t_1, t_2) an orthonormal
+// pair of tangent directions chosen at the start of a solve (set_frames). The equilibrium is
+// then a stationary point of the Lagrangian
+//     L = E + lambda^T (G - G0) + eta^T c
+// in x, lambda, eta: the energy is made stationary over the meshes whose control points are
+// at the tangential centroids of their neighbours, a manifold that contains every shape and
+// no second parametrisation of it. Three properties follow:
+//  - no modulus: c = 0 does not change when c is scaled (kappa, a row scale in pN/nm, only
+//    conditions the Newton system), so the answer depends on no numerical parameter;
+//  - symmetric and variational: the Newton system is a symmetric saddle-point matrix whose
+//    inertia measures stability on the constraint manifold (solver/kkt_solver.h);
+//  - rigid motions: L is invariant, so the 3-2-1 pins of a closed surface carry no
+//    reaction.
+// The choice of T_i selects two independent combinations of the three components of g_i
+// (whose normal component vanishes identically); any pair transverse to n_i gives the same
+// solution set, which is why the frames may be re-chosen between solves.
+//
+// Gauged control points: every control point of a closed surface; on an open one, the
+// non-ghost control points whose faces are all integrated (the interior of the real
+// surface) and that are not entirely held by a boundary condition. Rim and ghost control
+// points keep their full equilibrium equations (they carry the rim's position and slope).
+//
+// Storage: the Jacobian J = dc/du (rows x n_free) is kept as two rows per gauged point,
+// over the free dofs of its fan in ascending order. Both the eta-weighted Hessian of c and
+// the Gram matrix J^T J lie inside the Assembler's Hessian pattern (the control points of a
+// fan share a Loop element), so the Newton system's gauge part is added into the Hessian's
+// values (solver/newton.h: the gauge rows are solved through K + rho J^T J).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "memshell/assembly/assembler.h"
+#include "memshell/discretisation/control_mesh.h"
+
+namespace memshell::assembly {
+
+class MeshGauge {
+ public:
+  /// @param[in] control    the control mesh of the assembler's surface
+  /// @param[in] assembler  free dofs and Hessian pattern; must outlive this object
+  /// Throws InputError if the control mesh has a valence the kernel cannot take.
+  MeshGauge(const discretisation::ControlMesh& control, const Assembler& assembler);
+
+  /// Number of constraint rows (twice the number of gauged control points).
+  int rows() const { return static_cast<int>(2 * stencils_.size()); }
+  int gauged_count() const { return static_cast<int>(stencils_.size()); }
+
+  /// Choose the tangent frames at the control points x (n_control x 3) and express the
+  /// multipliers eta (rows, may be empty) in them: the tangential force sum_r eta_r t_r of
+  /// each point is kept, so a warm start survives the change of frame.
+  void set_frames(const Eigen::MatrixX3d& x, Eigen::VectorXd& eta);
+
+  /// The constraint values c (rows) at x with row scale kappa (pN/nm): c = kappa T^T g (pN).
+  /// @param[out] jacobian  if non-null: the values of J (jacobian_size()), block by row
+  /// @param[in]  eta       with hessian: the multipliers of the rows
+  /// @param[out] hessian   if non-null: sum_r eta_r d2c_r/du2 added to these Hessian values
+  ///                       (the Assembler's pattern order)
+  void evaluate(const Eigen::MatrixX3d& x, double kappa, Eigen::VectorXd& c,
+                Eigen::VectorXd* jacobian, const Eigen::VectorXd* eta,
+                Eigen::VectorXd* hessian) const;
+  int jacobian_size() const { return static_cast<int>(jacobian_free_.size()); }
+
+  /// r += J^T eta (n_free).
+  void add_transpose_product(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& eta,
+                             Eigen::Ref<Eigen::VectorXd> r) const;
+  /// out = J v (rows) for v over the free dofs.
+  void multiply(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& v,
+                Eigen::VectorXd& out) const;
+  /// The largest diagonal entry of J^T J.
+  double gram_diagonal_max(const Eigen::VectorXd& jacobian) const;
+  /// rho J^T J added to the Hessian values (the Assembler's pattern order).
+  void add_gram(const Eigen::VectorXd& jacobian, double rho, Eigen::VectorXd& hessian) const;
+
+ private:
+  struct Stencil {
+    int centre = 0;
+    std::vector<int> fan;       // neighbours, counter-clockwise, closed
+    std::vector<int> free;      // free index of each of the 3 (k + 1) fan coordinates, or -1
+    std::vector<int> order;     // fan coordinates with a free dof, by ascending free index
+    int jacobian_start = 0;     // first Jacobian value of row 2 s (row 2 s + 1 follows)
+    std::vector<int> hessian_slots;  // pattern position per (a, b) of order, a <= b, packed
+  };
+
+  const Assembler& assembler_;
+  std::vector<Stencil> stencils_;
+  std::vector<Eigen::Matrix<double, 3, 2>> frames_;
+  std::vector<int> jacobian_free_;  // free dof of each Jacobian value
+};
+
+}  // namespace memshell::assembly

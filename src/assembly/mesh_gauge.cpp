@@ -1,0 +1,184 @@
+#include "memshell/assembly/mesh_gauge.h"
+
+#include <algorithm>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "memshell/core/error.h"
+#include "memshell/mesh/connectivity.h"
+#include "memshell/physics/tangential_umbrella.h"
+
+namespace memshell::assembly {
+
+namespace {
+
+/// An orthonormal pair of directions perpendicular to the unit vector n: the coordinate
+/// axis least aligned with n, projected, and n times it.
+Eigen::Matrix<double, 3, 2> tangent_frame(const Eigen::Vector3d& n) {
+  int axis = 0;
+  n.cwiseAbs().minCoeff(&axis);
+  Eigen::Vector3d t1 = Eigen::Vector3d::Unit(axis);
+  t1 = (t1 - n * n.dot(t1)).normalized();
+  Eigen::Matrix<double, 3, 2> t;
+  t.col(0) = t1;
+  t.col(1) = n.cross(t1);
+  return t;
+}
+
+}  // namespace
+
+MeshGauge::MeshGauge(const discretisation::ControlMesh& control, const Assembler& assembler)
+    : assembler_(assembler) {
+  const mesh::Connectivity conn(control.mesh);
+  const int n_control = static_cast<int>(conn.vertex_count());
+  MEMSHELL_ASSERT(n_control == assembler.control_count(), "control mesh and assembler differ");
+  for (int v = 0; v < n_control; ++v) {
+    const mesh::VertexId id(v);
+    if (conn.is_isolated(id) || conn.is_boundary_vertex(id)) continue;
+    bool free_here = false;
+    for (int c = 0; c < 3; ++c) free_here |= assembler.free_index(3 * v + c) >= 0;
+    if (!control.closed) {
+      // Open surfaces: the interior of the real surface only, and not a held point.
+      if (control.ghost[id] || !free_here) continue;
+      bool all_integrated = true;
+      for (const mesh::FaceId f : conn.faces_around(id)) all_integrated &= control.integrated[f] != 0;
+      if (!all_integrated) continue;
+    }
+    Stencil s;
+    s.centre = v;
+    for (const mesh::VertexId w : conn.one_ring(id)) s.fan.push_back(w.value);
+    const int k = static_cast<int>(s.fan.size());
+    if (k > physics::kMaxUmbrellaValence)
+      throw InputError("control point " + std::to_string(v) + " has valence " +
+                       std::to_string(k) + "; the mesh gauge takes at most " +
+                       std::to_string(physics::kMaxUmbrellaValence));
+    s.free.resize(3 * (k + 1));
+    for (int j = 0; j <= k; ++j) {
+      const int cp = j == 0 ? v : s.fan[j - 1];
+      for (int c = 0; c < 3; ++c) s.free[3 * j + c] = assembler.free_index(3 * cp + c);
+    }
+    for (int a = 0; a < 3 * (k + 1); ++a)
+      if (s.free[a] >= 0) s.order.push_back(a);
+    if (s.order.empty()) continue;
+    std::sort(s.order.begin(), s.order.end(),
+              [&](int a, int b) { return s.free[a] < s.free[b]; });
+    s.jacobian_start = static_cast<int>(jacobian_free_.size());
+    for (int r = 0; r < 2; ++r)
+      for (const int a : s.order) jacobian_free_.push_back(s.free[a]);
+    const SparsePattern& p = assembler.pattern();
+    const int m = static_cast<int>(s.order.size());
+    s.hessian_slots.reserve(m * (m + 1) / 2);
+    for (int i = 0; i < m; ++i)
+      for (int j = i; j < m; ++j) {
+        const int slot = p.find(s.free[s.order[i]], s.free[s.order[j]]);
+        MEMSHELL_ASSERT(slot >= 0, "mesh gauge: a fan coupling outside the Hessian pattern");
+        s.hessian_slots.push_back(slot);
+      }
+    stencils_.push_back(std::move(s));
+  }
+  frames_.assign(stencils_.size(), Eigen::Matrix<double, 3, 2>::Identity());
+}
+
+namespace {
+Eigen::MatrixX3d fan_points(const Eigen::MatrixX3d& x, int centre, const std::vector<int>& fan) {
+  Eigen::MatrixX3d p(fan.size() + 1, 3);
+  p.row(0) = x.row(centre);
+  for (std::size_t j = 0; j < fan.size(); ++j) p.row(j + 1) = x.row(fan[j]);
+  return p;
+}
+}  // namespace
+
+void MeshGauge::set_frames(const Eigen::MatrixX3d& x, Eigen::VectorXd& eta) {
+  const bool carry = eta.size() == rows();
+  for (std::size_t i = 0; i < stencils_.size(); ++i) {
+    const Stencil& s = stencils_[i];
+    const Eigen::Vector3d n =
+        physics::fan_area_vector(fan_points(x, s.centre, s.fan), true).normalized();
+    const Eigen::Matrix<double, 3, 2> t = tangent_frame(n);
+    if (carry) {
+      const Eigen::Vector3d force = frames_[i] * eta.segment<2>(2 * i);
+      eta.segment<2>(2 * i) = t.transpose() * force;
+    }
+    frames_[i] = t;
+  }
+  if (!carry) eta = Eigen::VectorXd::Zero(rows());
+}
+
+void MeshGauge::evaluate(const Eigen::MatrixX3d& x, double kappa, Eigen::VectorXd& c,
+                         Eigen::VectorXd* jacobian, const Eigen::VectorXd* eta,
+                         Eigen::VectorXd* hessian) const {
+  c.resize(rows());
+  if (jacobian) jacobian->resize(jacobian_size());
+  physics::UmbrellaGradient g;
+  physics::UmbrellaHessian h;
+  for (std::size_t i = 0; i < stencils_.size(); ++i) {
+    const Stencil& s = stencils_[i];
+    const Eigen::MatrixX3d p = fan_points(x, s.centre, s.fan);
+    const int m = static_cast<int>(s.order.size());
+    for (int r = 0; r < 2; ++r) {
+      const Eigen::Vector3d w = frames_[i].col(r);
+      c[2 * i + r] = kappa * physics::weighted_tangential_umbrella(p, true, w,
+                                                                   jacobian ? &g : nullptr, nullptr);
+      if (jacobian)
+        for (int a = 0; a < m; ++a) (*jacobian)[s.jacobian_start + r * m + a] = kappa * g[s.order[a]];
+    }
+    if (hessian && eta) {
+      const Eigen::Vector3d zeta = kappa * (frames_[i] * eta->segment<2>(2 * i));
+      if (zeta.squaredNorm() == 0.0) continue;
+      physics::weighted_tangential_umbrella(p, true, zeta, nullptr, &h);
+      int e = 0;
+      for (int a = 0; a < m; ++a)
+        for (int b = a; b < m; ++b, ++e) (*hessian)[s.hessian_slots[e]] += h(s.order[a], s.order[b]);
+    }
+  }
+}
+
+void MeshGauge::add_transpose_product(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& eta,
+                                      Eigen::Ref<Eigen::VectorXd> r) const {
+  for (std::size_t i = 0; i < stencils_.size(); ++i) {
+    const Stencil& s = stencils_[i];
+    const int m = static_cast<int>(s.order.size());
+    for (int row = 0; row < 2; ++row) {
+      const double e = eta[2 * i + row];
+      for (int a = 0; a < m; ++a)
+        r[jacobian_free_[s.jacobian_start + row * m + a]] += e * jacobian[s.jacobian_start + row * m + a];
+    }
+  }
+}
+
+void MeshGauge::multiply(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& v,
+                         Eigen::VectorXd& out) const {
+  out.resize(rows());
+  for (std::size_t i = 0; i < stencils_.size(); ++i) {
+    const Stencil& s = stencils_[i];
+    const int m = static_cast<int>(s.order.size());
+    for (int row = 0; row < 2; ++row) {
+      double sum = 0.0;
+      const int start = s.jacobian_start + row * m;
+      for (int a = 0; a < m; ++a) sum += jacobian[start + a] * v[jacobian_free_[start + a]];
+      out[2 * i + row] = sum;
+    }
+  }
+}
+
+double MeshGauge::gram_diagonal_max(const Eigen::VectorXd& jacobian) const {
+  Eigen::VectorXd diag = Eigen::VectorXd::Zero(assembler_.free_dof_count());
+  for (int e = 0; e < jacobian_size(); ++e) diag[jacobian_free_[e]] += jacobian[e] * jacobian[e];
+  return diag.size() > 0 ? diag.maxCoeff() : 0.0;
+}
+
+void MeshGauge::add_gram(const Eigen::VectorXd& jacobian, double rho,
+                         Eigen::VectorXd& hessian) const {
+  for (const Stencil& s : stencils_) {
+    const int m = static_cast<int>(s.order.size());
+    const double* j0 = jacobian.data() + s.jacobian_start;
+    const double* j1 = j0 + m;
+    int e = 0;
+    for (int a = 0; a < m; ++a)
+      for (int b = a; b < m; ++b, ++e)
+        hessian[s.hessian_slots[e]] += rho * (j0[a] * j0[b] + j1[a] * j1[b]);
+  }
+}
+
+}  // namespace memshell::assembly
