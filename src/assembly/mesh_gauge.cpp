@@ -78,6 +78,40 @@ MeshGauge::MeshGauge(const discretisation::ControlMesh& control, const Assembler
     stencils_.push_back(std::move(s));
   }
   frames_.assign(stencils_.size(), Eigen::Matrix<double, 3, 2>::Identity());
+  const SparsePattern& k = assembler.pattern();
+  extended_.size = k.size + rows();
+  extended_.column_starts = k.column_starts;
+  extended_.row_indices = k.row_indices;
+  for (const Stencil& s : stencils_)
+    for (int r = 0; r < 2; ++r) {
+      for (const int a : s.order) extended_.row_indices.push_back(s.free[a]);
+      extended_.row_indices.push_back(static_cast<int>(extended_.column_starts.size()) - 1);
+      extended_.column_starts.push_back(static_cast<int>(extended_.row_indices.size()));
+    }
+}
+
+void MeshGauge::extended_values(const Eigen::VectorXd& hessian, const Eigen::VectorXd& jacobian,
+                                Eigen::VectorXd& out) const {
+  const int nk = static_cast<int>(hessian.size());
+  out.resize(extended_.nonzeros());
+  out.head(nk) = hessian;
+  int e = nk;
+  for (const Stencil& s : stencils_) {
+    const int m = static_cast<int>(s.order.size());
+    for (int row = 0; row < 2; ++row) {
+      out.segment(e, m) = jacobian.segment(s.jacobian_start + row * m, m);
+      e += m;
+      out[e++] = 0.0;
+    }
+  }
+}
+
+std::vector<int> MeshGauge::extended_groups() const {
+  const int n = assembler_.free_dof_count();
+  std::vector<int> g(n + rows());
+  for (int f = 0; f < n; ++f) g[f] = assembler_.free_dof(f) / 3;
+  for (std::size_t i = 0; i < stencils_.size(); ++i) g[n + 2 * i] = g[n + 2 * i + 1] = stencils_[i].centre;
+  return g;
 }
 
 namespace {
@@ -144,40 +178,6 @@ void MeshGauge::add_transpose_product(const Eigen::VectorXd& jacobian, const Eig
       for (int a = 0; a < m; ++a)
         r[jacobian_free_[s.jacobian_start + row * m + a]] += e * jacobian[s.jacobian_start + row * m + a];
     }
-  }
-}
-
-void MeshGauge::multiply(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& v,
-                         Eigen::VectorXd& out) const {
-  out.resize(rows());
-  for (std::size_t i = 0; i < stencils_.size(); ++i) {
-    const Stencil& s = stencils_[i];
-    const int m = static_cast<int>(s.order.size());
-    for (int row = 0; row < 2; ++row) {
-      double sum = 0.0;
-      const int start = s.jacobian_start + row * m;
-      for (int a = 0; a < m; ++a) sum += jacobian[start + a] * v[jacobian_free_[start + a]];
-      out[2 * i + row] = sum;
-    }
-  }
-}
-
-double MeshGauge::gram_diagonal_max(const Eigen::VectorXd& jacobian) const {
-  Eigen::VectorXd diag = Eigen::VectorXd::Zero(assembler_.free_dof_count());
-  for (int e = 0; e < jacobian_size(); ++e) diag[jacobian_free_[e]] += jacobian[e] * jacobian[e];
-  return diag.size() > 0 ? diag.maxCoeff() : 0.0;
-}
-
-void MeshGauge::add_gram(const Eigen::VectorXd& jacobian, double rho,
-                         Eigen::VectorXd& hessian) const {
-  for (const Stencil& s : stencils_) {
-    const int m = static_cast<int>(s.order.size());
-    const double* j0 = jacobian.data() + s.jacobian_start;
-    const double* j1 = j0 + m;
-    int e = 0;
-    for (int a = 0; a < m; ++a)
-      for (int b = a; b < m; ++b, ++e)
-        hessian[s.hessian_slots[e]] += rho * (j0[a] * j0[b] + j1[a] * j1[b]);
   }
 }
 

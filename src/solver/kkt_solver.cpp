@@ -70,17 +70,23 @@ Schur schur(const F& f, const Eigen::MatrixXd& c, const Eigen::MatrixXd& r_x,
 
 }  // namespace
 
-KktSolver::KktSolver(const assembly::SparsePattern& pattern)
-    : pattern_(pattern), llt_(pattern, FactorMethod::supernodal_llt) {}
+KktSolver::KktSolver(const assembly::SparsePattern& pattern, int embedded_constraints,
+                     std::vector<int> order)
+    : pattern_(pattern), embedded_(embedded_constraints), order_(std::move(order)) {
+  // A bordered matrix is indefinite by construction: only the LDL^T takes it.
+  if (embedded_ == 0) llt_ = std::make_unique<SparseCholesky>(pattern, FactorMethod::supernodal_llt);
+}
 
 KktSolver::~KktSolver() = default;
 
 SparseLdlt& KktSolver::ldlt() {
-  if (!ldlt_) ldlt_ = std::make_unique<SparseLdlt>(pattern_);
+  if (!ldlt_) ldlt_ = std::make_unique<SparseLdlt>(pattern_, order_);
   return *ldlt_;
 }
 
-bool KktSolver::try_llt_first(double tau) const { return !(tau <= indefinite_shift_); }
+bool KktSolver::try_llt_first(double tau) const {
+  return llt_ && !(tau <= indefinite_shift_);
+}
 
 void KktSolver::note_inertia(double tau, bool positive_definite) {
   if (!positive_definite) indefinite_shift_ = std::max(indefinite_shift_, tau);
@@ -104,16 +110,13 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
   const auto t0 = std::chrono::steady_clock::now();
   KktSolution sol;
   const int m = static_cast<int>(c.cols());
-  const double scale = std::max(1e-12, max_abs_diagonal(pattern_, k_values));
+  const double scale = std::max(1e-12, max_abs_diagonal(pattern_, k_values));  // (H's: J's is 0)
   const double tau_min = options.initial_shift * scale;
   const double tau_floor = options.minimum_shift * scale;
   bool saw_singular = false;
 
-  last_factor_ = LastFactor::none;
   auto finish = [&](const Schur& sc, double tau, int reduced_neg, bool first_try) {
     sol.ok = true;
-    last_kinv_c_ = sc.y.rightCols(m);
-    if (m > 0) last_schur_.compute(sc.s);
     sol.shift = tau;
     sol.reduced_negative = reduced_neg;
     if (m == 0) {
@@ -156,22 +159,21 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     // The supernodal LL^T first unless K + tau I was just seen indefinite at a shift at
     // least as large (then it would fail again: a tension keeps K indefinite for a whole
     // solve). Without constraints only a positive definite K + tau I is acceptable.
-    if ((!llt_failed && try_llt_first(tau)) || (m == 0 && options.inertia_control)) {
+    if (llt_ && ((!llt_failed && try_llt_first(tau)) || (m == 0 && options.inertia_control))) {
       options.stop.throw_if_stopped();
       ++sol.factorizations;
-      const FactorStatus st = llt_.factorize(k_values, tau);
+      const FactorStatus st = llt_->factorize(k_values, tau);
       if (st == FactorStatus::failed) {
         sol.failure = "factorisation failed (non-finite Hessian or CHOLMOD error)";
         break;
       }
       if (st == FactorStatus::ok) {
         note_inertia(tau, true);
-        const Schur sc = schur(llt_, c, r_x, options.singular_tolerance);
+        const Schur sc = schur(*llt_, c, r_x, options.singular_tolerance);
         if (sc.singular) {  // dependent constraints: no shift of K helps
           sol.failure = "singular";
           break;
         }
-        last_factor_ = LastFactor::llt;
         finish(sc, tau, 0, first_try);
         break;
       }
@@ -183,7 +185,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
     SparseLdlt& f = ldlt();
     options.stop.throw_if_stopped();
     ++sol.factorizations;
-    const FactorStatus st = f.factorize(k_values, tau);
+    const FactorStatus st = f.factorize(k_values, tau, pattern_.size - embedded_);
     if (st == FactorStatus::failed) {
       sol.failure = "factorisation failed (non-finite Hessian or MUMPS error)";
       break;
@@ -200,9 +202,8 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
       if (!options.inertia_control) break;
       continue;
     }
-    const int reduced = f.inertia().negative - sc.negative;
+    const int reduced = f.inertia().negative - embedded_ - sc.negative;
     if (!options.inertia_control || reduced == 0) {
-      last_factor_ = LastFactor::ldlt;
       finish(sc, tau, reduced, first_try);
       break;
     }
@@ -213,50 +214,35 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
   return sol;
 }
 
-void KktSolver::resolve(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c,
-                        Eigen::VectorXd& dx, Eigen::VectorXd& dlambda) const {
-  MEMSHELL_ASSERT(last_factor_ != LastFactor::none, "resolve without an accepted solve");
-  const Eigen::VectorXd y =
-      last_factor_ == LastFactor::llt ? llt_.solve(r_x) : ldlt_->solve(r_x);
-  if (last_kinv_c_.cols() == 0) {
-    dx = -y;
-    dlambda.resize(0);
-    return;
-  }
-  dlambda = last_schur_.solve(r_c - last_kinv_c_.transpose() * r_x);
-  dx = -y - last_kinv_c_ * dlambda;
-}
-
 KktColumns KktSolver::solve_columns(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
                                    const Eigen::MatrixXd& r_x, const Eigen::MatrixXd& r_c,
                                    double singular_tolerance) {
   const auto t0 = std::chrono::steady_clock::now();
-  last_factor_ = LastFactor::none;
   KktColumns out;
   const int m = static_cast<int>(c.cols());
   const int q = static_cast<int>(r_x.cols());
   // Supernodal LL^T where K is positive definite (then neg(K) = neg(S) = 0), else LDL^T.
   FactorStatus st = FactorStatus::not_positive_definite;
   if (try_llt_first(0.0)) {
-    st = llt_.factorize(k_values, 0.0);
+    st = llt_->factorize(k_values, 0.0);
     if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok);
   }
   const bool use_llt = st == FactorStatus::ok;
   int negative_k = 0;
   if (st == FactorStatus::not_positive_definite) {
     st = ldlt().factorize(k_values, 0.0);
-    negative_k = ldlt_->inertia().negative;
+    negative_k = ldlt_->inertia().negative - embedded_;
     if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok && negative_k == 0);
   }
   auto solve_k = [&](const Eigen::MatrixXd& b) {
-    return use_llt ? llt_.solve(b) : ldlt_->solve(b);
+    return use_llt ? llt_->solve(b) : ldlt_->solve(b);
   };
   if (st != FactorStatus::ok) {
     out.failure = st == FactorStatus::failed
                       ? "factorisation failed (non-finite Hessian or factorisation error)"
                       : "singular";
   } else {
-    const Schur sc = use_llt ? schur(llt_, c, r_x, singular_tolerance)
+    const Schur sc = use_llt ? schur(*llt_, c, r_x, singular_tolerance)
                              : schur(*ldlt_, c, r_x, singular_tolerance);
     if (sc.singular) {
       out.failure = "singular";
@@ -318,19 +304,18 @@ ConstrainedInertia KktSolver::constrained_inertia(const Eigen::VectorXd& k_value
                                                   const Eigen::MatrixXd& c,
                                                   double singular_tolerance) {
   ConstrainedInertia out;
-  last_factor_ = LastFactor::none;
   const int m = static_cast<int>(c.cols());
   // PD fast path: LL^T succeeds => neg(K) = 0 and S PD, so the reduced Hessian is PD.
   if (try_llt_first(0.0)) {
-    const FactorStatus st = llt_.factorize(k_values, 0.0);
+    const FactorStatus st = llt_->factorize(k_values, 0.0);
     if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok);
     if (st == FactorStatus::ok) {
-      out.hessian.positive = llt_.size();
+      out.hessian.positive = llt_->size();
       if (m == 0) {
         out.negative = 0;
         return out;
       }
-      const Schur sc = schur(llt_, c, Eigen::VectorXd::Zero(llt_.size()), singular_tolerance);
+      const Schur sc = schur(*llt_, c, Eigen::VectorXd::Zero(llt_->size()), singular_tolerance);
       if (!sc.singular) out.negative = 0;
       return out;
     }
@@ -341,11 +326,11 @@ ConstrainedInertia KktSolver::constrained_inertia(const Eigen::VectorXd& k_value
   if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok && out.hessian.negative == 0);
   if (st != FactorStatus::ok) return out;
   if (m == 0) {
-    out.negative = out.hessian.negative;
+    out.negative = out.hessian.negative - embedded_;
     return out;
   }
   const Schur sc = schur(f, c, Eigen::VectorXd::Zero(f.size()), singular_tolerance);
-  if (!sc.singular) out.negative = out.hessian.negative - sc.negative;
+  if (!sc.singular) out.negative = out.hessian.negative - embedded_ - sc.negative;
   return out;
 }
 

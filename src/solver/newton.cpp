@@ -1,12 +1,11 @@
 #include "memshell/solver/newton.h"
 
-#include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "memshell/core/error.h"
+#include "memshell/solver/grouped_order.h"
 
 namespace memshell::solver {
 
@@ -113,80 +112,22 @@ void NewtonSolver::assemble_at(const assembly::State& s, const assembly::Assembl
                    request.hessian ? &v.hessian : nullptr);
 }
 
-void NewtonSolver::augment_hessian() {
-  // rho J^T J lifts every direction the gauge rows see far above the Hessian's scale, so
-  // that K + rho J^T J is positive definite exactly where K is on the gauge manifold (and
-  // the inertia of the constrained problem is that of K + rho J^T J with the global
-  // constraints); rho = 100 max K_ii / max (J^T J)_ii keeps the Schur complement of the
-  // gauge rows within 1 % of I / rho, so its CG converges in a few iterations.
-  const double kmax = std::max(mean_abs_diagonal(assembler_.pattern(), values_.hessian), 1e-300);
-  const double gmax = gauge_->gram_diagonal_max(gauge_values_.jacobian);
-  const double omega = std::getenv("MEMSHELL_GAUGE_RHO") ? std::atof(std::getenv("MEMSHELL_GAUGE_RHO")) : 100.0;
-  gauge_rho_ = gmax > 0.0 ? omega * kmax / gmax : 0.0;
-  gauge_hessian_ = values_.hessian;
-  gauge_->add_gram(gauge_values_.jacobian, gauge_rho_, gauge_hessian_);
-}
-
-KktSolution NewtonSolver::gauge_step(const Residual& r, const KktOptions& linear,
-                                     Eigen::VectorXd& deta) {
-  // The bordered system [K C J^T; C^T 0 0; J 0 0] (dx, dl, deta) = -(r_x, r_c, c) is, row 1
-  // plus rho J^T times row 3, the same as [K + rho J^T J, C, J^T; ...] with r_x + rho J^T c:
-  //  1. factorise K_rho = K + rho J^T J (with the global constraints' Schur complement and
-  //     the inertia control of KktSolver) and solve for (dx0, dl0) with deta = 0;
-  //  2. the gauge rows then ask J dx = -c, i.e. S deta = c + J dx0 with S = J M J^T, M the
-  //     x block of the inverse of [K_rho C; C^T 0] (symmetric positive semi-definite where
-  //     K_rho is positive definite on null(C^T)); S is close to I / rho, so preconditioned
-  //     CG converges in a few iterations, each one resolve() with the same factorisation;
-  //  3. dx = dx0 - M J^T deta.
-  augment_hessian();
-  Eigen::VectorXd rhs = r.r_x;
-  gauge_->add_transpose_product(gauge_values_.jacobian, gauge_rho_ * r.r_g, rhs);
-  KktSolution step = kkt_.solve(gauge_hessian_, values_.constraint_gradients, rhs, r.r_c, linear);
-  deta = Eigen::VectorXd::Zero(gauge_->rows());
-  if (!step.ok) return step;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::VectorXd zero_c = Eigen::VectorXd::Zero(r.r_c.size());
+void NewtonSolver::bordered_system(Eigen::MatrixXd& c_ext) {
+  gauge_->extended_values(values_.hessian, gauge_values_.jacobian, bordered_values_);
   const int n = assembler_.free_dof_count();
-  // S v = J M J^T v, through one resolve: the step of right-hand side (J^T v, 0) is -M J^T v.
-  auto apply_s = [&](const Eigen::VectorXd& v, Eigen::VectorXd& sv, Eigen::VectorXd& dx,
-                     Eigen::VectorXd& dl) {
-    Eigen::VectorXd jt = Eigen::VectorXd::Zero(n);
-    gauge_->add_transpose_product(gauge_values_.jacobian, v, jt);
-    kkt_.resolve(jt, zero_c, dx, dl);
-    gauge_->multiply(gauge_values_.jacobian, -dx, sv);
-  };
-  Eigen::VectorXd b;
-  gauge_->multiply(gauge_values_.jacobian, step.dx, b);
-  b += r.r_g;
-  const double b_norm = b.norm();
-  Eigen::VectorXd res = b, z = gauge_rho_ * res, p = z, sp, dx, dl;
-  double rz = res.dot(z);
-  for (int it = 0; it < 100 && res.norm() > 1e-13 * b_norm; ++it) {
-    apply_s(p, sp, dx, dl);
-    const double psp = p.dot(sp);
-    if (!(psp > 0.0)) break;  // S is not definite along p: keep what converged
-    const double a = rz / psp;
-    deta += a * p;
-    res -= a * sp;
-    z = gauge_rho_ * res;
-    const double rz_new = res.dot(z);
-    p = z + (rz_new / rz) * p;
-    rz = rz_new;
-  }
-  // dx = dx0 + (the step of right-hand side J^T deta), dl likewise.
-  Eigen::VectorXd jt = Eigen::VectorXd::Zero(n);
-  gauge_->add_transpose_product(gauge_values_.jacobian, deta, jt);
-  kkt_.resolve(jt, zero_c, dx, dl);
-  step.dx += dx;
-  if (dl.size() > 0) step.dlambda += dl;
-  step.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return step;
+  c_ext = Eigen::MatrixXd::Zero(n + gauge_->rows(), assembler_.constraint_count());
+  c_ext.topRows(n) = values_.constraint_gradients;
 }
 
 void NewtonSolver::set_gauge(assembly::MeshGauge* gauge) {
   MEMSHELL_ASSERT(!gauge || !subspace_.basis, "the mesh gauge does not combine with a subspace");
   gauge_ = gauge;
   gauge_scale_ = 0.0;
+  bordered_kkt_.reset();
+  if (gauge_)
+    bordered_kkt_ = std::make_unique<KktSolver>(
+        gauge_->extended_pattern(), gauge_->rows(),
+        grouped_amd_order(gauge_->extended_pattern(), gauge_->extended_groups()));
 }
 
 void NewtonSolver::reduce_system() {
@@ -323,8 +264,9 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
           result.inertia =
               reduced_kkt_->constrained_inertia(reduced_hessian_, reduced_constraints_);
         } else if (gauge_) {
-          augment_hessian();
-          result.inertia = kkt_.constrained_inertia(gauge_hessian_, values_.constraint_gradients);
+          Eigen::MatrixXd c_ext;
+          bordered_system(c_ext);
+          result.inertia = bordered_kkt_->constrained_inertia(bordered_values_, c_ext);
         } else {
           result.inertia =
               kkt_.constrained_inertia(values_.hessian, values_.constraint_gradients);
@@ -359,7 +301,16 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
         subspace_.basis->expand(ds, step.dx);
       }
     } else if (gauge_) {
-      step = gauge_step(r, linear, deta);
+      Eigen::MatrixXd c_ext;
+      bordered_system(c_ext);
+      Eigen::VectorXd r_ext(r.r_x.size() + r.r_g.size());
+      r_ext << r.r_x, r.r_g;
+      step = bordered_kkt_->solve(bordered_values_, c_ext, r_ext, r.r_c, linear);
+      if (step.ok) {
+        deta = step.dx.tail(r.r_g.size());
+        const Eigen::VectorXd dx = step.dx.head(r.r_x.size());
+        step.dx = dx;
+      }
     } else {
       step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, linear);
     }

@@ -33,6 +33,7 @@ struct SparseLdlt::Impl {
   DMUMPS_STRUC_C id{};
   std::vector<int> rows, cols;     // 1-based coordinates: the pattern, then the n diagonals
   std::vector<double> values;      // refilled per factorize (MUMPS sums duplicate entries)
+  std::vector<int> perm_in;        // 1-based user pivot order (empty: MUMPS's)
   bool started = false;
 
   void call(int job) {
@@ -44,7 +45,7 @@ struct SparseLdlt::Impl {
   }
 };
 
-SparseLdlt::SparseLdlt(const assembly::SparsePattern& pattern)
+SparseLdlt::SparseLdlt(const assembly::SparsePattern& pattern, const std::vector<int>& order)
     : pattern_(pattern), impl_(std::make_unique<Impl>()) {
   const int n = pattern.size;
   const int nnz = pattern.nonzeros();
@@ -80,6 +81,13 @@ SparseLdlt::SparseLdlt(const assembly::SparsePattern& pattern)
   icntl(id, 14) = 50;  // workspace margin (%) over the analysis estimate
   icntl(id, 24) = 1;   // null pivot detection: a singular K is reported, not factored
   cntl(id, 3) = null_pivot_threshold;
+  if (!order.empty()) {
+    MEMSHELL_ASSERT(static_cast<int>(order.size()) == n, "pivot order of the wrong size");
+    m.perm_in.resize(n);
+    for (int i = 0; i < n; ++i) m.perm_in[i] = order[i] + 1;
+    icntl(id, 7) = 1;  // the given order
+    id.perm_in = m.perm_in.data();
+  }
   id.n = n;
   id.nnz = static_cast<MUMPS_INT8>(m.rows.size());
   id.irn = m.rows.data();
@@ -94,7 +102,7 @@ SparseLdlt::SparseLdlt(const assembly::SparsePattern& pattern)
 SparseLdlt::~SparseLdlt() = default;
 
 FactorStatus SparseLdlt::factorize(const Eigen::Ref<const Eigen::VectorXd>& values,
-                                   double shift) {
+                                   double shift, int shifted_count) {
   MEMSHELL_ASSERT(values.size() == pattern_.nonzeros(), "value count mismatch");
   Impl& m = *impl_;
   const int n = size();
@@ -102,7 +110,9 @@ FactorStatus SparseLdlt::factorize(const Eigen::Ref<const Eigen::VectorXd>& valu
   inertia_ = Inertia{};
   if (!values.allFinite() || !std::isfinite(shift)) return status_ = FactorStatus::failed;
   std::copy(values.data(), values.data() + values.size(), m.values.begin());
-  std::fill(m.values.begin() + values.size(), m.values.end(), shift);
+  const int shifted = shifted_count < 0 ? n : std::min(shifted_count, n);
+  std::fill(m.values.begin() + values.size(), m.values.begin() + values.size() + shifted, shift);
+  std::fill(m.values.begin() + values.size() + shifted, m.values.end(), 0.0);
   m.id.a = m.values.data();
   // Out of workspace (INFO(1) = -8, -9): retry with a larger margin, as MUMPS's guide says.
   for (int attempt = 0; attempt < 4; ++attempt) {

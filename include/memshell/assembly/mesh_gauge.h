@@ -39,6 +39,7 @@
 #include <Eigen/Core>
 
 #include "memshell/assembly/assembler.h"
+#include "memshell/assembly/sparse_pattern.h"
 #include "memshell/discretisation/control_mesh.h"
 
 namespace memshell::assembly {
@@ -69,16 +70,19 @@ class MeshGauge {
                 Eigen::VectorXd* hessian) const;
   int jacobian_size() const { return static_cast<int>(jacobian_free_.size()); }
 
+  /// The upper-triangular CSC pattern of the bordered matrix [K J^T; J 0] (n_free + rows):
+  /// the Assembler's columns, then one column per row of J (its fan's free dofs and the
+  /// zero diagonal).
+  const SparsePattern& extended_pattern() const { return extended_; }
+  /// The bordered matrix's values: the Hessian values, then J's rows with their zero.
+  void extended_values(const Eigen::VectorXd& hessian, const Eigen::VectorXd& jacobian,
+                       Eigen::VectorXd& out) const;
+  /// The control point of each unknown of the bordered matrix (a dof's, a row's centre).
+  std::vector<int> extended_groups() const;
+
   /// r += J^T eta (n_free).
   void add_transpose_product(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& eta,
                              Eigen::Ref<Eigen::VectorXd> r) const;
-  /// out = J v (rows) for v over the free dofs.
-  void multiply(const Eigen::VectorXd& jacobian, const Eigen::VectorXd& v,
-                Eigen::VectorXd& out) const;
-  /// The largest diagonal entry of J^T J.
-  double gram_diagonal_max(const Eigen::VectorXd& jacobian) const;
-  /// rho J^T J added to the Hessian values (the Assembler's pattern order).
-  void add_gram(const Eigen::VectorXd& jacobian, double rho, Eigen::VectorXd& hessian) const;
 
  private:
   struct Stencil {
@@ -94,6 +98,7 @@ class MeshGauge {
   std::vector<Stencil> stencils_;
   std::vector<Eigen::Matrix<double, 3, 2>> frames_;
   std::vector<int> jacobian_free_;  // free dof of each Jacobian value
+  SparsePattern extended_;
 };
 
 }  // namespace memshell::assembly

@@ -44,9 +44,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Dense>
 
 #include "memshell/assembly/sparse_pattern.h"
 #include "memshell/core/stop_token.h"
@@ -122,7 +122,13 @@ struct ConstrainedInertia {
 class KktSolver {
  public:
   /// Symbolic analyses of the pattern (LL^T now, the indefinite LDL^T on first need).
-  explicit KktSolver(const assembly::SparsePattern& pattern);
+  /// @param[in] embedded_constraints  the last p unknowns of the pattern are constraint rows
+  ///   inside the matrix, K = [H J^T; J 0] (the mesh gauge, assembly/mesh_gauge.h): the
+  ///   shift goes on H only, only the LDL^T is used, and the constrained inertia is
+  ///   neg(Z^T H Z) = neg(K) - p - neg(S) (Haynsworth again, for J of full rank)
+  /// @param[in] order  pivot order for the LDL^T (SparseLdlt), e.g. grouped_amd_order
+  explicit KktSolver(const assembly::SparsePattern& pattern, int embedded_constraints = 0,
+                     std::vector<int> order = {});
   ~KktSolver();
 
   /// Solve the bordered system above.
@@ -133,12 +139,6 @@ class KktSolver {
   KktSolution solve(const Eigen::VectorXd& k_values, const Eigen::MatrixXd& c,
                     const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c,
                     const KktOptions& options);
-
-  /// Another right-hand side of the system the last successful solve() accepted (same
-  /// factorisation, shift and Schur complement): [K + tau I, C; C^T 0] [dx; dl] = -[r_x; r_c].
-  /// The other methods factorise again: call it before them.
-  void resolve(const Eigen::VectorXd& r_x, const Eigen::VectorXd& r_c, Eigen::VectorXd& dx,
-               Eigen::VectorXd& dlambda) const;
 
   /// Root finding (no shift, no inertia control) for q right-hand sides at once:
   ///     [K C; C^T 0] [dx_j; dl_j] = -[r_x_j; r_c_j],   j = 0 .. q-1,
@@ -168,16 +168,13 @@ class KktSolver {
   /// Records that K + tau I was (not) positive definite.
   void note_inertia(double tau, bool positive_definite);
   const assembly::SparsePattern& pattern_;
-  SparseCholesky llt_;
+  int embedded_ = 0;
+  std::vector<int> order_;
+  std::unique_ptr<SparseCholesky> llt_;  // null with embedded constraints
   std::unique_ptr<SparseLdlt> ldlt_;
   double next_shift_ = 0.0;         // where the next shift search starts
   double last_residual_ = 0.0;      // |(r_x, r_c)| of the last solve
   double indefinite_shift_ = -1.0;  // largest tau with K + tau I seen indefinite; < 0: none
-  // What resolve() needs of the last accepted solve: the factor, K^{-1} C and S.
-  enum class LastFactor { none, llt, ldlt };
-  LastFactor last_factor_ = LastFactor::none;
-  Eigen::MatrixXd last_kinv_c_;
-  Eigen::LDLT<Eigen::MatrixXd> last_schur_;
 };
 
 }  // namespace memshell::solver

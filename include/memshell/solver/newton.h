@@ -188,9 +188,10 @@ class NewtonSolver {
   void set_subspace(SubspaceUpdate update);
   bool has_subspace() const { return subspace_.basis != nullptr; }
   /// Newton on the Lagrangian with the mesh gauge's rows (assembly/mesh_gauge.h) from now
-  /// on: unknowns (u, lambda, eta), with the gauge step solved through K + rho J^T J
-  /// (gauge_step). Not with a subspace. The gauge must outlive the solver; null switches it
-  /// off.
+  /// on: unknowns (u, lambda, eta); the bordered matrix [K J^T; J 0] is factorised by the
+  /// LDL^T (KktSolver with embedded constraints, in a pivot order that keeps each control
+  /// point's dofs and rows together), so the steps and the constrained inertia are exact.
+  /// Not with a subspace. The gauge must outlive the solver; null switches it off.
   void set_gauge(assembly::MeshGauge* gauge);
   bool has_gauge() const { return gauge_ != nullptr; }
 
@@ -212,11 +213,7 @@ class NewtonSolver {
   /// added to v.hessian) when there is a gauge; gauge_jacobian = false evaluates c only.
   void assemble_at(const assembly::State& s, const assembly::AssemblyRequest& request,
                    bool gauge_jacobian, assembly::SystemValues& v, GaugeValues& g);
-  /// The Newton step with the gauge rows (newton.cpp, gauge_step): dx, dlambda in the
-  /// returned solution, the gauge multipliers' step in deta.
-  KktSolution gauge_step(const Residual& r, const KktOptions& linear, Eigen::VectorXd& deta);
-  /// K + rho J^T J into gauge_hessian_ at values_ / gauge_values_ (rho chosen there).
-  void augment_hessian();
+
   /// One Newton solve (in the current subspace if there is one).
   NewtonResult solve_pass(assembly::State& state);
   /// N^T K N and N^T C of values_ into reduced_hessian_ / reduced_constraints_.
@@ -234,9 +231,11 @@ class NewtonSolver {
   Eigen::MatrixXd reduced_constraints_;
   assembly::MeshGauge* gauge_ = nullptr;
   double gauge_scale_ = 0.0;  ///< kappa of the gauge rows (pN/nm), fixed at the first solve
-  double gauge_rho_ = 0.0;    ///< rho of the last augment_hessian
+  std::unique_ptr<KktSolver> bordered_kkt_;  ///< the bordered gauge system (exact inertia)
+  Eigen::VectorXd bordered_values_;
+  /// The bordered matrix's values and constraint columns at values_ / gauge_values_.
+  void bordered_system(Eigen::MatrixXd& c_ext);
   GaugeValues gauge_values_, gauge_trial_;
-  Eigen::VectorXd gauge_hessian_;
 };
 
 }  // namespace memshell::solver

@@ -13,6 +13,7 @@
 // analysis (out of memory) throws.
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -25,7 +26,9 @@ class SparseLdlt {
  public:
   /// Symbolic analysis of the pattern (values are not needed).
   /// @param[in] pattern  upper-triangular CSC pattern; must outlive this object
-  explicit SparseLdlt(const assembly::SparsePattern& pattern);
+  /// @param[in] order    optional pivot order: order[i] = position of unknown i (0-based);
+  ///                     empty = MUMPS's own choice
+  explicit SparseLdlt(const assembly::SparsePattern& pattern, const std::vector<int>& order = {});
   ~SparseLdlt();
   SparseLdlt(const SparseLdlt&) = delete;
   SparseLdlt& operator=(const SparseLdlt&) = delete;
@@ -37,7 +40,10 @@ class SparseLdlt {
   /// values or a MUMPS error.
   /// @param[in] values  nnz values in pattern order
   /// @param[in] shift   diagonal shift tau (pN/nm)
-  FactorStatus factorize(const Eigen::Ref<const Eigen::VectorXd>& values, double shift = 0.0);
+  /// @param[in] shifted_count  the shift goes on the first shifted_count diagonal entries
+  ///                           only (-1: all), not on the zero block of a bordered matrix
+  FactorStatus factorize(const Eigen::Ref<const Eigen::VectorXd>& values, double shift = 0.0,
+                         int shifted_count = -1);
   FactorStatus status() const { return status_; }
   double shift() const { return shift_; }
 
