@@ -323,6 +323,9 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       newton.set_gauge(gauge.get());
       log.info("mesh gauge: " + std::to_string(gauge->gauged_count()) +
                " control points held at the tangential centroids of their neighbours");
+      if (c.solver.stability && c.solver.eigenvalues > 0)
+        log.info("mesh gauge: the smallest eigenpairs are not computed (negative_eigenvalues is "
+                 "the constrained inertia of Newton's last factorisation)");
     }
     if (c.solver.update == SolverSettings::Update::normal && c.solver.stability)
       log.warning(c.file + ": solver.update = \"normal\" with solver.stability: "
@@ -788,9 +791,11 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
       std::optional<output::CriticalPointRecord> critical;
       if (c.solver.stability) {
         const auto te = Clock::now();
+        // With the mesh gauge the eigenpairs of the full Hessian are not those of the
+        // constrained problem: only Newton's exact constrained inertia is reported.
         stability = analyse_state(scene.assembler(), state, step_parameter,
                                   last.inertia.known() ? last.inertia.negative : -1,
-                                  c.solver.eigenvalues, settings.stop);
+                                  gauge ? 0 : c.solver.eigenvalues, settings.stop);
         eigen_seconds = seconds_since(te);
         if (stability->pairs.inactive_dofs > 0 && !warned_inactive) {
           warned_inactive = true;
@@ -808,7 +813,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
         // stabilisation's (docs/stability.md §7).
         // (Not with normal-only updates: Newton's count is then that of the reduced, normal
         // problem, the eigenpairs' that of the full one.)
-        const bool comparable_counts = c.solver.update != SolverSettings::Update::normal;
+        const bool comparable_counts = c.solver.update == SolverSettings::Update::full;
         if (comparable_counts && c.solver.eigenvalues > 0 && stability->negative_here >= 0 &&
             stability->sample.negative >= 0 && stability->negative_here != stability->sample.negative)
           log.warning("step " + std::to_string(i) + ": " +

@@ -100,6 +100,7 @@ void NewtonSolver::assemble_at(const assembly::State& s, const assembly::Assembl
                                bool gauge_jacobian, assembly::SystemValues& v, GaugeValues& g) {
   assembler_.assemble(s, request, v);
   if (!gauge_) return;
+  if (gauge_scale_ == 0.0 && options_.gauge_scale > 0.0) gauge_scale_ = options_.gauge_scale;
   if (gauge_scale_ == 0.0 && request.hessian) {
     // The rows' scale only conditions the system (mesh_gauge.h): that of the Hessian's
     // diagonal, so the bordered matrix is balanced; fixed once, so that every solve of a

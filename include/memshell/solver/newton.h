@@ -107,6 +107,9 @@ struct NewtonOptions {
   /// Give up (line_search_failed) when tau exceeds this times max |K_ii|.
   double trust_region_max_shift = 1e6;
   KktOptions linear;
+  /// Row scale kappa of the mesh gauge (pN/nm; set_gauge); 0 = the mean |K_ii| of the
+  /// first assembled Hessian. It conditions the system only: the answer does not depend on it.
+  double gauge_scale = 0.0;
   /// Compute the constrained-Hessian inertia at the converged state (one LDL^T at most).
   bool compute_inertia = true;  /// Read at the top of every iteration and before every line-search trial: a stop throws
   /// Interrupted and leaves the state passed to solve() as it was.

@@ -1,0 +1,169 @@
+// The mesh gauge (solver.update = "gauge"; assembly/mesh_gauge.h, docs/solver.md "The mesh
+// gauge"): the rows' Jacobian and their multiplier-weighted Hessian against finite
+// differences on a real control mesh; an ellipsoid relaxing to the sphere in a few Newton
+// iterations with quadratic convergence and no stabilisation; an answer independent of the
+// rows' scale; the exact constrained inertia.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "memshell/assembly/mesh_gauge.h"
+#include "memshell/physics/term.h"
+#include "memshell/scene/case_file.h"
+#include "memshell/scene/case_mesh.h"
+#include "memshell/scene/scene.h"
+#include "memshell/solver/newton.h"
+
+namespace memshell::scene {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kB = 20.0;  // pN nm (kB = 2 kappa)
+
+std::string ellipsoid(int level) {
+  return "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = " + std::to_string(level) +
+         "\nscale = [1.15, 1.0, 0.9]\n[material]\nkB = 20.0\n[constraints]\narea = "
+         "\"global\"\nvolume = \"fixed\"\n[solver]\nupdate = \"gauge\"\n";
+}
+
+struct Built {
+  LoadedCase loaded;
+  mesh::TriangleMesh mesh;
+  std::unique_ptr<Scene> scene;
+  explicit Built(const std::string& text)
+      : loaded(load_case_from_string(text, "mesh_gauge.toml")),
+        mesh(build_case_mesh(loaded.model, Log())),
+        scene(std::make_unique<Scene>(loaded.model, mesh, std::vector<Case>{loaded.model},
+                                      Log())) {}
+};
+
+TEST(MeshGauge, GaugesEveryControlPointOfAClosedSurfaceWithoutAStabilisation) {
+  Built b(ellipsoid(1));
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler());
+  EXPECT_EQ(gauge.gauged_count(), b.scene->assembler().control_count());
+  EXPECT_EQ(gauge.rows(), 2 * gauge.gauged_count());
+  EXPECT_EQ(b.scene->stabilisation_modulus(), 0.0);
+  for (const auto& t : b.scene->assembler().terms())
+    EXPECT_NE(t.term->category(), physics::EnergyCategory::stabilisation) << t.term->name();
+}
+
+// J = dc/du and sum_r eta_r d2c_r/du2 against central differences of c and of J^T eta.
+TEST(MeshGauge, JacobianAndWeightedHessianMatchFiniteDifferences) {
+  Built b(ellipsoid(1));
+  const assembly::Assembler& a = b.scene->assembler();
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), a);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Eigen::MatrixX3d x = b.scene->initial_state().x;
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    for (int c = 0; c < 3; ++c) x(i, c) += u(rng);
+  a.apply_fixed(x);
+  Eigen::VectorXd eta;
+  gauge.set_frames(x, eta);
+  for (int r = 0; r < eta.size(); ++r) eta[r] = u(rng);
+  const double kappa = 2.5;
+  const int n = a.free_dof_count();
+
+  Eigen::VectorXd c, jac, hess = Eigen::VectorXd::Zero(a.pattern().nonzeros());
+  gauge.evaluate(x, kappa, c, &jac, &eta, &hess);
+  auto jt_eta = [&](const Eigen::MatrixX3d& xs) {
+    Eigen::VectorXd cs, js;
+    gauge.evaluate(xs, kappa, cs, &js, nullptr, nullptr);
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+    gauge.add_transpose_product(js, eta, r);
+    return r;
+  };
+  const double h = 1e-6;
+  double worst_j = 0.0, worst_h = 0.0;
+  const double jscale = jac.cwiseAbs().maxCoeff(), hscale = hess.cwiseAbs().maxCoeff();
+  for (int f = 0; f < n; f += 7) {  // every 7th free dof: all kinds of fan positions
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e[f] = 1.0;
+    Eigen::MatrixX3d xp = x, xm = x;
+    a.add_to_free(e, h, xp);
+    a.add_to_free(e, -h, xm);
+    Eigen::VectorXd cp, cm;
+    gauge.evaluate(xp, kappa, cp, nullptr, nullptr, nullptr);
+    gauge.evaluate(xm, kappa, cm, nullptr, nullptr, nullptr);
+    // Column f of J: J^T e_r for every row r is the f-th entry of J^T applied to unit rows.
+    Eigen::VectorXd column(gauge.rows());
+    for (int r = 0; r < gauge.rows(); ++r) {
+      Eigen::VectorXd unit = Eigen::VectorXd::Zero(gauge.rows());
+      unit[r] = 1.0;
+      Eigen::VectorXd jr = Eigen::VectorXd::Zero(n);
+      gauge.add_transpose_product(jac, unit, jr);
+      column[r] = jr[f];
+    }
+    worst_j = std::max(worst_j, ((cp - cm) / (2 * h) - column).cwiseAbs().maxCoeff() / jscale);
+    // Column f of the weighted Hessian (upper-triangular pattern: entry (min, max)).
+    const Eigen::VectorXd fd = (jt_eta(xp) - jt_eta(xm)) / (2 * h);
+    for (int g = 0; g < n; ++g) {
+      const int slot = a.pattern().find(std::min(f, g), std::max(f, g));
+      const double exact = slot >= 0 ? hess[slot] : 0.0;
+      worst_h = std::max(worst_h, std::abs(fd[g] - exact) / hscale);
+    }
+  }
+  EXPECT_LT(worst_j, 1e-8);
+  EXPECT_LT(worst_h, 1e-7);
+}
+
+struct Relaxed {
+  solver::NewtonResult result;
+  assembly::State state;
+  double bending() const { return result.energy.category(physics::EnergyCategory::bending); }
+};
+
+Relaxed relax(Scene& scene, double gauge_scale = 0.0) {
+  assembly::MeshGauge gauge(scene.surface().control_mesh(), scene.assembler());
+  solver::NewtonOptions o;
+  o.gauge_scale = gauge_scale;
+  o.max_iterations = 40;
+  solver::NewtonSolver newton(scene.assembler(), o);
+  newton.set_gauge(&gauge);
+  Relaxed out{{}, scene.initial_state()};
+  out.result = newton.solve(out.state);
+  return out;
+}
+
+// The 1.15 x 1 x 0.9 ellipsoid at fixed area and volume (level 2): Newton converges in a
+// few iterations, quadratically at the end, to a near-sphere whose bending energy is within
+// the reduced volume's (v < 1) few percent above 4 pi kB.
+TEST(MeshGauge, EllipsoidRelaxesInAFewQuadraticNewtonIterations) {
+  Built b(ellipsoid(2));
+  const Relaxed r = relax(*b.scene);
+  ASSERT_TRUE(r.result.converged()) << r.result.message;
+  EXPECT_LE(r.result.iterations, 12);
+  const auto& h = r.result.history;
+  ASSERT_GE(h.size(), 3u);
+  // Quadratic: the last reduction is at least the square of the one before (with slack).
+  const double q1 = h[h.size() - 2].relative_residual, q2 = h.back().relative_residual;
+  EXPECT_LT(q2, 100.0 * q1 * q1) << q1 << " -> " << q2;
+  EXPECT_GT(r.bending(), 4 * kPi * kB);
+  EXPECT_LT(r.bending(), 1.05 * 4 * kPi * kB);
+  EXPECT_EQ(r.result.inertia.negative, 0);  // a stable minimum on the gauge manifold
+  // Every control point at the tangential centroid of its neighbours.
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler());
+  Eigen::VectorXd eta, c;
+  gauge.set_frames(r.state.x, eta);
+  gauge.evaluate(r.state.x, 1.0, c, nullptr, nullptr, nullptr);
+  EXPECT_LT(c.cwiseAbs().maxCoeff(), 1e-9);  // nm (k times the tangential offset)
+}
+
+// The rows' scale kappa conditions the system only: scaled by 100 it gives the same
+// equilibrium to round-off (the issue's 1e-8 criterion, met with room).
+TEST(MeshGauge, TheEquilibriumDoesNotDependOnTheRowScale) {
+  Built b(ellipsoid(2));
+  const Relaxed r1 = relax(*b.scene, 0.05);
+  const Relaxed r2 = relax(*b.scene, 5.0);
+  ASSERT_TRUE(r1.result.converged() && r2.result.converged());
+  EXPECT_NEAR(r1.bending(), r2.bending(), 1e-10 * r1.bending());
+  EXPECT_LT((r1.state.x - r2.state.x).cwiseAbs().maxCoeff(), 1e-7);  // nm on a 10 nm vesicle
+  EXPECT_NEAR(r1.state.multipliers[0], r2.state.multipliers[0],
+              1e-7 * std::abs(r1.state.multipliers[0]));
+}
+
+}  // namespace
+}  // namespace memshell::scene
