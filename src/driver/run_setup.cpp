@@ -114,6 +114,16 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
         c.solver.normals == model::SolverSettings::Normals::control ? scene::NormalSource::control
                                                                     : scene::NormalSource::limit,
         c.solver.normal_passes, c.file, c.line("solver.update"), s.newton_log));
+  if (c.solver.update == model::SolverSettings::Update::gauge) {
+    s.gauge = std::make_unique<assembly::MeshGauge>(scene.surface().control_mesh(),
+                                                    scene.assembler());
+    s.newton->set_gauge(s.gauge.get());
+    log.info("mesh gauge: " + std::to_string(s.gauge->gauged_count()) +
+             " control points held at the tangential centroids of their neighbours");
+    if (c.solver.stability && c.solver.eigenvalues > 0)
+      log.info("mesh gauge: the smallest eigenpairs are not computed (negative_eigenvalues is "
+               "the constrained inertia of Newton's last factorisation)");
+  }
   if (c.solver.update == model::SolverSettings::Update::normal && c.solver.stability)
     log.warning(c.file + ": solver.update = \"normal\" with solver.stability: "
                 "negative_eigenvalues is the inertia of the normal (reduced) problem, but the "

@@ -15,9 +15,12 @@ bool StabilityCheck::enabled() const { return c_.solver.stability; }
 
 scene::StateStability StabilityCheck::reanalyse(const assembly::State& state, double parameter,
                                                 const solver::NewtonResult& last) const {
+  // With the mesh gauge the eigenpairs of the full Hessian are not those of the constrained
+  // problem: only Newton's exact constrained inertia is reported.
+  const bool gauge = c_.solver.update == model::SolverSettings::Update::gauge;
   return scene::analyse_state(scene_.assembler(), state, parameter,
                               last.inertia.known() ? last.inertia.negative : -1,
-                              c_.solver.eigenvalues, stop_);
+                              gauge ? 0 : c_.solver.eigenvalues, stop_);
 }
 
 std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
@@ -43,7 +46,7 @@ std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
   // "unstable" of that mode is not the membrane's but the stabilisation's. (Not with
   // normal-only updates: Newton's count is then that of the reduced, normal problem, the
   // eigenpairs' that of the full one.)
-  const bool comparable_counts = c_.solver.update != model::SolverSettings::Update::normal;
+  const bool comparable_counts = c_.solver.update == model::SolverSettings::Update::full;
   if (comparable_counts && c_.solver.eigenvalues > 0 && stability.negative_here >= 0 &&
       stability.sample.negative >= 0 && stability.negative_here != stability.sample.negative)
     log_.warning("step " + std::to_string(i) + ": " + std::to_string(stability.sample.negative) +

@@ -14,6 +14,7 @@
 #include "memshell/model/case_file.h"
 #include "memshell/output/run_writer.h"
 #include "memshell/scene/scene.h"
+#include "memshell/assembly/mesh_gauge.h"
 #include "memshell/solver/newton.h"
 
 namespace memshell::driver {
@@ -33,6 +34,8 @@ bool is_arc_length(const model::Case& c);
 struct Solvers {
   std::unique_ptr<scene::Scene> scene;
   Log newton_log;  ///< Newton's per-iteration lines, at the debug level
+  /// The mesh gauge of solver.update = "gauge" (before newton, which refers to it).
+  std::unique_ptr<assembly::MeshGauge> gauge;
   std::unique_ptr<solver::NewtonSolver> newton;
   std::unique_ptr<Relaxation> relaxation;
 };

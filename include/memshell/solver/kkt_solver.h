@@ -44,6 +44,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -121,7 +122,13 @@ struct ConstrainedInertia {
 class KktSolver {
  public:
   /// Symbolic analyses of the pattern (LL^T now, the indefinite LDL^T on first need).
-  explicit KktSolver(const assembly::SparsePattern& pattern);
+  /// @param[in] embedded_constraints  the last p unknowns of the pattern are constraint rows
+  ///   inside the matrix, K = [H J^T; J 0] (the mesh gauge, assembly/mesh_gauge.h): the
+  ///   shift goes on H only, only the LDL^T is used, and the constrained inertia is
+  ///   neg(Z^T H Z) = neg(K) - p - neg(S) (Haynsworth again, for J of full rank)
+  /// @param[in] order  pivot order for the LDL^T (SparseLdlt), e.g. grouped_amd_order
+  explicit KktSolver(const assembly::SparsePattern& pattern, int embedded_constraints = 0,
+                     std::vector<int> order = {});
   ~KktSolver();
 
   /// Solve the bordered system above.
@@ -161,7 +168,9 @@ class KktSolver {
   /// Records that K + tau I was (not) positive definite.
   void note_inertia(double tau, bool positive_definite);
   const assembly::SparsePattern& pattern_;
-  SparseCholesky llt_;
+  int embedded_ = 0;
+  std::vector<int> order_;
+  std::unique_ptr<SparseCholesky> llt_;  // null with embedded constraints
   std::unique_ptr<SparseLdlt> ldlt_;
   double next_shift_ = 0.0;         // where the next shift search starts
   double last_residual_ = 0.0;      // |(r_x, r_c)| of the last solve

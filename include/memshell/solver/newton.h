@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "memshell/assembly/assembler.h"
+#include "memshell/assembly/mesh_gauge.h"
 #include "memshell/core/log.h"
 #include "memshell/core/stop_token.h"
 #include "memshell/solver/kkt_solver.h"
@@ -106,6 +107,9 @@ struct NewtonOptions {
   /// Give up (line_search_failed) when tau exceeds this times max |K_ii|.
   double trust_region_max_shift = 1e6;
   KktOptions linear;
+  /// Row scale kappa of the mesh gauge (pN/nm; set_gauge); 0 = the mean |K_ii| of the
+  /// first assembled Hessian. It conditions the system only: the answer does not depend on it.
+  double gauge_scale = 0.0;
   /// Compute the constrained-Hessian inertia at the converged state (one LDL^T at most).
   bool compute_inertia = true;  /// Read at the top of every iteration and before every line-search trial: a stop throws
   /// Interrupted and leaves the state passed to solve() as it was.
@@ -186,15 +190,33 @@ class NewtonSolver {
   /// its reduced pattern is analysed here). An empty basis switches back to full updates.
   void set_subspace(SubspaceUpdate update);
   bool has_subspace() const { return subspace_.basis != nullptr; }
+  /// Newton on the Lagrangian with the mesh gauge's rows (assembly/mesh_gauge.h) from now
+  /// on: unknowns (u, lambda, eta); the bordered matrix [K J^T; J 0] is factorised by the
+  /// LDL^T (KktSolver with embedded constraints, in a pivot order that keeps each control
+  /// point's dofs and rows together), so the steps and the constrained inertia are exact.
+  /// Not with a subspace. The gauge must outlive the solver; null switches it off.
+  void set_gauge(assembly::MeshGauge* gauge);
+  bool has_gauge() const { return gauge_ != nullptr; }
 
  private:
   struct Residual {
     Eigen::VectorXd r_x, r_c;
+    Eigen::VectorXd r_g;  ///< the gauge rows c (with a gauge)
     Eigen::VectorXd r_s;  ///< N^T r_x (subspace passes only)
     double norm = 0.0;    ///< the tested norm (reduced with a subspace)
     double full_norm = 0.0;
   };
-  Residual residual(const assembly::State& s, const assembly::SystemValues& v) const;
+  /// The gauge's values at a state: rows c and their Jacobian.
+  struct GaugeValues {
+    Eigen::VectorXd c, jacobian;
+  };
+  Residual residual(const assembly::State& s, const assembly::SystemValues& v,
+                    const GaugeValues* g = nullptr) const;
+  /// Assembly at s, with the gauge's rows (and, with the Hessian, its eta-weighted Hessian
+  /// added to v.hessian) when there is a gauge; gauge_jacobian = false evaluates c only.
+  void assemble_at(const assembly::State& s, const assembly::AssemblyRequest& request,
+                   bool gauge_jacobian, assembly::SystemValues& v, GaugeValues& g);
+
   /// One Newton solve (in the current subspace if there is one).
   NewtonResult solve_pass(assembly::State& state);
   /// N^T K N and N^T C of values_ into reduced_hessian_ / reduced_constraints_.
@@ -210,6 +232,13 @@ class NewtonSolver {
   std::unique_ptr<KktSolver> reduced_kkt_;
   Eigen::VectorXd reduced_hessian_;
   Eigen::MatrixXd reduced_constraints_;
+  assembly::MeshGauge* gauge_ = nullptr;
+  double gauge_scale_ = 0.0;  ///< kappa of the gauge rows (pN/nm), fixed at the first solve
+  std::unique_ptr<KktSolver> bordered_kkt_;  ///< the bordered gauge system (exact inertia)
+  Eigen::VectorXd bordered_values_;
+  /// The bordered matrix's values and constraint columns at values_ / gauge_values_.
+  void bordered_system(Eigen::MatrixXd& c_ext);
+  GaugeValues gauge_values_, gauge_trial_;
 };
 
 }  // namespace memshell::solver
