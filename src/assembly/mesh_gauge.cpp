@@ -28,7 +28,17 @@ Eigen::Matrix<double, 3, 2> tangent_frame(const Eigen::Vector3d& n) {
 
 }  // namespace
 
-MeshGauge::MeshGauge(const discretisation::ControlMesh& control, const Assembler& assembler)
+namespace {
+Eigen::MatrixX3d fan_points(const Eigen::MatrixX3d& x, int centre, const std::vector<int>& fan) {
+  Eigen::MatrixX3d p(fan.size() + 1, 3);
+  p.row(0) = x.row(centre);
+  for (std::size_t j = 0; j < fan.size(); ++j) p.row(j + 1) = x.row(fan[j]);
+  return p;
+}
+}  // namespace
+
+MeshGauge::MeshGauge(const discretisation::ControlMesh& control, const Assembler& assembler,
+                     const Eigen::MatrixX3d& reference, GaugeWeights weights)
     : assembler_(assembler) {
   const mesh::Connectivity conn(control.mesh);
   const int n_control = static_cast<int>(conn.vertex_count());
@@ -53,6 +63,14 @@ MeshGauge::MeshGauge(const discretisation::ControlMesh& control, const Assembler
       throw InputError("control point " + std::to_string(v) + " has valence " +
                        std::to_string(k) + "; the mesh gauge takes at most " +
                        std::to_string(physics::kMaxUmbrellaValence));
+    try {
+      if (weights == GaugeWeights::reference)
+        s.weights = physics::mean_value_weights(fan_points(reference, v, s.fan));
+    } catch (const Error&) {
+      throw InputError("control point " + std::to_string(v) +
+                       ": its neighbours do not surround it in the start's tangent plane (a "
+                       "folded or inverted fan), so the mesh gauge cannot place it");
+    }
     s.free.resize(3 * (k + 1));
     for (int j = 0; j <= k; ++j) {
       const int cp = j == 0 ? v : s.fan[j - 1];
@@ -114,15 +132,6 @@ std::vector<int> MeshGauge::extended_groups() const {
   return g;
 }
 
-namespace {
-Eigen::MatrixX3d fan_points(const Eigen::MatrixX3d& x, int centre, const std::vector<int>& fan) {
-  Eigen::MatrixX3d p(fan.size() + 1, 3);
-  p.row(0) = x.row(centre);
-  for (std::size_t j = 0; j < fan.size(); ++j) p.row(j + 1) = x.row(fan[j]);
-  return p;
-}
-}  // namespace
-
 void MeshGauge::set_frames(const Eigen::MatrixX3d& x, Eigen::VectorXd& eta) {
   const bool carry = eta.size() == rows();
   for (std::size_t i = 0; i < stencils_.size(); ++i) {
@@ -152,15 +161,15 @@ void MeshGauge::evaluate(const Eigen::MatrixX3d& x, double kappa, Eigen::VectorX
     const int m = static_cast<int>(s.order.size());
     for (int r = 0; r < 2; ++r) {
       const Eigen::Vector3d w = frames_[i].col(r);
-      c[2 * i + r] = kappa * physics::weighted_tangential_umbrella(p, true, w,
-                                                                   jacobian ? &g : nullptr, nullptr);
+      c[2 * i + r] = kappa * physics::weighted_tangential_umbrella(
+                                 p, true, w, jacobian ? &g : nullptr, nullptr, s.weights);
       if (jacobian)
         for (int a = 0; a < m; ++a) (*jacobian)[s.jacobian_start + r * m + a] = kappa * g[s.order[a]];
     }
     if (hessian && eta) {
       const Eigen::Vector3d zeta = kappa * (frames_[i] * eta->segment<2>(2 * i));
       if (zeta.squaredNorm() == 0.0) continue;
-      physics::weighted_tangential_umbrella(p, true, zeta, nullptr, &h);
+      physics::weighted_tangential_umbrella(p, true, zeta, nullptr, &h, s.weights);
       int e = 0;
       for (int a = 0; a < m; ++a)
         for (int b = a; b < m; ++b, ++e) (*hessian)[s.hessian_slots[e]] += h(s.order[a], s.order[b]);

@@ -115,11 +115,12 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
                                                                     : scene::NormalSource::limit,
         c.solver.normal_passes, c.file, c.line("solver.update"), s.newton_log));
   if (c.solver.update == model::SolverSettings::Update::gauge) {
-    s.gauge = std::make_unique<assembly::MeshGauge>(scene.surface().control_mesh(),
-                                                    scene.assembler());
+    s.gauge = std::make_unique<assembly::MeshGauge>(
+        scene.surface().control_mesh(), scene.assembler(), scene.initial_state().x,
+        assembly::MeshGauge::default_weights(scene.surface().control_mesh()));
     s.newton->set_gauge(s.gauge.get());
     log.info("mesh gauge: " + std::to_string(s.gauge->gauged_count()) +
-             " control points held at the tangential centroids of their neighbours");
+             " control points held at their places among their neighbours");
     if (c.solver.stability && c.solver.eigenvalues > 0)
       log.info("mesh gauge: the smallest eigenpairs are not computed (negative_eigenvalues is "
                "the constrained inertia of Newton's last factorisation)");

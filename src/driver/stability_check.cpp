@@ -38,7 +38,8 @@ std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
                  "eigenvalues, so negative_eigenvalues is unknown); left out of the eigen "
                  "analysis");
   }
-  if (c_.solver.eigenvalues > 0 && !stability.pairs.ok)
+  if (c_.solver.eigenvalues > 0 && c_.solver.update != model::SolverSettings::Update::gauge &&
+      !stability.pairs.ok)
     log_.warning("step " + std::to_string(i) +
                  ": smallest eigenpairs not computed: " + stability.pairs.failure);
   // The count of the eigenpairs' Hessian against Newton's (step_stability.h): a difference

@@ -1,6 +1,8 @@
 #include "memshell/physics/tangential_umbrella.h"
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -53,20 +55,52 @@ Eigen::Vector3d fan_area_vector(const Eigen::Ref<const Eigen::MatrixX3d>& x, boo
   return s;
 }
 
-Eigen::Vector3d tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x, bool closed) {
+namespace {
+double weight(const Eigen::VectorXd& weights, int j) { return weights.size() ? weights[j] : 1.0; }
+}  // namespace
+
+Eigen::Vector3d tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x, bool closed,
+                                    const Eigen::VectorXd& weights) {
   const int k = valence_of(x);
   const Eigen::Vector3d s = fan_area_vector(x, closed);
   const double ns = s.norm();
   if (!(ns > 0.0)) throw Error("tangential umbrella: degenerate fan (zero area)");
   const Eigen::Vector3d n = s / ns;
-  Eigen::Vector3d d = k * x.row(0).transpose();
-  for (int j = 0; j < k; ++j) d -= x.row(j + 1).transpose();
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (int j = 0; j < k; ++j)
+    d += weight(weights, j) * (x.row(0) - x.row(j + 1)).transpose();
   return d - n * n.dot(d);
+}
+
+Eigen::VectorXd mean_value_weights(const Eigen::Ref<const Eigen::MatrixX3d>& x) {
+  const int k = valence_of(x);
+  const Eigen::Vector3d s = fan_area_vector(x, true);
+  if (!(s.norm() > 0.0)) throw Error("mean value weights: degenerate fan (zero area)");
+  const Eigen::Vector3d n = s.normalized();
+  std::vector<Eigen::Vector3d> u(k);
+  for (int j = 0; j < k; ++j) {
+    const Eigen::Vector3d e = (x.row(j + 1) - x.row(0)).transpose();
+    u[j] = e - n * n.dot(e);
+  }
+  // tan(alpha_j / 2) for the angle alpha_j between u_j and u_{j+1}, signed by the normal.
+  std::vector<double> t(k);
+  for (int j = 0; j < k; ++j) {
+    const Eigen::Vector3d& a = u[j];
+    const Eigen::Vector3d& b = u[(j + 1) % k];
+    const double sine = n.dot(a.cross(b)), cosine = a.dot(b);
+    const double alpha = std::atan2(sine, cosine);
+    if (!(alpha > 0.0 && alpha < M_PI))
+      throw Error("mean value weights: the fan is not star-shaped about its centre");
+    t[j] = std::tan(0.5 * alpha);
+  }
+  Eigen::VectorXd w(k);
+  for (int j = 0; j < k; ++j) w[j] = (t[(j + k - 1) % k] + t[j]) / u[j].norm();
+  return w * (k / w.sum());
 }
 
 double weighted_tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x, bool closed,
                                     const Eigen::Vector3d& w, UmbrellaGradient* grad,
-                                    UmbrellaHessian* hess) {
+                                    UmbrellaHessian* hess, const Eigen::VectorXd& weights) {
   const int k = valence_of(x);
   const int nu = 3 * k;
   const Eigen::Vector3d c = x.row(0).transpose();
@@ -84,18 +118,18 @@ double weighted_tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x,
   const Eigen::Vector3d n = s / ns;
   const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - n * n.transpose();
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
-  for (int j = 0; j < k; ++j) d -= u(j);
+  for (int j = 0; j < k; ++j) d -= weight(weights, j) * u(j);
 
   const double A = w.dot(n), B = n.dot(d);
   const double value = w.dot(d) - A * B;
   if (!grad && !hess) return value;
 
-  // Gradients in the u (dd = -I per neighbour: dd^T v is -v in every block).
+  // Gradients in the u (dd = -w_j I per neighbour: dd^T v is -w_j v in block j).
   UmbrellaGradient gA = ds.transpose() * (P * w) / ns;
   UmbrellaGradient gB = ds.transpose() * (P * d) / ns;
-  for (int j = 0; j < k; ++j) gB.segment<3>(3 * j) -= n;
+  for (int j = 0; j < k; ++j) gB.segment<3>(3 * j) -= weight(weights, j) * n;
   UmbrellaGradient gu(nu);
-  for (int j = 0; j < k; ++j) gu.segment<3>(3 * j) = -w;
+  for (int j = 0; j < k; ++j) gu.segment<3>(3 * j) = -weight(weights, j) * w;
   gu -= B * gA + A * gB;
 
   const int nx = nu + 3;
@@ -118,11 +152,11 @@ double weighted_tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x,
     hu.block<3, 3>(3 * a, 3 * b) -= vx;
     hu.block<3, 3>(3 * b, 3 * a) += vx;
   });
-  // ds^T P dd: column block l of dd is -I, so the product's block (., l) is -ds^T P.
+  // ds^T P dd: column block l of dd is -w_l I, so the product's block (., l) is -w_l ds^T P.
   const Mat3N Pds = P * ds / ns;
   for (int l = 0; l < k; ++l) {
-    hu.middleCols<3>(3 * l) += A * Pds.transpose();
-    hu.middleRows<3>(3 * l) += A * Pds;
+    hu.middleCols<3>(3 * l) += A * weight(weights, l) * Pds.transpose();
+    hu.middleRows<3>(3 * l) += A * weight(weights, l) * Pds;
   }
 
   // To the x: H_x = M^T H_u M with u_j = x_j - x_c.

@@ -84,6 +84,40 @@ TEST(TangentialUmbrella, DerivativesMatchFiniteDifferences) {
   EXPECT_LT(worst_h, 1e-7);
 }
 
+TEST(TangentialUmbrella, MeanValueWeightsPutTheCentreInGaugeAndAreEqualOnARegularFan) {
+  std::mt19937 rng(23);
+  for (int k : {5, 6, 7}) {
+    const Eigen::MatrixX3d x = random_fan(rng, k, true);
+    const Eigen::VectorXd w = mean_value_weights(x);
+    EXPECT_NEAR(w.sum(), k, 1e-12);
+    EXPECT_LT(tangential_umbrella(x, true, w).norm(), 1e-12);
+    EXPECT_GT(tangential_umbrella(x, true).norm(), 1e-3);  // equal weights: not in gauge
+  }
+  Eigen::MatrixX3d reg(7, 3);
+  reg.row(0) << 0, 0, 0.3;
+  for (int j = 0; j < 6; ++j) reg.row(j + 1) << std::cos(M_PI * j / 3), std::sin(M_PI * j / 3), 0;
+  EXPECT_LT((mean_value_weights(reg) - Eigen::VectorXd::Ones(6)).cwiseAbs().maxCoeff(), 1e-12);
+  // Derivatives with these weights against finite differences (value vs gradient).
+  const Eigen::MatrixX3d x = random_fan(rng, 6, true);
+  const Eigen::VectorXd w = mean_value_weights(random_fan(rng, 6, true));
+  const Eigen::Vector3d a(0.2, 0.5, -0.9);
+  UmbrellaGradient g;
+  UmbrellaHessian h;
+  weighted_tangential_umbrella(x, true, a, &g, &h, w);
+  double worst = 0.0;
+  for (int v = 0; v < 21; ++v) {
+    Eigen::MatrixX3d xp = x, xm = x;
+    xp(v / 3, v % 3) += 1e-6;
+    xm(v / 3, v % 3) -= 1e-6;
+    UmbrellaGradient gp, gm;
+    const double fp = weighted_tangential_umbrella(xp, true, a, &gp, nullptr, w);
+    const double fm = weighted_tangential_umbrella(xm, true, a, &gm, nullptr, w);
+    worst = std::max(worst, std::abs((fp - fm) / 2e-6 - g[v]));
+    worst = std::max(worst, ((gp - gm) / 2e-6 - h.col(v)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-7);
+}
+
 TEST(TangentialUmbrella, RefusesDegenerateFans) {
   Eigen::MatrixX3d x = Eigen::MatrixX3d::Zero(5, 3);
   EXPECT_THROW(tangential_umbrella(x, true), Error);

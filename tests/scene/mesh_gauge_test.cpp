@@ -42,7 +42,8 @@ struct Built {
 
 TEST(MeshGauge, GaugesEveryControlPointOfAClosedSurfaceWithoutAStabilisation) {
   Built b(ellipsoid(1));
-  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler());
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler(),
+                            b.scene->initial_state().x, assembly::GaugeWeights::uniform);
   EXPECT_EQ(gauge.gauged_count(), b.scene->assembler().control_count());
   EXPECT_EQ(gauge.rows(), 2 * gauge.gauged_count());
   EXPECT_EQ(b.scene->stabilisation_modulus(), 0.0);
@@ -54,7 +55,9 @@ TEST(MeshGauge, GaugesEveryControlPointOfAClosedSurfaceWithoutAStabilisation) {
 TEST(MeshGauge, JacobianAndWeightedHessianMatchFiniteDifferences) {
   Built b(ellipsoid(1));
   const assembly::Assembler& a = b.scene->assembler();
-  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), a);
+  // Reference weights: every derivative path sees non-equal weights.
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), a, b.scene->initial_state().x,
+                            assembly::GaugeWeights::reference);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   Eigen::MatrixX3d x = b.scene->initial_state().x;
@@ -110,6 +113,24 @@ TEST(MeshGauge, JacobianAndWeightedHessianMatchFiniteDifferences) {
   EXPECT_LT(worst_h, 1e-7);
 }
 
+// With the start's mean value weights the start itself is in gauge (what keeps an open
+// graded patch graded).
+TEST(MeshGauge, TheStartSatisfiesTheGaugeOfItsOwnWeights) {
+  Built b(ellipsoid(2));
+  const Eigen::MatrixX3d x = b.scene->initial_state().x;
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler(), x,
+                            assembly::GaugeWeights::reference);
+  Eigen::VectorXd eta, c;
+  gauge.set_frames(x, eta);
+  gauge.evaluate(x, 1.0, c, nullptr, nullptr, nullptr);
+  EXPECT_LT(c.cwiseAbs().maxCoeff(), 1e-12);
+  assembly::MeshGauge equal(b.scene->surface().control_mesh(), b.scene->assembler(), x,
+                            assembly::GaugeWeights::uniform);
+  equal.set_frames(x, eta);
+  equal.evaluate(x, 1.0, c, nullptr, nullptr, nullptr);
+  EXPECT_GT(c.cwiseAbs().maxCoeff(), 1e-2);  // the stretched icosphere is not evenly spread
+}
+
 struct Relaxed {
   solver::NewtonResult result;
   assembly::State state;
@@ -117,7 +138,8 @@ struct Relaxed {
 };
 
 Relaxed relax(Scene& scene, double gauge_scale = 0.0) {
-  assembly::MeshGauge gauge(scene.surface().control_mesh(), scene.assembler());
+  assembly::MeshGauge gauge(scene.surface().control_mesh(), scene.assembler(),
+                            scene.initial_state().x, assembly::GaugeWeights::uniform);
   solver::NewtonOptions o;
   o.gauge_scale = gauge_scale;
   o.max_iterations = 40;
@@ -145,7 +167,8 @@ TEST(MeshGauge, EllipsoidRelaxesInAFewQuadraticNewtonIterations) {
   EXPECT_LT(r.bending(), 1.05 * 4 * kPi * kB);
   EXPECT_EQ(r.result.inertia.negative, 0);  // a stable minimum on the gauge manifold
   // Every control point at the tangential centroid of its neighbours.
-  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler());
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler(),
+                            b.scene->initial_state().x, assembly::GaugeWeights::uniform);
   Eigen::VectorXd eta, c;
   gauge.set_frames(r.state.x, eta);
   gauge.evaluate(r.state.x, 1.0, c, nullptr, nullptr, nullptr);
@@ -153,7 +176,7 @@ TEST(MeshGauge, EllipsoidRelaxesInAFewQuadraticNewtonIterations) {
 }
 
 // The rows' scale kappa conditions the system only: scaled by 100 it gives the same
-// equilibrium to round-off (the 1e-8 criterion, met with room).
+// equilibrium to round-off (1e-10 relative in the energy).
 TEST(MeshGauge, TheEquilibriumDoesNotDependOnTheRowScale) {
   Built b(ellipsoid(2));
   const Relaxed r1 = relax(*b.scene, 0.05);

@@ -23,6 +23,16 @@
 // (whose normal component vanishes identically); any pair transverse to n_i gives the same
 // solution set, which is why the frames may be re-chosen between solves.
 //
+// The umbrella's weights (GaugeWeights):
+//  - closed surfaces: equal, so the control points spread evenly over the shape. That is
+//    what makes the discrete answer better than the start's parametrisation allows
+//    (measured: the 1.15 x 1 x 0.9 ellipsoid at fixed area and volume, level 3, relaxes to
+//    E = 257.1738 pN nm with equal weights, 258.4994 with the start's weights, which keep
+//    the ellipsoid's stretched net on the sphere; docs/solver.md "The mesh gauge");
+//  - open surfaces: the mean value weights of the start, which satisfies the gauge then, so
+//    a graded patch keeps its grading (equal weights would pull the fine centre of the
+//    tether's disk outwards, 24 nm in its first step).
+//
 // Gauged control points: every control point of a closed surface; on an open one, the
 // non-ghost control points whose faces are all integrated (the interior of the real
 // surface) and that are not entirely held by a boundary condition. Rim and ghost control
@@ -44,12 +54,23 @@
 
 namespace memshell::assembly {
 
+enum class GaugeWeights { uniform, reference };
+
 class MeshGauge {
  public:
   /// @param[in] control    the control mesh of the assembler's surface
   /// @param[in] assembler  free dofs and Hessian pattern; must outlive this object
-  /// Throws InputError if the control mesh has a valence the kernel cannot take.
-  MeshGauge(const discretisation::ControlMesh& control, const Assembler& assembler);
+  /// @param[in] reference  n_control x 3 control points (the start of the run): their mean
+  ///                       value weights with GaugeWeights::reference
+  /// @param[in] weights    the umbrella's weights (header comment)
+  /// Throws InputError if the control mesh has a valence the kernel cannot take or (reference
+  /// weights) a fan of the reference that is not star-shaped about its control point.
+  MeshGauge(const discretisation::ControlMesh& control, const Assembler& assembler,
+            const Eigen::MatrixX3d& reference, GaugeWeights weights);
+  /// The header's default: uniform on closed surfaces, reference on open ones.
+  static GaugeWeights default_weights(const discretisation::ControlMesh& control) {
+    return control.closed ? GaugeWeights::uniform : GaugeWeights::reference;
+  }
 
   /// Number of constraint rows (twice the number of gauged control points).
   int rows() const { return static_cast<int>(2 * stencils_.size()); }
@@ -88,6 +109,7 @@ class MeshGauge {
   struct Stencil {
     int centre = 0;
     std::vector<int> fan;       // neighbours, counter-clockwise, closed
+    Eigen::VectorXd weights;    // mean value weights of the reference fan (empty: equal)
     std::vector<int> free;      // free index of each of the 3 (k + 1) fan coordinates, or -1
     std::vector<int> order;     // fan coordinates with a free dof, by ascending free index
     int jacobian_start = 0;     // first Jacobian value of row 2 s (row 2 s + 1 follows)
