@@ -1,5 +1,6 @@
 #include "memshell/physics/tangential_umbrella.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "memshell/core/error.h"
+#include "memshell/physics/dual.h"
 
 namespace memshell::physics {
 
@@ -171,6 +173,44 @@ double weighted_tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x,
   for (int l = 0; l < k; ++l) corner += row_sum.middleCols<3>(3 * l);
   hess->topLeftCorner<3, 3>() = corner;
   return value;
+}
+
+}  // namespace memshell::physics
+
+namespace memshell::physics {
+
+namespace {
+template <class S>
+S loop_spacing_value(const std::array<S, 9>& z, const Eigen::Vector2d& w) {
+  S a2 = S(0.0), ae = S(0.0);
+  for (int c = 0; c < 3; ++c) {
+    const S a = z[6 + c] - z[3 + c];
+    const S e = w[0] * (z[c] - z[3 + c]) + w[1] * (z[c] - z[6 + c]);
+    a2 = a2 + a * a;
+    ae = ae + a * e;
+  }
+  return ae / sqrt(a2);
+}
+}  // namespace
+
+double loop_spacing(const Eigen::Ref<const Eigen::MatrixX3d>& x, const Eigen::Vector2d& weights,
+                    Eigen::Matrix<double, 9, 1>* grad, Eigen::Matrix<double, 9, 9>* hess) {
+  using D = Dual<2, 9>;
+  std::array<D, 9> z;
+  for (int i = 0; i < 9; ++i) z[i] = D::variable(x(i / 3, i % 3), i);
+  const D f = loop_spacing_value(z, weights);
+  if (!std::isfinite(f.v)) throw Error("loop spacing: coincident loop neighbours");
+  if (grad) *grad = f.g;
+  if (hess) *hess = f.h.full();
+  return f.v;
+}
+
+Eigen::Vector2d loop_spacing_weights(const Eigen::Ref<const Eigen::MatrixX3d>& x) {
+  const Eigen::Vector3d c = x.row(0).transpose(), p = x.row(1).transpose(), n = x.row(2).transpose();
+  const Eigen::Vector3d t = (n - p).normalized();
+  const double sp = t.dot(c - p), sn = t.dot(n - c);
+  if (!(sp > 0.0 && sn > 0.0)) throw Error("loop spacing: the point is not between its neighbours");
+  return Eigen::Vector2d(2.0 * sn / (sp + sn), 2.0 * sp / (sp + sn));
 }
 
 }  // namespace memshell::physics

@@ -118,6 +118,35 @@ TEST(TangentialUmbrella, MeanValueWeightsPutTheCentreInGaugeAndAreEqualOnARegula
   EXPECT_LT(worst, 1e-7);
 }
 
+TEST(LoopSpacing, VanishesAtItsReferenceAndMatchesFiniteDifferences) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  Eigen::MatrixX3d ref(3, 3);
+  ref << 0.3, 0.1, 0.0, -1.0, 0.0, 0.1, 1.2, 0.2, -0.1;
+  const Eigen::Vector2d w = loop_spacing_weights(ref);
+  EXPECT_NEAR(w.sum(), 2.0, 1e-14);
+  EXPECT_NEAR(loop_spacing(ref, w, nullptr, nullptr), 0.0, 1e-14);
+  Eigen::MatrixX3d x = ref;
+  for (int i = 0; i < 9; ++i) x(i / 3, i % 3) += u(rng);
+  Eigen::Matrix<double, 9, 1> g;
+  Eigen::Matrix<double, 9, 9> h;
+  loop_spacing(x, w, &g, &h);
+  double worst = 0.0;
+  for (int v = 0; v < 9; ++v) {
+    Eigen::MatrixX3d xp = x, xm = x;
+    xp(v / 3, v % 3) += 1e-6;
+    xm(v / 3, v % 3) -= 1e-6;
+    Eigen::Matrix<double, 9, 1> gp, gm;
+    const double fp = loop_spacing(xp, w, &gp, nullptr), fm = loop_spacing(xm, w, &gm, nullptr);
+    worst = std::max(worst, std::abs((fp - fm) / 2e-6 - g[v]));
+    worst = std::max(worst, ((gp - gm) / 2e-6 - h.col(v)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-7);
+  Eigen::MatrixX3d outside = ref;
+  outside.row(0) << -2.0, 0.0, 0.0;  // not between its neighbours
+  EXPECT_THROW(loop_spacing_weights(outside), Error);
+}
+
 TEST(TangentialUmbrella, RefusesDegenerateFans) {
   Eigen::MatrixX3d x = Eigen::MatrixX3d::Zero(5, 3);
   EXPECT_THROW(tangential_umbrella(x, true), Error);

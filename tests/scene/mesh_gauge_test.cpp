@@ -51,9 +51,32 @@ TEST(MeshGauge, GaugesEveryControlPointOfAClosedSurfaceWithoutAStabilisation) {
     EXPECT_NE(t.term->category(), physics::EnergyCategory::stabilisation) << t.term->name();
 }
 
-// J = dc/du and sum_r eta_r d2c_r/du2 against central differences of c and of J^T eta.
-TEST(MeshGauge, JacobianAndWeightedHessianMatchFiniteDifferences) {
-  Built b(ellipsoid(1));
+std::string clamped_disk() {
+  return "[mesh]\ngenerator = \"disk\"\nradius = 10.0\nedge_length = 2.5\n[material]\nkB = "
+         "20.0\n[constraints]\ntension = 0.1\n[[boundary]]\nloop = \"outer\"\ncondition = "
+         "\"clamped\"\n[solver]\nupdate = \"gauge\"\n";
+}
+
+// An open patch: the interior points get two rows, the rim and the ghost layer's edge one
+// (loop spacing), held points none.
+TEST(MeshGauge, GaugesTheRimAlongItsLoopOnAnOpenPatch) {
+  Built b(clamped_disk());
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler(),
+                            b.scene->initial_state().x, assembly::GaugeWeights::reference);
+  EXPECT_GT(gauge.rows(), gauge.gauged_count());      // some points have one row
+  EXPECT_LT(gauge.rows(), 2 * gauge.gauged_count());  // most have two
+  Eigen::VectorXd eta, c;
+  gauge.set_frames(b.scene->initial_state().x, eta);
+  gauge.evaluate(b.scene->initial_state().x, 1.0, c, nullptr, nullptr, nullptr);
+  EXPECT_LT(c.cwiseAbs().maxCoeff(), 1e-12);  // the start is in gauge
+}
+
+// J = dc/du and sum_r eta_r d2c_r/du2 against central differences of c and of J^T eta, on
+// the closed ellipsoid and on the open patch (loop rows).
+class MeshGaugeDerivatives : public ::testing::TestWithParam<int> {};
+
+TEST_P(MeshGaugeDerivatives, JacobianAndWeightedHessianMatchFiniteDifferences) {
+  Built b(GetParam() == 0 ? ellipsoid(1) : clamped_disk());
   const assembly::Assembler& a = b.scene->assembler();
   // Reference weights: every derivative path sees non-equal weights.
   assembly::MeshGauge gauge(b.scene->surface().control_mesh(), a, b.scene->initial_state().x,
@@ -82,7 +105,7 @@ TEST(MeshGauge, JacobianAndWeightedHessianMatchFiniteDifferences) {
   const double h = 1e-6;
   double worst_j = 0.0, worst_h = 0.0;
   const double jscale = jac.cwiseAbs().maxCoeff(), hscale = hess.cwiseAbs().maxCoeff();
-  for (int f = 0; f < n; f += 7) {  // every 7th free dof: all kinds of fan positions
+  for (int f = 0; f < n; f += 5) {  // every 5th free dof: all kinds of fan positions
     Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
     e[f] = 1.0;
     Eigen::MatrixX3d xp = x, xm = x;
@@ -112,6 +135,8 @@ TEST(MeshGauge, JacobianAndWeightedHessianMatchFiniteDifferences) {
   EXPECT_LT(worst_j, 1e-8);
   EXPECT_LT(worst_h, 1e-7);
 }
+
+INSTANTIATE_TEST_SUITE_P(ClosedAndOpen, MeshGaugeDerivatives, ::testing::Values(0, 1));
 
 // With the start's mean value weights the start itself is in gauge (what keeps an open
 // graded patch graded).

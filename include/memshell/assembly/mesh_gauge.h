@@ -35,8 +35,11 @@
 //
 // Gauged control points: every control point of a closed surface; on an open one, the
 // non-ghost control points whose faces are all integrated (the interior of the real
-// surface) and that are not entirely held by a boundary condition. Rim and ghost control
-// points keep their full equilibrium equations (they carry the rim's position and slope).
+// surface) and that are not entirely held by a boundary condition. On the rims and on the
+// ghost layer's outer edge, where the position across the loop carries the rim condition,
+// one row fixes only the spacing along the loop (physics::loop_spacing, with the start's
+// weights): without it a rim point slides freely along a held rim, a near-null direction
+// (measured on the tether's first steps: Newton steps of 20 nm and 9-35 iterations).
 //
 // Storage: the Jacobian J = dc/du (rows x n_free) is kept as two rows per gauged point,
 // over the free dofs of its fan in ascending order. Both the eta-weighted Hessian of c and
@@ -72,8 +75,8 @@ class MeshGauge {
     return control.closed ? GaugeWeights::uniform : GaugeWeights::reference;
   }
 
-  /// Number of constraint rows (twice the number of gauged control points).
-  int rows() const { return static_cast<int>(2 * stencils_.size()); }
+  /// Number of constraint rows (two per interior point, one per loop point).
+  int rows() const { return rows_; }
   int gauged_count() const { return static_cast<int>(stencils_.size()); }
 
   /// Choose the tangent frames at the control points x (n_control x 3) and express the
@@ -108,8 +111,11 @@ class MeshGauge {
  private:
   struct Stencil {
     int centre = 0;
-    std::vector<int> fan;       // neighbours, counter-clockwise, closed
-    Eigen::VectorXd weights;    // mean value weights of the reference fan (empty: equal)
+    bool loop = false;          // one loop-spacing row (fan = {previous, next}), else two
+    int rows = 2;
+    int row_start = 0;
+    std::vector<int> fan;       // neighbours, counter-clockwise, closed (loop: prev, next)
+    Eigen::VectorXd weights;    // mean value / loop weights of the reference (empty: equal)
     std::vector<int> free;      // free index of each of the 3 (k + 1) fan coordinates, or -1
     std::vector<int> order;     // fan coordinates with a free dof, by ascending free index
     int jacobian_start = 0;     // first Jacobian value of row 2 s (row 2 s + 1 follows)
@@ -119,6 +125,10 @@ class MeshGauge {
   const Assembler& assembler_;
   std::vector<Stencil> stencils_;
   std::vector<Eigen::Matrix<double, 3, 2>> frames_;
+  /// Adds a stencil (free dofs, Jacobian layout, Hessian slots); false if it has no free
+  /// dof or a coupling outside the Hessian pattern (then it is not gauged).
+  bool add_stencil(Stencil s);
+  int rows_ = 0;
   std::vector<int> jacobian_free_;  // free dof of each Jacobian value
   SparsePattern extended_;
 };

@@ -69,3 +69,22 @@ double weighted_tangential_umbrella(const Eigen::Ref<const Eigen::MatrixX3d>& x,
                                     UmbrellaHessian* hess, const Eigen::VectorXd& weights = {});
 
 }  // namespace memshell::physics
+
+namespace memshell::physics {
+
+/// The spacing of a point along a loop (a rim, the ghost layer's outer edge): with
+/// t = (x_n - x_p) / |x_n - x_p| the direction through its loop neighbours and
+/// e = w_p (x_c - x_p) + w_n (x_c - x_n), the value t . e (nm) vanishes where the point
+/// divides its neighbours in the ratio w_n : w_p along t. With w_p = 2 s_n / (s_p + s_n),
+/// w_n = 2 s_p / (s_p + s_n) from a reference's along-loop distances s_p, s_n it vanishes at
+/// that reference. Exact gradient and Hessian with respect to (x_c, x_p, x_n) (9 numbers) by
+/// second-order dual numbers.
+/// @param[in] x  3 x 3 positions: the point, its previous and its next neighbour
+double loop_spacing(const Eigen::Ref<const Eigen::MatrixX3d>& x, const Eigen::Vector2d& weights,
+                    Eigen::Matrix<double, 9, 1>* grad, Eigen::Matrix<double, 9, 9>* hess);
+
+/// The weights (w_p, w_n) for which loop_spacing vanishes at x (header comment of it).
+/// Throws Error when the point does not lie between its neighbours along t.
+Eigen::Vector2d loop_spacing_weights(const Eigen::Ref<const Eigen::MatrixX3d>& x);
+
+}  // namespace memshell::physics
