@@ -211,6 +211,7 @@ RunResult run_case(const LoadedCase& loaded, const RunSettings& settings, const 
     std::size_t first = 0;
     if (resume) first = resume_run(run, s, *path, writer, *resume, state);
     StabilityCheck check(*s.scene, loaded.model, settings.stop, log);
+    if (s.gauge) check.set_gauge(s.gauge.get(), s.newton.get());
     ProgressReport progress(settings, path->total_steps(), first, *s.newton);
     std::optional<scene::StateStability> previous;
     for (std::size_t i = first; is_arc_length(loaded.model) || i < path->total_steps(); ++i) {

@@ -121,9 +121,6 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
     s.newton->set_gauge(s.gauge.get());
     log.info("mesh gauge: " + std::to_string(s.gauge->gauged_count()) +
              " control points held at their places among their neighbours");
-    if (c.solver.stability && c.solver.eigenvalues > 0)
-      log.info("mesh gauge: the smallest eigenpairs are not computed (negative_eigenvalues is "
-               "the constrained inertia of Newton's last factorisation)");
   }
   if (c.solver.update == model::SolverSettings::Update::normal && c.solver.stability)
     log.warning(c.file + ": solver.update = \"normal\" with solver.stability: "

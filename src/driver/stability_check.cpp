@@ -15,12 +15,14 @@ bool StabilityCheck::enabled() const { return c_.solver.stability; }
 
 scene::StateStability StabilityCheck::reanalyse(const assembly::State& state, double parameter,
                                                 const solver::NewtonResult& last) const {
-  // With the mesh gauge the eigenpairs of the full Hessian are not those of the constrained
-  // problem: only Newton's exact constrained inertia is reported.
-  const bool gauge = c_.solver.update == model::SolverSettings::Update::gauge;
-  return scene::analyse_state(scene_.assembler(), state, parameter,
-                              last.inertia.known() ? last.inertia.negative : -1,
-                              gauge ? 0 : c_.solver.eigenvalues, stop_);
+  const int negative = last.inertia.known() ? last.inertia.negative : -1;
+  // With the mesh gauge: the eigenpairs on the gauge manifold (the full Hessian's are not
+  // the constrained problem's).
+  if (gauge_)
+    return scene::analyse_gauged_state(scene_.assembler(), *gauge_, newton_->gauge_scale(), state,
+                                       parameter, negative, c_.solver.eigenvalues, stop_);
+  return scene::analyse_state(scene_.assembler(), state, parameter, negative,
+                              c_.solver.eigenvalues, stop_);
 }
 
 std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
@@ -38,8 +40,7 @@ std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
                  "eigenvalues, so negative_eigenvalues is unknown); left out of the eigen "
                  "analysis");
   }
-  if (c_.solver.eigenvalues > 0 && c_.solver.update != model::SolverSettings::Update::gauge &&
-      !stability.pairs.ok)
+  if (c_.solver.eigenvalues > 0 && !stability.pairs.ok)
     log_.warning("step " + std::to_string(i) +
                  ": smallest eigenpairs not computed: " + stability.pairs.failure);
   // The count of the eigenpairs' Hessian against Newton's (step_stability.h): a difference

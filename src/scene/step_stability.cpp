@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "memshell/solver/bordered_eigen_analysis.h"
+#include "memshell/solver/grouped_order.h"
 #include "memshell/solver/kkt_solver.h"
 
 namespace memshell::scene {
@@ -22,6 +24,27 @@ StateStability analyse_state(const assembly::Assembler& assembler, const assembl
                                           {.count = count, .stop = stop});
   solver::KktSolver kkt(assembler.pattern());
   out.negative_here = kkt.constrained_inertia(v.hessian, v.constraint_gradients).negative;
+  if (out.pairs.ok) out.sample.eigenvalues = out.pairs.values;
+  return out;
+}
+
+StateStability analyse_gauged_state(const assembly::Assembler& assembler,
+                                    const assembly::MeshGauge& gauge, double kappa,
+                                    const assembly::State& state, double parameter, int negative,
+                                    int count, const StopToken& stop) {
+  StateStability out;
+  out.sample.parameter = parameter;
+  out.sample.negative = negative;
+  if (count <= 0 || state.gauge.size() != gauge.rows()) return out;
+  assembly::SystemValues v = assembler.make_values();
+  assembler.assemble(state, assembly::AssemblyRequest{true, true}, v);
+  Eigen::VectorXd c, jacobian, bordered;
+  gauge.evaluate(state.x, kappa, c, &jacobian, &state.gauge, &v.hessian);
+  gauge.extended_values(v.hessian, jacobian, bordered);
+  out.pairs = solver::smallest_bordered_eigenpairs(
+      gauge.extended_pattern(), bordered, gauge.rows(), v.constraint_gradients,
+      solver::grouped_amd_order(gauge.extended_pattern(), gauge.extended_groups()),
+      {.count = count, .stop = stop});
   if (out.pairs.ok) out.sample.eigenvalues = out.pairs.values;
   return out;
 }

@@ -13,6 +13,8 @@
 
 #include <Eigen/Dense>
 
+#include "memshell/solver/eigenvalue_signs.h"
+
 #include "memshell/assembly/assembler.h"
 #include "memshell/solver/sparse_cholesky.h"
 
@@ -49,15 +51,7 @@ class BorderedShiftSolve {
   /// neg(S) and whether S is (numerically) singular.
   int schur_negative(bool& singular, double tol = 1e-12) const {
     singular = false;
-    if (c_.cols() == 0) return 0;
-    const Eigen::VectorXd& e = s_eig_.eigenvalues();
-    const double smax = e.cwiseAbs().maxCoeff();
-    int neg = 0;
-    for (Eigen::Index i = 0; i < e.size(); ++i) {
-      if (!(std::abs(e[i]) > tol * smax) || !std::isfinite(e[i])) singular = true;
-      else if (e[i] < 0) ++neg;
-    }
-    return neg;
+    return c_.cols() == 0 ? 0 : negative_eigenvalue_count(s_eig_.eigenvalues(), tol, singular);
   }
   Eigen::Index rows() const { return f_.size(); }
   Eigen::Index cols() const { return f_.size(); }

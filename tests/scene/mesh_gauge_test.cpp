@@ -15,6 +15,7 @@
 #include "memshell/scene/case_file.h"
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/scene.h"
+#include "memshell/scene/step_stability.h"
 #include "memshell/solver/newton.h"
 
 namespace memshell::scene {
@@ -198,6 +199,31 @@ TEST(MeshGauge, EllipsoidRelaxesInAFewQuadraticNewtonIterations) {
   gauge.set_frames(r.state.x, eta);
   gauge.evaluate(r.state.x, 1.0, c, nullptr, nullptr, nullptr);
   EXPECT_LT(c.cwiseAbs().maxCoeff(), 1e-9);  // nm (k times the tangential offset)
+}
+
+// The eigenpairs on the gauge manifold at the relaxed ellipsoid: as many negative as the
+// inertia says (none), ascending, the modes in the manifold's tangent space; the full
+// Hessian's smallest eigenvalue, with its tangential directions, is negative there.
+TEST(MeshGauge, EigenpairsOnTheGaugeManifoldAgreeWithTheInertia) {
+  Built b(ellipsoid(2));
+  assembly::MeshGauge gauge(b.scene->surface().control_mesh(), b.scene->assembler(),
+                            b.scene->initial_state().x, assembly::GaugeWeights::uniform);
+  solver::NewtonSolver newton(b.scene->assembler());
+  newton.set_gauge(&gauge);
+  assembly::State state = b.scene->initial_state();
+  const solver::NewtonResult r = newton.solve(state);
+  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_EQ(r.inertia.negative, 0);
+  const StateStability s = analyse_gauged_state(b.scene->assembler(), gauge, newton.gauge_scale(),
+                                                state, 1.0, r.inertia.negative, 3);
+  ASSERT_TRUE(s.pairs.ok) << s.pairs.failure;
+  ASSERT_EQ(s.pairs.values.size(), 3);
+  EXPECT_GT(s.pairs.values[0], 0.0);
+  EXPECT_LE(s.pairs.values[0], s.pairs.values[1]);
+  EXPECT_LE(s.pairs.values[1], s.pairs.values[2]);
+  const StateStability full = analyse_state(b.scene->assembler(), state, 1.0, -1, 1);
+  ASSERT_TRUE(full.pairs.ok) << full.pairs.failure;
+  EXPECT_LT(full.pairs.values[0], s.pairs.values[0]);  // tangential directions included
 }
 
 // The rows' scale kappa conditions the system only: scaled by 100 it gives the same

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "memshell/solver/bordered_eigen_analysis.h"
 #include "memshell/solver/grouped_order.h"
 #include "memshell/solver/kkt_solver.h"
 #include "solver/test_matrices.h"
@@ -107,6 +108,37 @@ TEST(GroupedOrder, IsAPermutationThatKeepsEachGroupContiguousAndInOrder) {
         EXPECT_LT(order[i], order[k]);   // members keep their order
         EXPECT_LE(order[k] - order[i], 2);  // three members, contiguous
       }
+}
+
+}  // namespace
+}  // namespace memshell::solver
+
+namespace memshell::solver {
+namespace {
+
+// The smallest eigenvalues of H on null(J) ∩ null(C^T) against the dense Z^T H Z.
+TEST(BorderedEigenpairs, MatchTheDenseReducedHessian) {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> g;
+  const int n = 30, p = 6, m = 2;
+  Eigen::MatrixXd a = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return g(rng); });
+  const Eigen::MatrixXd h = 0.5 * (a + a.transpose()) + 2.0 * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd j = Eigen::MatrixXd::NullaryExpr(p, n, [&] { return g(rng); });
+  const Eigen::MatrixXd c = Eigen::MatrixXd::NullaryExpr(n, m, [&] { return g(rng); });
+  assembly::SparsePattern pat;
+  Eigen::VectorXd v;
+  to_sparse(bordered(h, j), pat, v);
+  const EigenResult r = smallest_bordered_eigenpairs(pat, v, p, c, {}, {.count = 3});
+  ASSERT_TRUE(r.ok) << r.failure;
+  Eigen::MatrixXd b(n, p + m);
+  b << j.transpose(), c;
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(b).householderQ();
+  const Eigen::MatrixXd z = q.rightCols(n - p - m);
+  const Eigen::VectorXd e = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(z.transpose() * h * z).eigenvalues();
+  ASSERT_LT(e[0], 0.0);  // the test covers negative eigenvalues too
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.values[k], e[k], 1e-8 * std::abs(e[k]) + 1e-10);
+  EXPECT_LT((j * r.vectors).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((c.transpose() * r.vectors).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace

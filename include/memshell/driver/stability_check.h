@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "memshell/assembly/mesh_gauge.h"
 #include "memshell/assembly/state.h"
 #include "memshell/core/log.h"
 #include "memshell/core/stop_token.h"
@@ -22,6 +23,12 @@ class StabilityCheck {
  public:
   /// scene and c must outlive this object.
   StabilityCheck(const scene::Scene& scene, const model::Case& c, StopToken stop, Log log);
+  /// With the mesh gauge: its rows and the solver whose row scale they use (both outlive
+  /// this check); the eigenpairs are then those on the gauge manifold.
+  void set_gauge(const assembly::MeshGauge* gauge, const solver::NewtonSolver* newton) {
+    gauge_ = gauge;
+    newton_ = newton;
+  }
   bool enabled() const;
   /// The stability of step i at `state` (nothing unless enabled()); last: its last solve.
   std::optional<scene::StateStability> analyse(std::size_t i, const assembly::State& state,
@@ -38,6 +45,8 @@ class StabilityCheck {
   const model::Case& c_;
   StopToken stop_;
   Log log_;
+  const assembly::MeshGauge* gauge_ = nullptr;
+  const solver::NewtonSolver* newton_ = nullptr;
   bool warned_inactive_ = false;
   double seconds_ = 0.0;
 };

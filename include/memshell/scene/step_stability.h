@@ -41,6 +41,15 @@ StateStability analyse_state(const assembly::Assembler& assembler, const assembl
                              double parameter, int negative, int count,
                              const StopToken& stop = {});
 
+/// analyse_state with the mesh gauge's rows (solver.update = "gauge"): the eigenpairs of the
+/// Hessian of the Lagrangian (the rows' multipliers state.gauge with row scale kappa, the
+/// gauge's frames as Newton left them) on the gauge manifold and the constraints' tangent
+/// space (solver/bordered_eigen_analysis.h). negative_here is not computed (-1).
+StateStability analyse_gauged_state(const assembly::Assembler& assembler,
+                                    const assembly::MeshGauge& gauge, double kappa,
+                                    const assembly::State& state, double parameter, int negative,
+                                    int count, const StopToken& stop = {});
+
 /// Extended residual [dE/du + C lambda; G - G0] at state for the scene as currently applied.
 Eigen::VectorXd extended_residual(const assembly::Assembler& assembler,
                                   const assembly::State& state);
