@@ -115,6 +115,16 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
                                                                     : scene::NormalSource::limit,
         c.solver.normal_passes, c.file, c.line("solver.update"), s.newton_log));
   if (c.solver.update == model::SolverSettings::Update::gauge) {
+    // Where the gauge is not wired yet: refused, not solved with the rows half applied.
+    if (scene.has_local_area())
+      throw InputError("solver.update = \"gauge\" cannot hold local area incompressibility "
+                       "(constraints.area = \"local\" fixes the parametrisation itself); use "
+                       "\"full\"",
+                       c.file, "solver.update", c.line("solver.update"));
+    if (c.continuation.method == model::Continuation::Method::arc_length)
+      throw InputError("solver.update = \"gauge\" is not available with continuation.method = "
+                       "\"arc_length\" yet; use \"full\"",
+                       c.file, "solver.update", c.line("solver.update"));
     s.gauge = std::make_unique<assembly::MeshGauge>(
         scene.surface().control_mesh(), scene.assembler(), scene.initial_state().x,
         assembly::MeshGauge::default_weights(scene.surface().control_mesh()));

@@ -43,6 +43,18 @@ TEST_F(InputErrors, ATensionBeyondWhatTheHessianResolvesNamesTheKeyAndLine) {
   EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
 }
 
+// The mesh gauge where it is not wired (local area, arc length): refused naming the key,
+// nothing written, instead of a solve with the rows half applied.
+TEST_F(InputErrors, TheMeshGaugeIsRefusedWithLocalAreaAndWithArcLength) {
+  const std::string src = std::string(MEMSHELL_SOURCE_DIR) + "/cases/";
+  for (const std::string c : {"budding_area.toml", "vesicle_pear_arc.toml"}) {
+    const Result r = run("run " + q(src + c) + " --out o --quiet --set 'solver.update=\"gauge\"'");
+    EXPECT_EQ(r.code, 2) << c << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, "solver.update")) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json")) << c;
+  }
+}
+
 TEST_F(InputErrors, EnergyFlagsAreCheckedLikeTheCaseFileKeys) {
   for (const std::string flags : {"--kB nan", "--kB -1", "--kG inf", "--H0 nan", "--kB=-0.5"}) {
     const Result r = run("energy icosphere:R=1,level=1 --json " + flags);
