@@ -101,11 +101,14 @@ def test_ctrl_c_stops_the_run_and_keeps_the_converged_steps(in_tmp):
         memshell.run(DEMO, out="o", threads=1, progress=ctrl_c_after_two_steps)
     assert isinstance(e.value, KeyboardInterrupt)
     r = e.value.result
-    assert r.status == "interrupted" and len(r.steps) == 2 and r.out == "o"
+    # The signal reaches the main thread while the solve goes on in the worker: the demo's
+    # steps take milliseconds, so the next step may converge before the stop is seen.
+    n = len(r.steps)
+    assert r.status == "interrupted" and 2 <= n < 6 and r.out == "o"
     assert json.loads(read("o/summary.json"))["status"] == "interrupted"
-    assert len(read("o/history.csv").splitlines()) == 3
+    assert len(read("o/history.csv").splitlines()) == n + 1
     # The steps kept are those of an uninterrupted run.
-    assert r.steps == memshell.run(DEMO, threads=1).steps[:2]
+    assert r.steps == memshell.run(DEMO, threads=1).steps[:n]
 
 
 def test_a_keyboard_interrupt_in_the_callback_is_a_ctrl_c():
