@@ -38,8 +38,8 @@
 // surface) and that are not entirely held by a boundary condition. On the rims and on the
 // ghost layer's outer edge, where the position across the loop carries the rim condition,
 // one row fixes only the spacing along the loop (physics::loop_spacing, with the start's
-// weights): without it a rim point slides freely along a held rim, a near-null direction
-// (measured on the tether's first steps: Newton steps of 20 nm and 9-35 iterations).
+// weights): without it a rim point could slide along a held rim, a direction the energy
+// barely sees.
 //
 // Storage: the Jacobian J = dc/du (rows x n_free) is kept as two rows per gauged point,
 // over the free dofs of its fan in ascending order. Both the eta-weighted Hessian of c and
