@@ -121,6 +121,12 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
                        "(constraints.area = \"local\" fixes the parametrisation itself); use "
                        "\"full\"",
                        c.file, "solver.update", c.line("solver.update"));
+    if (!scene.surface().closed())
+      throw InputError("solver.update = \"gauge\" is for closed surfaces so far: on an open patch "
+                       "its rows hold points that a prescribed rim or load would move, so reaction "
+                       "forces and tube radii are wrong (docs/solver.md \"The mesh gauge\"); use "
+                       "\"full\"",
+                       c.file, "solver.update", c.line("solver.update"));
     if (c.continuation.method == model::Continuation::Method::arc_length)
       throw InputError("solver.update = \"gauge\" is not available with continuation.method = "
                        "\"arc_length\" yet; use \"full\"",

@@ -43,11 +43,11 @@ TEST_F(InputErrors, ATensionBeyondWhatTheHessianResolvesNamesTheKeyAndLine) {
   EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
 }
 
-// The mesh gauge where it is not wired (local area, arc length): refused naming the key,
+// The mesh gauge where it is not wired (local area, arc length, open patches): refused naming the key,
 // nothing written, instead of a solve with the rows half applied.
-TEST_F(InputErrors, TheMeshGaugeIsRefusedWithLocalAreaAndWithArcLength) {
+TEST_F(InputErrors, TheMeshGaugeIsRefusedWithLocalAreaArcLengthAndOnOpenPatches) {
   const std::string src = std::string(MEMSHELL_SOURCE_DIR) + "/cases/";
-  for (const std::string c : {"budding_area.toml", "vesicle_pear_arc.toml"}) {
+  for (const std::string c : {"budding_area.toml", "vesicle_pear_arc.toml", "tube_pulling.toml"}) {
     const Result r = run("run " + q(src + c) + " --out o --quiet --set 'solver.update=\"gauge\"'");
     EXPECT_EQ(r.code, 2) << c << ": " << r.err;
     EXPECT_TRUE(contains(r.err, "solver.update")) << r.err;
