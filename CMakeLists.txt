@@ -104,7 +104,8 @@ memshell_stage(memshell_solver solver DEPS memshell_assembly CHOLMOD::CHOLMOD)
 target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 # MUMPS stays in src/solver (sparse_ldlt.cpp): no public header includes it.
 target_link_libraries(memshell_solver PRIVATE MUMPS::MUMPS)
-memshell_stage(memshell_output output DEPS memshell_discretisation nlohmann_json::nlohmann_json)
+memshell_stage(memshell_output output DEPS memshell_discretisation memshell_mesh_io
+  nlohmann_json::nlohmann_json)
 # The case model: every case-file section's schema and parser (read by scene and cli).
 memshell_stage(memshell_model model DEPS memshell_mesh tomlplusplus::tomlplusplus)
 # The paper's shape measures on a converged surface (tube radius, neck, footprint, ...).

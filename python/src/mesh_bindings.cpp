@@ -22,6 +22,7 @@
 #include "memshell/mesh/io/write_mesh.h"
 #include "memshell/mesh/quality.h"
 #include "memshell/mesh/topology.h"
+#include "memshell/output/mesh_report.h"
 #include "memshell/scene/resource_estimate.h"
 
 namespace memshell::python {
@@ -132,84 +133,10 @@ PyMesh generate(const std::string& text) {
   return out;
 }
 
-double loop_length(const mesh::TriangleMesh& m, const std::vector<mesh::VertexId>& loop) {
-  double l = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    l += (m.positions[loop[(i + 1) % loop.size()]] - m.positions[loop[i]]).norm();
-  return l;
-}
-
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-// The "loop_subdivision" block of `mesh info --json`: the same facts from build_control_mesh.
-nlohmann::json loop_facts(const mesh::TriangleMesh& m) {
-  discretisation::ControlMesh cm;
-  try {
-    cm = discretisation::build_control_mesh(m);
-  } catch (const MeshError& e) {
-    return {{"error", e.what()}};
-  }
-  std::vector<int> faces_at(cm.input_vertex_count, 0);
-  for (const auto& f : cm.mesh.faces)
-    for (const mesh::VertexId v : f)
-      if (v.index() < cm.input_vertex_count) ++faces_at[v.index()];
-  int extraordinary = 0;
-  for (const int k : faces_at) extraordinary += k != 6;
-  return {{"extraordinary_vertices", extraordinary},
-          {"multi_extraordinary_faces", cm.multi_ev_faces},
-          {"global_subdivision", cm.subdivision_steps > 0},
-          {"global_subdivisions", cm.subdivision_steps},
-          {"control_points", cm.mesh.vertex_count()},
-          {"ghost_control_points", cm.ghost_count}};
-}
-
 /// The fields of `memshell mesh info --json`, from the same stage functions (topology,
 /// quality, control mesh, import report).
 nlohmann::json info(const PyMesh& pm) {
-  const mesh::TriangleMesh& m = pm.mesh;
-  std::optional<mesh::Connectivity> conn;
-  try {
-    conn.emplace(m);
-  } catch (const MeshError& e) {
-    if (!e.file().empty()) throw;
-    throw MeshError(e.what(), m.source, e.element());
-  }
-  const mesh::Topology topo = mesh::compute_topology(m, *conn);
-  const mesh::Quality q = mesh::compute_quality(m, topo.closed);
-  nlohmann::json j;
-  j["file"] = m.source;
-  j["vertices"] = topo.vertices;
-  j["faces"] = topo.faces;
-  j["edges"] = topo.edges;
-  j["boundary_loops"] = nlohmann::json::array();
-  for (const auto& loop : topo.boundary_loops)
-    j["boundary_loops"].push_back({{"vertices", loop.size()},
-                                   {"first_vertex", loop.empty() ? -1 : loop.front().value},
-                                   {"length", loop_length(m, loop)}});
-  j["components"] = topo.components;
-  j["genus"] = topo.genus;
-  j["euler_characteristic"] = topo.euler_characteristic;
-  j["closed"] = topo.closed;
-  j["oriented"] = true;  // Connectivity accepts only consistently oriented meshes
-  j["valence_histogram"] = nlohmann::json::object();
-  for (const auto& [valence, count] : topo.valence_histogram)
-    j["valence_histogram"][std::to_string(valence)] = count;
-  j["min_angle_deg"] = q.min_angle_deg;
-  j["max_aspect_ratio"] = finite_or_null(q.max_aspect_ratio);
-  j["bbox"] = {{"min", {q.bbox.min().x(), q.bbox.min().y(), q.bbox.min().z()}},
-               {"max", {q.bbox.max().x(), q.bbox.max().y(), q.bbox.max().z()}}};
-  j["area"] = q.area;
-  if (topo.closed && q.volume) j["volume"] = *q.volume;
-  j["loop_subdivision"] = loop_facts(m);
-  j["problems"] = nlohmann::json::array();
-  for (const auto& p : pm.report.problems)
-    j["problems"].push_back({{"kind", p.kind},
-                             {"action", mesh::io::to_string(p.action)},
-                             {"element_type", p.element_type},
-                             {"elements", p.elements},
-                             {"count", p.count},
-                             {"message", p.message}});
-  return j;
+  return output::mesh_report(pm.mesh, pm.report, pm.mesh.source);
 }
 
 /// `mesh repair`: degenerate and duplicate faces and isolated vertices removed, orientation

@@ -11,6 +11,7 @@
 #include <pybind11/numpy.h>
 
 #include "bindings.h"
+#include "memshell/output/energy_report.h"
 #include "json_convert.h"
 #include "memshell/core/error.h"
 #include "memshell/discretisation/loop_surface.h"
@@ -77,35 +78,9 @@ nlohmann::json energy(const PySurface& ps, double kB, double H0, double kG) {
     py::gil_scoped_release nogil;
     r = discretisation::integrate_surface(ps.surface, moduli);
   }
-  const discretisation::LoopSurface& s = ps.surface;
-  const discretisation::ControlMesh& cm = s.control_mesh();
-  nlohmann::json j;
-  j["mesh"] = {{"source", ps.source}, {"vertices", ps.vertices}, {"faces", ps.faces},
-               {"closed", cm.closed}};
-  j["area"] = r.area;
-  j["volume"] = r.volume ? nlohmann::json(*r.volume) : nlohmann::json(nullptr);
-  j["willmore"] = r.willmore;
-  j["gaussian"] = r.gaussian;
-  j["bending"] = r.bending;
-  j["total"] = r.total;
-  j["quadrature_points"] = r.quadrature_points;
-  j["quadrature_rule"] = s.rule().size();
-  j["wall_time_s"] = ps.setup_s + r.wall_time_s;
-  j["setup_time_s"] = ps.setup_s;
-  j["integration_time_s"] = r.wall_time_s;
-  j["control_points"] = s.control_count();
-  j["dofs"] = 3 * s.control_count();
-  j["ghost_control_points"] = cm.ghost_count;
-  j["global_subdivisions"] = cm.subdivision_steps;
-  j["multi_extraordinary_faces"] = cm.multi_ev_faces;
-  j["elements"] = s.elements().size();
-  j["fit"] = to_string(s.fit_mode());
-  j["fit_residual"] = s.fit_residual();
-  j["fit_amplification"] = s.fit_amplification();
-  j["kB"] = kB;
-  j["kG"] = kG;
-  j["H0"] = H0;
-  return j;
+  return output::energy_report(
+      {.source = ps.source, .vertices = ps.vertices, .faces = ps.faces, .setup_s = ps.setup_s},
+      ps.surface, r, moduli);
 }
 
 /// The limit surface on a grid of 2^levels segments per input edge.

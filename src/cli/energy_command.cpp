@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "memshell/cli/commands.h"
+#include "memshell/output/energy_report.h"
 #include "memshell/cli/mesh_argument.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
@@ -79,34 +80,9 @@ int energy(const EnergyOptions& o) {
     stderr_log().warning("energy: " + w);
 
   if (o.json) {
-    nlohmann::json j;
-    j["mesh"] = {{"source", m.source},
-                 {"vertices", m.vertex_count()},
-                 {"faces", m.face_count()},
-                 {"closed", cm.closed}};
-    j["area"] = r.area;
-    j["volume"] = r.volume ? nlohmann::json(*r.volume) : nlohmann::json(nullptr);
-    j["willmore"] = r.willmore;
-    j["gaussian"] = r.gaussian;
-    j["bending"] = r.bending;
-    j["total"] = r.total;
-    j["quadrature_points"] = r.quadrature_points;
-    j["quadrature_rule"] = s.rule().size();
-    j["wall_time_s"] = wall;
-    j["setup_time_s"] = setup_s;
-    j["integration_time_s"] = r.wall_time_s;
-    j["control_points"] = s.control_count();
-    j["dofs"] = 3 * s.control_count();
-    j["ghost_control_points"] = cm.ghost_count;
-    j["global_subdivisions"] = cm.subdivision_steps;
-    j["multi_extraordinary_faces"] = cm.multi_ev_faces;
-    j["elements"] = s.elements().size();
-    j["fit"] = to_string(s.fit_mode());
-    j["fit_residual"] = s.fit_residual();
-    j["fit_amplification"] = s.fit_amplification();
-    j["kB"] = o.kB;
-    j["kG"] = o.kG;
-    j["H0"] = o.H0;
+    const nlohmann::json j = output::energy_report(
+        {.source = m.source, .vertices = m.vertex_count(), .faces = m.face_count(), .setup_s = setup_s},
+        s, r, moduli);
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("mesh            %s (%zu vertices, %zu faces, %s)\n", m.source.c_str(),
