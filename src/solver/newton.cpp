@@ -120,6 +120,45 @@ void NewtonSolver::bordered_system(Eigen::MatrixXd& c_ext) {
   c_ext.topRows(n) = values_.constraint_gradients;
 }
 
+KktSolution NewtonSolver::newton_step(const Residual& r, const KktOptions& linear,
+                                      Eigen::VectorXd& deta) {
+  if (subspace_.basis) {
+    reduce_system();
+    KktSolution step =
+        reduced_kkt_->solve(reduced_hessian_, reduced_constraints_, r.r_s, r.r_c, linear);
+    if (step.ok) {
+      const Eigen::VectorXd ds = std::move(step.dx);
+      subspace_.basis->expand(ds, step.dx);
+    }
+    return step;
+  }
+  if (!gauge_) return kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, linear);
+  Eigen::MatrixXd c_ext;
+  bordered_system(c_ext);
+  Eigen::VectorXd r_ext(r.r_x.size() + r.r_g.size());
+  r_ext << r.r_x, r.r_g;
+  KktSolution step = bordered_kkt_->solve(bordered_values_, c_ext, r_ext, r.r_c, linear);
+  if (step.ok) {
+    deta = step.dx.tail(r.r_g.size());
+    const Eigen::VectorXd dx = step.dx.head(r.r_x.size());
+    step.dx = dx;
+  }
+  return step;
+}
+
+ConstrainedInertia NewtonSolver::converged_inertia() {
+  if (subspace_.basis) {
+    // The stability of the reduced problem: the tangential directions are not modes of the
+    // shape (docs/solver.md "Normal-only updates on closed surfaces").
+    reduce_system();
+    return reduced_kkt_->constrained_inertia(reduced_hessian_, reduced_constraints_);
+  }
+  if (!gauge_) return kkt_.constrained_inertia(values_.hessian, values_.constraint_gradients);
+  Eigen::MatrixXd c_ext;
+  bordered_system(c_ext);
+  return bordered_kkt_->constrained_inertia(bordered_values_, c_ext);
+}
+
 void NewtonSolver::set_gauge(assembly::MeshGauge* gauge) {
   MEMSHELL_ASSERT(!gauge || !subspace_.basis, "the mesh gauge does not combine with a subspace");
   gauge_ = gauge;
@@ -257,22 +296,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
         (small_step && r.norm <= std::sqrt(o.tolerance) * ref)) {
       result.status = NewtonStatus::converged;
       result.message = "converged in " + std::to_string(it) + " iterations";
-      if (o.compute_inertia) {
-        if (subspace_.basis) {
-          // The stability of the reduced problem: the tangential directions are not modes
-          // of the shape (docs/solver.md "Normal-only updates on closed surfaces").
-          reduce_system();
-          result.inertia =
-              reduced_kkt_->constrained_inertia(reduced_hessian_, reduced_constraints_);
-        } else if (gauge_) {
-          Eigen::MatrixXd c_ext;
-          bordered_system(c_ext);
-          result.inertia = bordered_kkt_->constrained_inertia(bordered_values_, c_ext);
-        } else {
-          result.inertia =
-              kkt_.constrained_inertia(values_.hessian, values_.constraint_gradients);
-        }
-      }
+      if (o.compute_inertia) result.inertia = converged_inertia();
       result.full_residual = r.full_norm;
       result.last_iterate = current;
       state = current;
@@ -290,31 +314,10 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     o.stop.throw_if_stopped();  // (state is untouched until convergence)
 
     // Newton step (in the subspace: solve for ds, then du = N ds).
-    KktSolution step;
     Eigen::VectorXd deta;  // the gauge multipliers' step
     KktOptions linear = o.linear;
     if (o.trust_region) linear.minimum_shift = tr_shift;
-    if (subspace_.basis) {
-      reduce_system();
-      step = reduced_kkt_->solve(reduced_hessian_, reduced_constraints_, r.r_s, r.r_c, linear);
-      if (step.ok) {
-        const Eigen::VectorXd ds = std::move(step.dx);
-        subspace_.basis->expand(ds, step.dx);
-      }
-    } else if (gauge_) {
-      Eigen::MatrixXd c_ext;
-      bordered_system(c_ext);
-      Eigen::VectorXd r_ext(r.r_x.size() + r.r_g.size());
-      r_ext << r.r_x, r.r_g;
-      step = bordered_kkt_->solve(bordered_values_, c_ext, r_ext, r.r_c, linear);
-      if (step.ok) {
-        deta = step.dx.tail(r.r_g.size());
-        const Eigen::VectorXd dx = step.dx.head(r.r_x.size());
-        step.dx = dx;
-      }
-    } else {
-      step = kkt_.solve(values_.hessian, values_.constraint_gradients, r.r_x, r.r_c, linear);
-    }
+    KktSolution step = newton_step(r, linear, deta);
     if (!step.ok)
       return fail(NewtonStatus::singular, "linear system " + step.failure + " at iteration " +
                                               std::to_string(it));

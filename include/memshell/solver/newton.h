@@ -238,6 +238,11 @@ class NewtonSolver {
   double gauge_scale_ = 0.0;  ///< kappa of the gauge rows (pN/nm), fixed at the first solve
   std::unique_ptr<KktSolver> bordered_kkt_;  ///< the bordered gauge system (exact inertia)
   Eigen::VectorXd bordered_values_;
+  /// The Newton step at values_ (in the subspace, with the gauge's rows, or plain); the
+  /// gauge multipliers' step in deta.
+  KktSolution newton_step(const Residual& r, const KktOptions& linear, Eigen::VectorXd& deta);
+  /// The constrained inertia at values_ (of the reduced problem with a subspace).
+  ConstrainedInertia converged_inertia();
   /// The bordered matrix's values and constraint columns at values_ / gauge_values_.
   void bordered_system(Eigen::MatrixXd& c_ext);
   GaugeValues gauge_values_, gauge_trial_;
