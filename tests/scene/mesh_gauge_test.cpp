@@ -17,6 +17,7 @@
 #include "memshell/scene/scene.h"
 #include "memshell/scene/step_stability.h"
 #include "memshell/solver/newton.h"
+#include "scene/scene_from_text.h"
 
 namespace memshell::scene {
 namespace {
@@ -30,15 +31,8 @@ std::string ellipsoid(int level) {
          "\"global\"\nvolume = \"fixed\"\n[solver]\nupdate = \"gauge\"\n";
 }
 
-struct Built {
-  LoadedCase loaded;
-  mesh::TriangleMesh mesh;
-  std::unique_ptr<Scene> scene;
-  explicit Built(const std::string& text)
-      : loaded(load_case_from_string(text, "mesh_gauge.toml")),
-        mesh(build_case_mesh(loaded.model, Log())),
-        scene(std::make_unique<Scene>(loaded.model, mesh, std::vector<Case>{loaded.model},
-                                      Log())) {}
+struct Built : testing::SceneFromText {
+  explicit Built(const std::string& text) : SceneFromText(text, "mesh_gauge.toml") {}
 };
 
 TEST(MeshGauge, GaugesEveryControlPointOfAClosedSurfaceWithoutAStabilisation) {

@@ -23,6 +23,7 @@
 #include "memshell/scene/normal_subspace.h"
 #include "memshell/scene/scene.h"
 #include "memshell/solver/newton.h"
+#include "scene/scene_from_text.h"
 
 namespace memshell::scene {
 namespace {
@@ -36,15 +37,8 @@ std::string vesicle(const std::string& scale, const std::string& mu) {
          "\n[constraints]\narea = \"global\"\npressure = 0.02\n";
 }
 
-struct Built {
-  LoadedCase loaded;
-  mesh::TriangleMesh mesh;
-  std::unique_ptr<Scene> scene;
-  explicit Built(const std::string& text)
-      : loaded(load_case_from_string(text, "normal_update.toml")),
-        mesh(build_case_mesh(loaded.model, Log())),
-        scene(std::make_unique<Scene>(loaded.model, mesh, std::vector<Case>{loaded.model},
-                                      Log())) {}
+struct Built : testing::SceneFromText {
+  explicit Built(const std::string& text) : SceneFromText(text, "normal_update.toml") {}
 };
 
 /// (max - min) / mean distance of the limit points at the vertices from their least-squares
