@@ -157,13 +157,16 @@ void MeshGauge::extended_values(const Eigen::VectorXd& hessian, const Eigen::Vec
   const int nk = static_cast<int>(hessian.size());
   out.resize(extended_.nonzeros());
   out.head(nk) = hessian;
+  // The rows' diagonal: -delta instead of 0 (header comment of extended_values).
+  const double delta =
+      jacobian.size() > 0 ? kRowRegularisation * jacobian.cwiseAbs().mean() : 0.0;
   int e = nk;
   for (const Stencil& s : stencils_) {
     const int m = static_cast<int>(s.order.size());
     for (int row = 0; row < s.rows; ++row) {
       out.segment(e, m) = jacobian.segment(s.jacobian_start + row * m, m);
       e += m;
-      out[e++] = 0.0;
+      out[e++] = -delta;
     }
   }
 }

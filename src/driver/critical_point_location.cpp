@@ -25,9 +25,7 @@ std::optional<LocatedCrossing> locate_crossing(scene::Scene& scene, solver::Newt
   if (!solver::crosses_critical(s.a->sample, s.b->sample)) return std::nullopt;
   const int j = std::max(0, std::min(s.a->sample.negative, s.b->sample.negative));
   LocatedCrossing out;
-  // The re-solves inside the step analyse the full Hessian: not with the mesh gauge, whose
-  // crossing is reported between the two steps (docs/solver.md "The mesh gauge").
-  const bool locate = c.solver.locate_critical && !newton.has_gauge();
+  const bool locate = c.solver.locate_critical;
   out.located = scene::analyse_crossing(scene, newton, *s.from, *s.to, *s.start, *s.a, *s.end,
                                         *s.b, std::max(c.solver.eigenvalues, j + 1), locate,
                                         s.reference);

@@ -119,7 +119,7 @@ void LoadSteppingPath::after_stability(std::size_t i, assembly::State& state, St
   // stabilisation's re-reference (step_stability.h): equal to negative_eigenvalues unless a
   // mode is within the stabilisation's prestress of zero.
   if (stability && c_.solver.eigenvalues > 0 && ctx_.relaxation.stabilisation_follows_steps() &&
-      c_.solver.update == model::SolverSettings::Update::full)
+      ctx_.scene.update() == model::SolverSettings::Update::full)
     step.measures.emplace_back("negative_rereferenced",
                                static_cast<double>(stability->negative_here));
   previous_ = step.target;

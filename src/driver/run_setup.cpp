@@ -108,13 +108,13 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
       LogLevel::debug);
   s.newton = std::make_unique<solver::NewtonSolver>(scene.assembler(),
                                                     newton_options(c, scene, settings), s.newton_log);
-  if (c.solver.update == model::SolverSettings::Update::normal)
+  if (scene.update() == model::SolverSettings::Update::normal)
     s.newton->set_subspace(scene::make_normal_update(
         *s.scene,
         c.solver.normals == model::SolverSettings::Normals::control ? scene::NormalSource::control
                                                                     : scene::NormalSource::limit,
         c.solver.normal_passes, c.file, c.line("solver.update"), s.newton_log));
-  if (c.solver.update == model::SolverSettings::Update::gauge) {
+  if (scene.update() == model::SolverSettings::Update::gauge) {
     // Where the gauge is not wired yet: refused, not solved with the rows half applied.
     if (scene.has_local_area())
       throw InputError("solver.update = \"gauge\" cannot hold local area incompressibility "
@@ -135,10 +135,13 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
         scene.surface().control_mesh(), scene.assembler(), scene.initial_state().x,
         assembly::MeshGauge::default_weights(scene.surface().control_mesh()));
     s.newton->set_gauge(s.gauge.get());
+    if (c.material.stabilisation)
+      log.warning(c.file + ": material.stabilisation is not used: the mesh gauge places the "
+                  "control points (solver.update = \"full\" keeps the stabilisation)");
     log.info("mesh gauge: " + std::to_string(s.gauge->gauged_count()) +
              " control points held at their places among their neighbours");
   }
-  if (c.solver.update == model::SolverSettings::Update::normal && c.solver.stability)
+  if (scene.update() == model::SolverSettings::Update::normal && c.solver.stability)
     log.warning(c.file + ": solver.update = \"normal\" with solver.stability: "
                 "negative_eigenvalues is the inertia of the normal (reduced) problem, but the "
                 "smallest eigenvalues are the full Hessian's at a state balanced only in the "

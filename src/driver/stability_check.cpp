@@ -48,7 +48,7 @@ std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
   // "unstable" of that mode is not the membrane's but the stabilisation's. (Not with
   // normal-only updates: Newton's count is then that of the reduced, normal problem, the
   // eigenpairs' that of the full one.)
-  const bool comparable_counts = c_.solver.update == model::SolverSettings::Update::full;
+  const bool comparable_counts = scene_.update() == model::SolverSettings::Update::full;
   if (comparable_counts && c_.solver.eigenvalues > 0 && stability.negative_here >= 0 &&
       stability.sample.negative >= 0 && stability.negative_here != stability.sample.negative)
     log_.warning("step " + std::to_string(i) + ": " + std::to_string(stability.sample.negative) +

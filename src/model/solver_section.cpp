@@ -71,7 +71,9 @@ SectionSchema solver_schema() {
       {.name = "update",
        .kinds = kind_string,
        .default_value = "\"full\"",
-       .help = "`full`: Newton on every free dof; `normal` (closed surfaces, not with "
+       .help = "`full`: Newton on every free dof with the shear stabilisation "
+               "(material.stabilisation); `auto`: `gauge` on closed surfaces without local area "
+               "under load stepping, `full` elsewhere; `normal` (closed surfaces, not with "
                "`constraints.area = \"local\"`): each control point moves along its unit normal, "
                "normals frozen per solve and re-computed over passes until a pass starts in "
                "equilibrium to √tolerance (replaces the stabilisation passes; μ may be 0). "
@@ -79,7 +81,7 @@ SectionSchema solver_schema() {
                "every free dof with the mesh gauge (control points at the tangential centroids "
                "of their neighbours) instead of the shear stabilisation (docs/solver.md \"The "
                "mesh gauge\")",
-       .allowed = {"full", "normal", "gauge"}},
+       .allowed = {"auto", "full", "normal", "gauge"}},
       {.name = "normals",
        .kinds = kind_string,
        .default_value = "\"limit\"",
@@ -113,7 +115,8 @@ SolverSettings parse_solver(const Section& s) {
   const std::string update = s.string("update");
   k.update = update == "normal"  ? SolverSettings::Update::normal
              : update == "gauge" ? SolverSettings::Update::gauge
-                                 : SolverSettings::Update::full;
+             : update == "full"  ? SolverSettings::Update::full
+                                 : SolverSettings::Update::automatic;
   k.normals = s.string("normals") == "control" ? SolverSettings::Normals::control
                                                 : SolverSettings::Normals::limit;
   k.normal_passes = s.integer("normal_passes");

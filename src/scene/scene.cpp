@@ -89,6 +89,14 @@ double max_tension(const std::vector<Case>& all) {
   return gamma;
 }
 
+/// The in-plane scheme (Scene::update): "auto" is the mesh gauge where it applies.
+SolverSettings::Update resolve_update(const Case& c, bool closed) {
+  if (c.solver.update != SolverSettings::Update::automatic) return c.solver.update;
+  const bool gauge_applies = closed && c.constraints.area != model::Constraints::Area::local &&
+                             c.continuation.method != model::Continuation::Method::arc_length;
+  return gauge_applies ? SolverSettings::Update::gauge : SolverSettings::Update::full;
+}
+
 }  // namespace
 
 Scene::~Scene() = default;
@@ -189,7 +197,8 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
     pressure_ = p.get();
     bind(std::move(p));
   }
-  if (c.solver.update == SolverSettings::Update::gauge) {
+  update_ = resolve_update(c, surface_->closed());
+  if (update_ == SolverSettings::Update::gauge) {
     // The mesh gauge (assembly/mesh_gauge.h) places the control points instead: no
     // stabilisation term, nothing to re-reference.
     mu_ = 0.0;

@@ -110,9 +110,11 @@ StepCritical analyse_crossing(Scene& scene, solver::NewtonSolver& newton,
       if (rereference) scene.set_reference_configuration(start.x);
       const solver::NewtonResult nr = newton.solve(trial);
       if (!nr.converged()) return std::nullopt;
+      const int negative = nr.inertia.known() ? nr.inertia.negative : -1;
       StateStability st =
-          analyse_state(assembler, trial, t, nr.inertia.known() ? nr.inertia.negative : -1, count,
-                        options.stop);
+          newton.gauge() ? analyse_gauged_state(assembler, *newton.gauge(), newton.gauge_scale(),
+                                                trial, t, negative, count, options.stop)
+                         : analyse_state(assembler, trial, t, negative, count, options.stop);
       kept.push_back({t, trial, st});
       return st.sample;
     };

@@ -251,3 +251,34 @@ TEST(MeshGauge, TheEquilibriumDoesNotDependOnTheRowScale) {
 
 }  // namespace
 }  // namespace memshell::scene
+
+namespace memshell::scene {
+namespace {
+
+// solver.update = "auto": the gauge on closed surfaces without local area under load
+// stepping, the stabilisation elsewhere; "full" (the default) and "gauge" are kept as given.
+TEST(MeshGauge, AutoPicksTheGaugeOnClosedSurfacesUnderLoadStepping) {
+  using U = model::SolverSettings::Update;
+  const std::string sphere =
+      "[mesh]\ngenerator = \"icosphere\"\nradius = 10.0\nlevel = 1\n[material]\nkB = 20.0\n";
+  const std::string automatic = "[solver]\nupdate = \"auto\"\n";
+  auto update = [](const std::string& text) { return Built(text).scene->update(); };
+  EXPECT_EQ(update(sphere + "[constraints]\narea = \"global\"\n" + automatic), U::gauge);
+  EXPECT_EQ(update(sphere + "[constraints]\narea = \"global\"\n"), U::full);
+  EXPECT_EQ(update(sphere + "[constraints]\narea = \"local\"\n" + automatic), U::full);
+  EXPECT_EQ(update(sphere +
+                   "[constraints]\narea = \"global\"\npressure = 0.0\n[continuation]\n"
+                   "parameter = \"constraints.pressure\"\nstart = 0.0\nstop = -0.1\nmethod = \"arc_length\"\n" +
+                   automatic),
+            U::full);
+  std::string disk = clamped_disk();
+  disk.erase(disk.find("[solver]"));
+  EXPECT_EQ(update(disk + automatic), U::full);
+  // With the gauge the scene carries no stabilisation term.
+  EXPECT_EQ(Built(sphere + "[constraints]\narea = \"global\"\n" + automatic)
+                .scene->stabilisation_modulus(),
+            0.0);
+}
+
+}  // namespace
+}  // namespace memshell::scene

@@ -70,6 +70,31 @@ TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
     EXPECT_NE(text.str().find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
 }
 
+TEST(Stability, SphereUnderPressureBifurcatesOnTheGaugeManifold) {
+  // The same buckling with the mesh gauge in place of the stabilisation: the start is a
+  // symmetric icosphere in gauge, where three combinations of the rows are dependent (the
+  // bordered matrix is singular without its -delta diagonal: mesh_gauge.h), and the
+  // critical point is located by re-solves analysed on the gauge manifold.
+  const RunResult r = test::run_source_case(
+      "sphere_pressure_buckling.toml",
+      {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]", "solver.update=\"gauge\""},
+      "stability_test", "sphere_gauge");
+  ASSERT_TRUE(r.converged);
+  const auto& steps = r.summary.steps;
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_EQ(steps[0].negative_eigenvalues, 0);
+  EXPECT_EQ(steps[1].negative_eigenvalues, 0);
+  EXPECT_EQ(steps[2].negative_eigenvalues, 5);  // the l = 2 quintet
+  for (const auto& s : steps) EXPECT_LE(s.newton_iterations, 6);
+  const double kB = 20.0, R = 10.0, p_c = -6.0 * kB / (R * R * R);
+  ASSERT_EQ(r.summary.critical_points.size(), 1u);
+  const auto& cp = r.summary.critical_points.front();
+  EXPECT_TRUE(cp.located);
+  EXPECT_EQ(cp.type, "bifurcation");
+  // Measured -0.12359 at level 1 (-0.12041 at level 2; the stabilisation: -0.12054).
+  EXPECT_NEAR(cp.parameter, p_c, 0.04 * std::abs(p_c));
+}
+
 TEST(Stability, BranchSwitchWithoutAStableNeighbourStaysOnTheSymmetricBranch) {
   // Under pressure control the sphere's l = 2 buckling has no nearby stable state (the
   // vesicle would deflate all the way): the perturbed re-solve with inertia control fails

@@ -98,7 +98,18 @@ class MeshGauge {
   /// the Assembler's columns, then one column per row of J (its fan's free dofs and the
   /// zero diagonal).
   const SparsePattern& extended_pattern() const { return extended_; }
-  /// The bordered matrix's values: the Hessian values, then J's rows with their zero.
+  /// The bordered matrix's values: the Hessian values, then J's rows with their diagonal
+  /// -delta, delta = kRowRegularisation times the mean |J| entry. On a sphere the rigid
+  /// rotations are tangential, so they leave every row unchanged and three combinations of
+  /// the rows are dependent (exactly at a symmetric icosphere in gauge: J of the level-1
+  /// icosphere has three zero singular values, the next is 0.17 of its largest); [K J^T; J 0]
+  /// is then singular for every shift of K. With -delta I the matrix stays nonsingular, the
+  /// dependent multipliers' combinations are fixed by it, and the constrained inertia is
+  /// unchanged: In([K J^T; J -delta I]) = In(-delta I) + In(K + J^T J / delta), and for delta
+  /// small K + J^T J / delta has the inertia of Z^T K Z on the rows' null space. The step's
+  /// rows then hold J dx - delta deta = -c, a relative error of about kRowRegularisation per
+  /// Newton iteration, which the next iteration's exact residual removes.
+  static constexpr double kRowRegularisation = 1e-6;
   void extended_values(const Eigen::VectorXd& hessian, const Eigen::VectorXd& jacobian,
                        Eigen::VectorXd& out) const;
   /// The control point of each unknown of the bordered matrix (a dof's, a row's centre).

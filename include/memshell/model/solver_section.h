@@ -22,10 +22,11 @@ struct SolverSettings {
   /// Newton's inertia control (minimisation); false = plain root finding, which follows
   /// unstable branches (e.g. a symmetric state past its bifurcation).
   bool inertia_control = true;
-  /// Newton update: full (every free dof) or normal (closed surfaces: each control point
-  /// along its unit normal, re-chosen per pass; docs/solver.md "Normal-only updates on
-  /// closed surfaces").
-  enum class Update { full, normal, gauge };
+  /// Newton update: full (every free dof, with the shear stabilisation), normal (closed
+  /// surfaces: each control point along its unit normal, re-chosen per pass; docs/solver.md
+  /// "Normal-only updates on closed surfaces"), gauge (every free dof, the mesh gauge in
+  /// place of the stabilisation), or automatic: the scene picks (scene.h, Scene::update).
+  enum class Update { automatic, full, normal, gauge };
   Update update = Update::full;
   /// update = normal: the normals, limit-surface (limit masks) or area-weighted control mesh.
   enum class Normals { limit, control };

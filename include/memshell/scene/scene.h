@@ -175,6 +175,10 @@ class Scene {
   /// by the lumped masses m_a; the error is max |g_a| / m_a), J against the state's
   /// reference X (the initial configuration; the state is then never re-referenced).
   bool has_local_area() const { return local_area_ != nullptr || weak_area_ != nullptr; }
+  /// The in-plane scheme: solver.update as given, or for "auto" the mesh gauge on a closed
+  /// surface without local area under load stepping (the cases it is built and measured
+  /// for: docs/solver.md "The mesh gauge") and the shear stabilisation elsewhere.
+  model::SolverSettings::Update update() const { return update_; }
   /// True for the weak form.
   bool has_weak_local_area() const { return weak_area_ != nullptr; }
   /// Weak form: the node patches (nullptr otherwise).
@@ -300,6 +304,7 @@ class Scene {
   Eigen::MatrixX3d ref_limit_, ref_normals_;
   double h_ = 1.0;
   double mu_ = 0.0;
+  model::SolverSettings::Update update_ = model::SolverSettings::Update::full;
   double area0_ = 0.0, volume0_ = 0.0;
   bool stab_follows_ = true;
   bool rereference_state_ = false;

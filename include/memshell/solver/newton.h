@@ -197,6 +197,7 @@ class NewtonSolver {
   /// Not with a subspace. The gauge must outlive the solver; null switches it off.
   void set_gauge(assembly::MeshGauge* gauge);
   bool has_gauge() const { return gauge_ != nullptr; }
+  const assembly::MeshGauge* gauge() const { return gauge_; }
   /// The gauge rows' scale kappa in use (0 before the first solve with a gauge).
   double gauge_scale() const { return gauge_scale_; }
 
