@@ -203,6 +203,10 @@ MeshSpec parse_mesh(const Section& s, const std::string& file) {
     if (p.is_relative()) p = fs::path(file).parent_path() / p;
     m.resolved_file = p.lexically_normal().string();
     std::error_code ec;
+    if (fs::is_directory(p, ec))
+      s.fail("file", "'" + m.resolved_file + "' is a directory, not a mesh file");
+    if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+      s.fail("file", "'" + m.resolved_file + "' is not a regular file");
     if (!fs::is_regular_file(p, ec))
       s.fail("file", "mesh file '" + m.file + "' not found (looked for '" + m.resolved_file + "')");
   } else {

@@ -96,6 +96,15 @@ TEST_F(InputErrors, ADirectoryGivenAsMeshIsNamedAsADirectory) {
     EXPECT_TRUE(contains(r.err, "scan.obj")) << cmd << ": " << r.err;
     EXPECT_TRUE(contains(r.err, "directory")) << cmd << ": " << r.err;
   }
+  // The same directory as a case file's mesh.file: the case file, the key and its line.
+  write("case.toml", "[case]\nname = \"d\"\n[mesh]\nfile = \"scan.obj\"\n[material]\nkB = 40.0\n");
+  const Result r = run("run case.toml --out o --quiet");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "case.toml:4")) << r.err;
+  EXPECT_TRUE(contains(r.err, "mesh.file")) << r.err;
+  EXPECT_TRUE(contains(r.err, "scan.obj' is a directory")) << r.err;
+  EXPECT_FALSE(contains(r.err, "not found")) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
 
 TEST_F(InputErrors, ABinaryStlWithALyingTriangleCountNamesTheCountAndTheSize) {

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 
 #include "memshell/core/error.h"
 
@@ -162,6 +165,26 @@ TEST(CaseFile, MissingMesh) {
   const Where w2 = error_of("[mesh]\nfile = \"nope.stl\"\n[material]\nkB = 1.0\n", "not found");
   EXPECT_EQ(w2.key, "mesh.file");
   EXPECT_EQ(w2.line, 2);
+}
+
+TEST(CaseFile, AMeshFileThatIsADirectoryIsNamedAsOne) {
+  // A directory is not "not found": the message says what the path is.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("memshell_case_dir_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "scan.obj");
+  const std::string case_file = (dir / "case.toml").string();
+  try {
+    load_case_from_string("[mesh]\nfile = \"scan.obj\"\n[material]\nkB = 1.0\n", case_file, {});
+    ADD_FAILURE() << "a directory as mesh.file was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.key(), "mesh.file");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(what.find("case.toml"), std::string::npos) << what;
+    EXPECT_NE(what.find("scan.obj' is a directory"), std::string::npos) << what;
+    EXPECT_EQ(what.find("not found"), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
 }
 
 TEST(CaseFile, GeneratorParameters) {
