@@ -39,9 +39,10 @@ try:
     result = memshell.run(case, out=args.out, threads=args.threads)
 except memshell.Interrupted as e:
     result = e.result
-v = [s["parameter"] for s in result.steps]
-e = [s["energy"]["bending"] / (4 * math.pi * kB) for s in result.steps]
-for vi, ei, s in zip(v, e, result.steps):
+# result.records: the steps as dicts (result.steps is the same as a DataFrame with pandas)
+v = [s["parameter"] for s in result.records]
+e = [s["energy"]["bending"] / (4 * math.pi * kB) for s in result.records]
+for vi, ei, s in zip(v, e, result.records):
     print(f"v = {vi:.4f}  E_bending / (8 pi kappa) = {ei:.4f}  "
           f"negative eigenvalues {s['negative_eigenvalues']}")
 

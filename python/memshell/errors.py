@@ -49,7 +49,7 @@ class Interrupted(KeyboardInterrupt):
     "interrupted") holds the converged steps, and their files are in ``result.out``."""
 
     def __init__(self, result):
-        super().__init__("run interrupted after %d converged step(s)" % len(result.steps))
+        super().__init__("run interrupted after %d converged step(s)" % len(result.records))
         self.result = result
 
 

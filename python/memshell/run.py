@@ -26,12 +26,14 @@ class StepSurface(NamedTuple):
 class Result:
     """The outcome of a run: summary.json as a dict.
 
-    ``status`` is "converged", "failed" or "interrupted"; ``steps`` the converged steps
-    (dicts with parameter, energy {bending, gaussian, tension, constraint, total}, area,
-    volume, residual, newton_iterations, negative_eigenvalues, min_eigenvalue,
-    smallest_eigenvalues, measures); ``final`` the last of them (or None); ``out`` the
-    directory holding the run's files (without ``out``: a temporary directory that lives as
-    long as this Result)."""
+    ``status`` is "converged", "failed" or "interrupted"; ``steps`` the converged steps, a
+    pandas DataFrame (one row per step, nested fields flattened: "energy.total",
+    "measures.tip") if pandas is installed, else ``records``, the dicts of summary.json
+    (parameter, energy {bending, gaussian, tension, constraint, total}, area, volume,
+    residual, newton_iterations, negative_eigenvalues, min_eigenvalue,
+    smallest_eigenvalues, measures); ``final`` the last of them as a dict (or None); ``out``
+    the directory holding the run's files (without ``out``: a temporary directory that
+    lives as long as this Result)."""
 
     __slots__ = ("summary", "out", "_temporary")
 
@@ -41,9 +43,9 @@ class Result:
         self._temporary = temporary  # removed with the Result
 
     def _vtp(self, step: int) -> str:
-        if not self.steps:
+        if not self.records:
             raise IndexError("the run has no converged step")
-        record = self.steps[step]  # IndexError past the end; -1 is the last
+        record = self.records[step]  # IndexError past the end; -1 is the last
         path = os.path.join(self.out, "steps", "step_%04d.vtp" % record["step"])
         if not os.path.isfile(path):
             raise FileNotFoundError("%s: not written (output.every skips it, or the run's files "
@@ -77,8 +79,21 @@ class Result:
         return self.summary.get("reason", "")
 
     @property
-    def steps(self) -> list:
-        """The converged steps, in order: the dicts of summary.json "steps"."""
+    def steps(self):
+        """The converged steps, in order: a pandas DataFrame, one row per step with the
+        nested fields flattened ("energy.total", "measures.tip", "smallest_eigenvalues" a
+        list per row), if pandas imports; else the list of dicts of summary.json "steps"
+        (``records``)."""
+        try:
+            import pandas
+        except ImportError:
+            return self.records
+        return pandas.json_normalize(self.records)
+
+    @property
+    def records(self) -> list:
+        """The converged steps, in order, as the dicts of summary.json "steps" (with or
+        without pandas)."""
         return self.summary["steps"]
 
     @property
@@ -91,15 +106,8 @@ class Result:
         """Limit points and bifurcations found between steps (summary.json "critical_points")."""
         return self.summary.get("critical_points", [])
 
-    def dataframe(self):
-        """The steps as a pandas DataFrame, one row per step, nested fields flattened
-        ("energy.total", "measures.tip"); needs pandas."""
-        import pandas
-
-        return pandas.json_normalize(self.steps)
-
     def __repr__(self) -> str:
-        return "Result(status=%r, %d steps, out=%r)" % (self.status, len(self.steps), self.out)
+        return "Result(status=%r, %d steps, out=%r)" % (self.status, len(self.records), self.out)
 
 
 def run(case: Case | str | os.PathLike, out: Optional[str | os.PathLike] = None,

@@ -44,7 +44,7 @@ try:
     print(json.dumps({"outcome": "finished"}))
 except memshell.Interrupted as e:
     print(json.dumps({"outcome": "interrupted", "status": e.result.status,
-                      "steps": len(e.result.steps), "out": e.result.out}))
+                      "steps": len(e.result.records), "out": e.result.out}))
 """
 
 

@@ -4,6 +4,7 @@ import gc
 import json
 import os
 import signal
+import sys
 import tempfile
 import threading
 
@@ -33,8 +34,8 @@ def test_run_equals_the_command_line_bitwise(in_tmp):
     assert read("py/history.csv") == read("cli/history.csv")
     cli_summary = json.loads(read("cli/summary.json"))
     py_summary = json.loads(read("py/summary.json"))
-    assert r.steps == steps_of(py_summary) == steps_of(cli_summary)
-    assert r.final == cli_summary["final"] and len(r.steps) == 6
+    assert r.records == steps_of(py_summary) == steps_of(cli_summary)
+    assert r.final == cli_summary["final"] and len(r.records) == 6
     assert py_summary["overrides"] == cli_summary["overrides"] == {"material.kB": "30"}
     assert sorted(os.listdir("py")) == sorted(os.listdir("cli"))
 
@@ -85,7 +86,7 @@ def test_progress_reports_every_step():
     seen = []
     r = memshell.run(DEMO, threads=1, progress=seen.append)
     done = [p for p in seen if p["step_done"]]
-    assert [p["parameter"] for p in done] == [s["parameter"] for s in r.steps]
+    assert [p["parameter"] for p in done] == [s["parameter"] for s in r.records]
     assert all(p["steps"] == 6 for p in seen)
     assert set(seen[0]) == {"step", "steps", "parameter", "newton_iteration", "relative_residual",
                             "elapsed_s", "eta_s", "step_done"}
@@ -103,12 +104,12 @@ def test_ctrl_c_stops_the_run_and_keeps_the_converged_steps(in_tmp):
     r = e.value.result
     # The signal reaches the main thread while the solve goes on in the worker: the demo's
     # steps take milliseconds, so the next step may converge before the stop is seen.
-    n = len(r.steps)
+    n = len(r.records)
     assert r.status == "interrupted" and 2 <= n < 6 and r.out == "o"
     assert json.loads(read("o/summary.json"))["status"] == "interrupted"
     assert len(read("o/history.csv").splitlines()) == n + 1
     # The steps kept are those of an uninterrupted run.
-    assert r.steps == memshell.run(DEMO, threads=1).steps[:n]
+    assert r.records == memshell.run(DEMO, threads=1).records[:n]
 
 
 def test_a_keyboard_interrupt_in_the_callback_is_a_ctrl_c():
@@ -118,7 +119,7 @@ def test_a_keyboard_interrupt_in_the_callback_is_a_ctrl_c():
 
     with pytest.raises(memshell.Interrupted) as e:
         memshell.run(DEMO, threads=1, progress=stop)
-    assert e.value.result.status == "interrupted" and len(e.value.result.steps) == 2
+    assert e.value.result.status == "interrupted" and len(e.value.result.records) == 2
 
 
 def test_an_exception_in_the_callback_stops_the_run_and_is_raised():
@@ -146,7 +147,7 @@ def test_a_step_that_does_not_converge_raises_with_the_steps_before(in_tmp):
     with pytest.raises(memshell.ConvergenceError) as e:
         memshell.run(case, out="o", threads=1)
     assert e.value.step == 0 and "did not converge" in str(e.value)
-    assert e.value.result.status == "failed" and e.value.result.steps == []
+    assert e.value.result.status == "failed" and e.value.result.records == []
     assert "in o)" in str(e.value)  # the message names where the files went
     assert json.loads(read("o/summary.json"))["status"] == "failed"
 
@@ -154,12 +155,12 @@ def test_a_step_that_does_not_converge_raises_with_the_steps_before(in_tmp):
 def test_runs_in_threads_release_the_gil():
     # Two runs at once from two Python threads: each solve runs without the GIL, so neither
     # waits for the other, and the numbers are those of one run alone.
-    alone = memshell.run(DEMO, threads=1).steps
+    alone = memshell.run(DEMO, threads=1).records
     results = [None, None]
 
     def one(i):
         case = memshell.Case.load(DEMO)
-        results[i] = memshell.run(case, threads=1).steps
+        results[i] = memshell.run(case, threads=1).records
 
     workers = [threading.Thread(target=one, args=(i,)) for i in range(2)]
     for w in workers:
@@ -169,17 +170,42 @@ def test_runs_in_threads_release_the_gil():
     assert results[0] == alone and results[1] == alone
 
 
-def test_dataframe_needs_pandas():
+def test_steps_is_a_dataframe_with_pandas():
+    import pandas  # tools/setup-deps installs python3-pandas
+
     r = memshell.run(DEMO, threads=1)
-    try:
+    df = r.steps
+    assert isinstance(df, pandas.DataFrame) and len(df) == len(r.records) == 6
+    # One row per step, nested fields flattened, the numbers those of summary.json.
+    assert list(df["parameter"]) == [s["parameter"] for s in r.records]
+    assert list(df["energy.total"]) == [s["energy"]["total"] for s in r.records]
+    assert list(df["measures.tip"]) == [s["measures"]["tip"] for s in r.records]
+    assert list(df["step"]) == [s["step"] for s in r.records]
+    assert list(df["smallest_eigenvalues"]) == [s["smallest_eigenvalues"] for s in r.records]
+    assert df.iloc[-1]["measures.tip"] == r.final["measures"]["tip"]
+    assert "converged" in repr(r) and "6 steps" in repr(r)
+
+
+def test_steps_is_the_list_of_dicts_without_pandas(monkeypatch):
+    r = memshell.run(DEMO, threads=1)
+    # A None in sys.modules makes `import pandas` raise ImportError, as if not installed.
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    with pytest.raises(ImportError):
         import pandas  # noqa: F401
-    except ImportError:
-        with pytest.raises(ImportError):
-            r.dataframe()
-    else:
-        df = r.dataframe()
-        assert list(df["energy.total"]) == [s["energy"]["total"] for s in r.steps]
-    assert "converged" in repr(r)
+    assert isinstance(r.steps, list) and r.steps is r.records
+    assert r.steps == r.summary["steps"] and len(r.steps) == 6
+    assert r.steps[-1] == r.final
+    assert r.surface(-1).mesh.source.endswith("step_0005.vtp")
+
+
+def test_steps_of_a_run_without_converged_steps(in_tmp):
+    case = memshell.Case.load(DEMO, set=["solver.max_iterations=1"])
+    with pytest.raises(memshell.ConvergenceError) as e:
+        memshell.run(case, threads=1)
+    r = e.value.result
+    assert len(r.steps) == 0 and r.records == [] and r.final is None
+    with pytest.raises(IndexError, match="no converged step"):
+        r.surface()
 
 
 def test_verbose_prints_the_runs_log(capfd):
