@@ -4,7 +4,11 @@ python/memshell with the extension module it builds. Debian's setuptools drives 
 download is needed (without a pyproject.toml pip builds in the current environment), e.g.
 
     /usr/bin/python3 -m venv --system-site-packages env && env/bin/pip install .
-    MEMSHELL_BUILD_DIR=build/release /usr/bin/python3 -m pip install --target DIR .  # built
+    MEMSHELL_BUILD_DIR=build/release /usr/bin/python3 -m pip install --target DIR .
+
+MEMSHELL_BUILD_DIR names a build directory that is already configured (e.g. build/release
+after tools/demo): only its target memshell_python is brought up to date (nothing to do
+when it is), instead of configuring and building the project anew in build/pip.
 """
 import os
 import re
@@ -27,18 +31,23 @@ class CMakeBuild(build_ext):
     """Configures and builds the module with CMake, then copies it where setuptools wants it."""
 
     def build_extension(self, ext):
-        # MEMSHELL_BUILD_DIR: a build tree whose module is already built (e.g. build/release
-        # after tools/demo): taken as it is, nothing is configured or built.
+        # MEMSHELL_BUILD_DIR: a configured build tree (e.g. build/release after tools/demo),
+        # reused with its own settings; only the module's target is built there.
         build = os.environ.get("MEMSHELL_BUILD_DIR")
-        if not build:
+        if build:
+            build = os.path.abspath(build)
+            if not os.path.isfile(os.path.join(build, "CMakeCache.txt")):
+                raise RuntimeError("MEMSHELL_BUILD_DIR=" + build + " is not a configured build "
+                                   "directory (no CMakeCache.txt): cmake --preset release")
+        else:
             build = os.path.join(ROOT, "build", "pip")
             subprocess.check_call(["cmake", "-S", ROOT, "-B", build, "-G", "Ninja",
                                    "-DCMAKE_BUILD_TYPE=Release", "-DMEMSHELL_PYTHON=ON",
                                    "-DMEMSHELL_BUILD_TESTS=OFF",
                                    "-DMEMSHELL_BUILD_BENCHMARKS=OFF",
                                    "-DPython_EXECUTABLE=" + sys.executable])
-            subprocess.check_call(["cmake", "--build", build, "--target", "memshell_python",
-                                   "-j", str(os.cpu_count() or 1)])
+        subprocess.check_call(["cmake", "--build", build, "--target", "memshell_python",
+                               "-j", str(os.cpu_count() or 1)])
         package = os.path.join(build, "python", "memshell")
         built = [f for f in os.listdir(package) if f.startswith("_core") and f.endswith(".so")]
         if not built:

@@ -1,5 +1,5 @@
 """The package as a whole: its version is the executable's, every public name is documented,
-and `pip install .` of the checkout installs a package that imports on its own."""
+and the API reference is the docstrings (`pip install .`: test_pip_install.py)."""
 import inspect
 import os
 import subprocess
@@ -26,24 +26,6 @@ def test_every_public_name_is_documented():
                 if callable(value) or isinstance(value, (staticmethod, property)):
                     assert inspect.getdoc(value if isinstance(value, property)
                                           else getattr(obj, member)), f"{name}.{member}"
-
-
-def test_pip_install_of_the_checkout(tmp_path):
-    # The module of this build tree (MEMSHELL_BUILD_DIR), so the test builds nothing new.
-    env = dict(os.environ, MEMSHELL_BUILD_DIR=os.environ["MEMSHELL_BINARY_DIR"])
-    env.pop("PYTHONPATH", None)
-    target = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
-                    "--no-build-isolation", "--target", str(target), SOURCE_DIR],
-                   check=True, env=env, capture_output=True)
-    env["PYTHONPATH"] = str(target)
-    out = subprocess.run([sys.executable, "-c", "import memshell; print(memshell.__version__);"
-                          "print(memshell.__file__);"
-                          "print(memshell.LoopSurface(memshell.icosphere(level=2)).energy()['area'])"],
-                         check=True, env=env, capture_output=True, text=True, cwd=tmp_path).stdout
-    version, path, area = out.split()
-    assert version == memshell.__version__ and path.startswith(str(target))
-    assert float(area) > 12.0
 
 
 def test_the_api_reference_is_the_docstrings():
