@@ -68,6 +68,7 @@ def test_vertices_and_faces_are_read_only_views():
 def test_from_arrays_takes_a_valid_mesh_as_given():
     m = memshell.Mesh.from_arrays(TETRA_V, TETRA_F, source="tetra")
     assert np.array_equal(m.vertices, TETRA_V) and np.array_equal(m.faces, TETRA_F)
+    assert repr(m) == "Mesh('tetra', 4 vertices, 4 faces)"
     info = m.info()
     assert info["closed"] and info["genus"] == 0 and info["file"] == "tetra"
     assert info["volume"] == pytest.approx(1 / 6)

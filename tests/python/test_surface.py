@@ -50,6 +50,12 @@ def test_quadrature_changes_the_rule():
     assert finer["quadrature_points"] == 12 * finer["elements"]
 
 
+def test_repr_names_the_source_control_points_and_fit():
+    s = memshell.LoopSurface(memshell.icosphere(R=1, level=1), fit="control")
+    # A closed mesh: one control point per vertex.
+    assert repr(s) == "LoopSurface('icosphere:R=1,level=1', 42 control points, fit=control)"
+
+
 def test_fields_of_a_sphere():
     R = 5.0
     m = memshell.icosphere(R=R, level=4)
