@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <cstdint>
@@ -148,6 +149,16 @@ void prescan_off(const std::string& path) {
       throw MeshError("face lists fewer vertex indices than it declares (line " +
                           std::to_string(line_no) + ")",
                       path, "face " + std::to_string(f));
+    // assimp skips a face of 0 or more than 9 corners and then reads past its face array
+    // (a segmentation fault when another line follows; found by the fuzz target mesh_off).
+    if (n == 0)
+      throw MeshError("face declares no vertices (line " + std::to_string(line_no) + ")", path,
+                      "face " + std::to_string(f));
+    if (n > 9)
+      throw MeshError("face has " + std::to_string(n) +
+                          " corners, more than the OFF reader takes (9); triangulate the file "
+                          "(line " + std::to_string(line_no) + ")",
+                      path, "face " + std::to_string(f));
   }
 }
 
@@ -171,11 +182,12 @@ void prescan_ply(const std::string& path) {
     std::size_t min_bytes = 0;  // per element in binary files (list items not counted)
   };
   std::vector<Element> elements;
-  bool ended = false;
+  bool ended = false, magic = false;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_no == 1) magic = line == "ply";
     std::istringstream is(line);
     std::string word;
     is >> word;
@@ -196,7 +208,13 @@ void prescan_ply(const std::string& path) {
       break;
     }
   }
-  if (!ended) return;  // not a PLY header we understand: assimp reports it
+  // assimp's reader loops without end on a header that never ends (found by the fuzz
+  // target mesh_ply); a file that does not start with "ply" is left to assimp to refuse.
+  if (!ended && magic)
+    throw InputError("the PLY header has no 'end_header' line (" + std::to_string(line_no) +
+                         " lines read)",
+                     path, "", line_no);
+  if (!ended) return;
   if (format == "ascii") {
     unsigned long long needed = 0, lines = 0;
     for (const Element& e : elements) needed += e.count;
@@ -235,6 +253,44 @@ void prescan_ply(const std::string& path) {
 // assimp tells a binary STL from an ASCII one by its size (84 + 50 n bytes for the n
 // triangles its header declares); a binary file whose count does not match is refused with
 // "Failed to determine STL storage representation", naming neither the count nor the size.
+// assimp's ASCII STL reader throws at a vertex or normal that is not three numbers, with
+// its parser's message (naming no line) and leaking the meshes it had built so far. So
+// those lines are checked here first, naming the line and the facet.
+void prescan_stl_ascii(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::size_t line_no = 0, facet = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::istringstream is(line);
+    std::string keyword;
+    if (!(is >> keyword)) continue;
+    if (keyword == "facet") {
+      ++facet;
+      std::string normal;
+      if (!(is >> normal)) continue;  // assimp reads a bare "facet" as a zero normal
+    } else if (keyword != "vertex") {
+      continue;
+    }
+    const std::string what = keyword == "vertex" ? "a vertex" : "a facet normal";
+    for (int k = 0; k < 3; ++k) {
+      std::string token;
+      char* end = nullptr;
+      if (!(is >> token) || (std::strtod(token.c_str(), &end), end != token.c_str() + token.size()))
+        throw MeshError(what + " needs three numbers" +
+                            (token.empty() ? std::string() : ", not '" + token + "'") +
+                            " (line " + std::to_string(line_no) + ")",
+                        path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
+      std::size_t i = (token[0] == '-' || token[0] == '+') ? 1 : 0, digits = 0;
+      while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i]))) ++i, ++digits;
+      if (digits > 19)  // the OBJ reader's limit (check_obj_coordinates): the same parser
+        throw MeshError("number '" + token + "' has more than 19 digits before the decimal "
+                            "point; write it with an exponent (line " + std::to_string(line_no) + ")",
+                        path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
+    }
+  }
+}
+
 void prescan_stl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[512] = {};
@@ -245,7 +301,7 @@ void prescan_stl(const std::string& path) {
   bool text = got >= i + 5 && std::string(head + i, 5) == "solid";
   for (std::size_t k = 0; text && k < got; ++k)
     text = head[k] != '\0';
-  if (text) return;  // ASCII STL: assimp's parser reports its own errors
+  if (text) return prescan_stl_ascii(path);
   const auto size = static_cast<unsigned long long>(std::filesystem::file_size(path));
   if (size < 84)
     throw MeshError("the file has " + std::to_string(size) +

@@ -229,6 +229,41 @@ TEST(BadInput, SelfIntersectionOnlyWhenAsked) {
   EXPECT_FALSE(clean_polygon_soup(ss, check).report.has_rejections());
 }
 
+TEST(BadInput, AnAsciiStlVertexOrNormalThatIsNotThreeNumbersNamesTheLineAndFacet) {
+  // assimp's reader threw here with its parser's message and leaked its meshes (found by
+  // the fuzz target mesh_stl; corpus input mesh_stl_vertex_not_numbers).
+  const std::string facet = " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                            "   vertex 0 1 0\n  endloop\n endfacet\n";
+  expect_mesh_error("letters.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex a b c\n",
+                    "facet 0", "a vertex needs three numbers, not 'a' (line 4)");
+  expect_mesh_error("short.stl", "solid x\n" + facet + " facet normal 0 0 1\n  outer loop\n   vertex 1 2\n",
+                    "facet 1", "a vertex needs three numbers (line 11)");
+  expect_mesh_error("normal.stl", "solid x\n facet normal 0 zero 1\n", "facet 0",
+                    "a facet normal needs three numbers, not 'zero' (line 2)");
+  expect_mesh_error("digits.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex "
+                    "120000000000000000000000000000.0 0 0\n", "facet 0", "more than 19 digits");
+  // The same facet with good numbers is read.
+  const TempDir dir;
+  EXPECT_EQ(read_mesh(dir.write("one.stl", "solid x\n" + facet + "endsolid x\n")).face_count(), 1u);
+}
+
+TEST(BadInput, OffFacesOfNoOrMoreThanNineCornersAreNamed) {
+  // assimp skipped such a face and then read past its face array: a segmentation fault
+  // when a line followed (found by the fuzz target mesh_off).
+  expect_mesh_error("none.off", "OFF\n2 1 0\n0 0 0\n1 0 0\n0 1 0\n# 0 OF1 2\n", "face 0",
+                    "face declares no vertices (line 5)");
+  expect_mesh_error("many.off", "OFF\n2 1 0\n0 0 0\n1 0 0\n12 0 1 0 1 0 1 0 1 0 1 0 1\n#c\n",
+                    "face 0", "face has 12 corners, more than the OFF reader takes (9)");
+}
+
+TEST(BadInput, APlyHeaderWithoutEndHeaderIsRefusedAtOnce) {
+  // assimp's reader looped without end on it (found by the fuzz target mesh_ply).
+  expect_input_error("open.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                     "property float z\nend_headr\n0 0 0\n1 0 0\n0 1 0\n",
+                     "the PLY header has no 'end_header' line");
+}
+
 TEST(BadInput, UnreadableFilesAreInputErrors) {
   expect_input_error("empty.stl", "", "file is empty");
   expect_input_error("empty.obj", "", "file is empty");
