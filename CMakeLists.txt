@@ -18,6 +18,7 @@ endif()
 
 option(MEMSHELL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MEMSHELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MEMSHELL_FUZZ "Build the libFuzzer targets (tests/fuzz; needs -fsanitize=fuzzer, clang)" OFF)
 # The Python package (python/): ON when pybind11 is installed. The interpreter is Debian's
 # /usr/bin/python3 unless Python_EXECUTABLE says otherwise (its numpy and pytest are the
 # python3-* packages).
@@ -25,13 +26,33 @@ set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the memshell p
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 CONFIG QUIET)
-# Off by default in sanitizer builds: an instrumented module cannot be loaded by the
+# Off by default in sanitizer and fuzzer builds: an instrumented module cannot be loaded by the
 # uninstrumented interpreter (the sanitizer runtime must come first).
 set(_memshell_python_default ${pybind11_FOUND})
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" OR MEMSHELL_FUZZ)
   set(_memshell_python_default OFF)
 endif()
 option(MEMSHELL_PYTHON "Build the Python package memshell (python/)" ${_memshell_python_default})
+
+# libFuzzer targets (tests/fuzz): every library is compiled with the fuzzer's coverage and
+# ASan + UBSan, so this is a build of its own (preset fuzz, tools/fuzz), never the default.
+if(MEMSHELL_FUZZ)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer)
+  check_cxx_source_compiles([[
+    #include <cstddef>
+    #include <cstdint>
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
+  ]] MEMSHELL_HAS_LIBFUZZER)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(NOT MEMSHELL_HAS_LIBFUZZER)
+    message(FATAL_ERROR "MEMSHELL_FUZZ needs a compiler that links -fsanitize=fuzzer "
+                        "(${CMAKE_CXX_COMPILER} does not): configure with clang, e.g. the preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -136,4 +157,7 @@ if(MEMSHELL_BUILD_TESTS)
 endif()
 if(MEMSHELL_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
+endif()
+if(MEMSHELL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
