@@ -106,34 +106,82 @@ bool off_tokens(std::istream& in, std::vector<std::string>& tokens, std::size_t&
   return false;
 }
 
+/// The next line of an OFF body as assimp's reader splits them: a line ends at \n, \r, \f or
+/// \0 and runs of line ends are skipped (empty lines do not count), but a line of blanks or
+/// a comment (which assimp blanks out) does count: it is read as a vertex or a face.
+/// Starts at the line end before the line (line_no counts the \n passed).
+bool off_body_line(std::istream& in, std::string& line, std::size_t& line_no) {
+  auto is_end = [](int c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; };
+  int c = 0;
+  while ((c = in.peek()) != EOF && is_end(c)) {
+    if (in.get() == '\n') ++line_no;
+  }
+  if (c == EOF) return false;
+  line.clear();
+  while ((c = in.peek()) != EOF && !is_end(c)) line += static_cast<char>(in.get());
+  return true;
+}
+
+// assimp's OFF reader counts the lines of the body its own way (above), takes the first
+// word "OFF" with a suffix as a count, eats a third count for the edges, and skips faces of
+// 0 or more than 9 corners; where its count of lines and ours differ it reads past its
+// arrays (a segmentation fault, found by the fuzz target mesh_off). So only the plain
+// layout is let through: "OFF", three counts, then one line per vertex and per face.
 void prescan_off(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::vector<std::string> tok;
   std::size_t line_no = 0;
   if (!off_tokens(in, tok, line_no)) throw InputError("file holds no OFF header", path);
-  const std::string head = tok[0];
-  if (head.find("OFF") == std::string::npos) throw InputError("missing 'OFF' header", path, "", 1);
+  if (tok[0].find("OFF") == std::string::npos) throw InputError("missing 'OFF' header", path, "", 1);
+  if (tok[0] != "OFF")
+    throw InputError("the header must be the word OFF, not '" + tok[0] + "'", path, "",
+                     static_cast<int>(line_no));
   if (tok.size() == 1 && !off_tokens(in, tok, line_no))
     throw InputError("missing vertex and face counts", path, "", static_cast<int>(line_no));
-  if (tok.size() == 1) return;  // unusual layout: leave it to assimp
+  const std::size_t first = tok[0] == "OFF" ? 1 : 0;
   std::size_t nv = 0, nf = 0;
   try {
-    const std::size_t first = (tok[0].find("OFF") != std::string::npos) ? 1 : 0;
+    if (tok.size() != first + 3) throw std::invalid_argument("count");
     nv = std::stoull(tok.at(first));
     nf = std::stoull(tok.at(first + 1));
+    (void)std::stoull(tok.at(first + 2));
+    if (tok[first][0] == '-' || tok[first + 1][0] == '-') throw std::invalid_argument("sign");
   } catch (const std::exception&) {
-    throw InputError("cannot read the vertex and face counts", path, "", static_cast<int>(line_no));
+    throw InputError("cannot read the counts: the line needs three numbers (vertices, faces, "
+                     "edges)",
+                     path, "", static_cast<int>(line_no));
   }
-  for (std::size_t v = 0; v < nv; ++v)
-    if (!off_tokens(in, tok, line_no))
-      throw MeshError("the file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
-                          " vertices it declares",
-                      path, "vertex " + std::to_string(v));
+  std::string line;
+  auto next = [&](const std::string& element, std::size_t k, std::size_t of, const char* what) {
+    if (!off_body_line(in, line, line_no))
+      throw MeshError("the file ends after " + std::to_string(k) + " of the " + std::to_string(of) +
+                          " " + what + " it declares",
+                      path, element);
+    std::istringstream is(line);
+    tok.clear();
+    for (std::string t; is >> t;) tok.push_back(t);
+    if (tok.empty() || tok[0][0] == '#')
+      throw MeshError("a blank or comment line among the " + std::string(what) +
+                          " (line " + std::to_string(line_no) + "); the OFF reader would read it "
+                          "as one",
+                      path, element);
+  };
+  // Blank and comment lines before the first vertex are passed over (as the reader does).
+  while (in.peek() != EOF) {
+    const auto at = in.tellg();
+    std::string l;
+    if (!std::getline(in, l)) break;
+    const auto t = l.find_first_not_of(" \t\r\f");
+    if (t != std::string::npos && l[t] != '#') {
+      in.seekg(at - std::streamoff(1));  // the line end before it: off_body_line starts there
+      break;
+    }
+    ++line_no;
+  }
+  for (std::size_t v = 0; v < nv; ++v) next("vertex " + std::to_string(v), v, nv, "vertices");
   for (std::size_t f = 0; f < nf; ++f) {
-    if (!off_tokens(in, tok, line_no))
-      throw MeshError("the file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
-                          " faces it declares",
-                      path, "face " + std::to_string(f));
+    const std::string element = "face " + std::to_string(f);
+    next(element, f, nf, "faces");
     long long n = 0;
     try {
       n = std::stoll(tok[0]);
@@ -142,23 +190,20 @@ void prescan_off(const std::string& path) {
         if (i < 0 || i >= static_cast<long long>(nv)) out_of_range(path, f, i, nv, line_no);
       }
     } catch (const std::logic_error&) {
-      throw MeshError("cannot parse the face (line " + std::to_string(line_no) + ")", path,
-                      "face " + std::to_string(f));
+      throw MeshError("cannot parse the face (line " + std::to_string(line_no) + ")", path, element);
     }
     if (n < 0 || static_cast<long long>(tok.size()) < n + 1)
       throw MeshError("face lists fewer vertex indices than it declares (line " +
                           std::to_string(line_no) + ")",
-                      path, "face " + std::to_string(f));
-    // assimp skips a face of 0 or more than 9 corners and then reads past its face array
-    // (a segmentation fault when another line follows; found by the fuzz target mesh_off).
+                      path, element);
     if (n == 0)
       throw MeshError("face declares no vertices (line " + std::to_string(line_no) + ")", path,
-                      "face " + std::to_string(f));
+                      element);
     if (n > 9)
       throw MeshError("face has " + std::to_string(n) +
                           " corners, more than the OFF reader takes (9); triangulate the file "
                           "(line " + std::to_string(line_no) + ")",
-                      path, "face " + std::to_string(f));
+                      path, element);
   }
 }
 
@@ -187,7 +232,12 @@ void prescan_ply(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line_no == 1) magic = line == "ply";
+    if (line_no == 1) {
+      std::string first = line;
+      std::transform(first.begin(), first.end(), first.begin(),
+                     [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+      magic = first.rfind("ply", 0) == 0;  // assimp takes "pLy" and "ply..." too
+    }
     std::istringstream is(line);
     std::string word;
     is >> word;
@@ -208,8 +258,9 @@ void prescan_ply(const std::string& path) {
       break;
     }
   }
-  // assimp's reader loops without end on a header that never ends (found by the fuzz
-  // target mesh_ply); a file that does not start with "ply" is left to assimp to refuse.
+  // assimp's reader loops without end, or reads past its buffer, on a header that never
+  // ends (found by the fuzz target mesh_ply); a file that does not start with "ply" is left
+  // to assimp to refuse.
   if (!ended && magic)
     throw InputError("the PLY header has no 'end_header' line (" + std::to_string(line_no) +
                          " lines read)",
@@ -256,20 +307,32 @@ void prescan_ply(const std::string& path) {
 // assimp's ASCII STL reader throws at a vertex or normal that is not three numbers, with
 // its parser's message (naming no line) and leaking the meshes it had built so far. So
 // those lines are checked here first, naming the line and the facet.
+// Likewise at a facet of other than three vertices (it throws when the next facet begins).
 void prescan_stl_ascii(const std::string& path) {
   std::ifstream in(path);
   std::string line;
-  std::size_t line_no = 0, facet = 0;
+  std::size_t line_no = 0, facet = 0, corners = 0, facet_line = 0;
+  auto complete = [&] {
+    if (facet > 0 && corners != 3)
+      throw MeshError("the facet has " + std::to_string(corners) + " vertices, not 3 (line " +
+                          std::to_string(facet_line) + ")",
+                      path, "facet " + std::to_string(facet - 1));
+  };
   while (std::getline(in, line)) {
     ++line_no;
     std::istringstream is(line);
     std::string keyword;
     if (!(is >> keyword)) continue;
+    if (keyword == "facet" || keyword == "endsolid") complete();
     if (keyword == "facet") {
       ++facet;
+      corners = 0;
+      facet_line = line_no;
       std::string normal;
       if (!(is >> normal)) continue;  // assimp reads a bare "facet" as a zero normal
-    } else if (keyword != "vertex") {
+    } else if (keyword == "vertex") {
+      ++corners;
+    } else {
       continue;
     }
     const std::string what = keyword == "vertex" ? "a vertex" : "a facet normal";
@@ -289,6 +352,7 @@ void prescan_stl_ascii(const std::string& path) {
                         path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
     }
   }
+  complete();
 }
 
 void prescan_stl(const std::string& path) {

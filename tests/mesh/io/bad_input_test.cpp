@@ -256,7 +256,29 @@ TEST(BadInput, OffFacesOfNoOrMoreThanNineCornersAreNamed) {
                     "face 0", "face has 12 corners, more than the OFF reader takes (9)");
 }
 
+TEST(BadInput, OffLayoutsTheReaderMiscountsAreNamed) {
+  // Each of these made assimp's count of lines differ from the file's (fuzz target mesh_off).
+  expect_input_error("suffix.off", "OFF1\n 3 0\n0 0 0\n1 0 0\n0 1 0\n", "the header must be the word OFF");
+  expect_input_error("two.off", "OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "three numbers");
+  expect_mesh_error("blank.off", "OFF\n3 1 0\n0 0 0\n  \n1 0 0\n0 1 0\n3 0 1 2\n", "vertex 1",
+                    "a blank or comment line among the vertices (line 4)");
+  expect_mesh_error("comment.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n# faces\n3 0 1 2\n", "face 0",
+                    "(line 6)");
+  // Comments before the first vertex, empty lines and CR LF line ends are read.
+  const TempDir dir;
+  const std::string ok = "OFF\r\n# c\r\n4 4 0\r\n\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n\r\n0 0 1\r\n"
+                         "3 1 2 3\r\n3 0 2 1\r\n3 0 3 2\r\n3 0 1 3\r\n";
+  EXPECT_EQ(read_mesh(dir.write("ok.off", ok)).face_count(), 4u);
+}
+
+TEST(BadInput, AnAsciiStlFacetOfOtherThanThreeVerticesIsNamed) {
+  expect_mesh_error("one.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n    x\n",
+                    "facet 0", "the facet has 1 vertices, not 3 (line 2)");
+}
+
 TEST(BadInput, APlyHeaderWithoutEndHeaderIsRefusedAtOnce) {
+  expect_input_error("upper.ply", "pLy\nformat binary_little_endian 1.0\nproperty float z\n",
+                     "no 'end_header' line");
   // assimp's reader looped without end on it (found by the fuzz target mesh_ply).
   expect_input_error("open.ply",
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
