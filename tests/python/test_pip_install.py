@@ -46,9 +46,13 @@ def test_pip_install_of_the_checkout_imports_from_its_target(tmp_path):
 
 
 def test_a_build_directory_that_is_not_configured_is_named(tmp_path):
+    # setup.py's own check, without pip around it (pip would only pass its message on).
     empty = tmp_path / "nobuild"
     empty.mkdir()
-    p = pip_install(tmp_path / "site", empty)
+    env = dict(os.environ, MEMSHELL_BUILD_DIR=str(empty))
+    p = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "setup.py"), "-q", "build_ext",
+                        "--build-lib", str(tmp_path / "lib"), "--build-temp", str(tmp_path / "tmp")],
+                       cwd=SOURCE_DIR, env=env, capture_output=True, text=True)
     assert p.returncode != 0
-    assert "is not a configured build directory" in p.stdout + p.stderr, p.stdout + p.stderr
-    assert not (tmp_path / "site" / "memshell").exists()
+    assert "is not a configured build directory" in p.stderr, p.stdout + p.stderr
+    assert not (tmp_path / "lib" / "memshell").exists()
