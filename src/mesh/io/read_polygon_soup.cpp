@@ -183,11 +183,17 @@ void prescan_off(const std::string& path) {
     const std::string element = "face " + std::to_string(f);
     next(element, f, nf, "faces");
     long long n = 0;
+    // The reader reads these as unsigned digits ("+2" is 0 to it, so the face is skipped).
+    auto digits = [](const std::string& t) {
+      return std::all_of(t.begin(), t.end(), [](unsigned char ch) { return std::isdigit(ch); });
+    };
     try {
+      if (!digits(tok[0])) throw std::invalid_argument("count");
       n = std::stoll(tok[0]);
       for (long long k = 1; k <= n && k < static_cast<long long>(tok.size()); ++k) {
         const long long i = std::stoll(tok[k]);
         if (i < 0 || i >= static_cast<long long>(nv)) out_of_range(path, f, i, nv, line_no);
+        if (!digits(tok[k])) throw std::invalid_argument("index");
       }
     } catch (const std::logic_error&) {
       throw MeshError("cannot parse the face (line " + std::to_string(line_no) + ")", path, element);
@@ -323,6 +329,13 @@ void prescan_stl_ascii(const std::string& path) {
     std::istringstream is(line);
     std::string keyword;
     if (!(is >> keyword)) continue;
+    static const char* const words[] = {"solid", "facet", "outer", "vertex", "endloop",
+                                         "endfacet", "endsolid"};
+    if (std::find(std::begin(words), std::end(words), keyword) == std::end(words))
+      throw MeshError("unexpected '" + keyword.substr(0, 40) + "' (line " + std::to_string(line_no) +
+                          "): an ASCII STL holds solid, facet normal, outer loop, vertex, endloop, "
+                          "endfacet and endsolid lines",
+                      path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
     if (keyword == "facet" || keyword == "endsolid") complete();
     if (keyword == "facet") {
       ++facet;
@@ -330,6 +343,10 @@ void prescan_stl_ascii(const std::string& path) {
       facet_line = line_no;
       std::string normal;
       if (!(is >> normal)) continue;  // assimp reads a bare "facet" as a zero normal
+      if (normal != "normal")
+        throw MeshError("'facet' must be followed by 'normal', not '" + normal.substr(0, 40) +
+                            "' (line " + std::to_string(line_no) + ")",
+                        path, "facet " + std::to_string(facet - 1));
     } else if (keyword == "vertex") {
       ++corners;
     } else {

@@ -271,8 +271,23 @@ TEST(BadInput, OffLayoutsTheReaderMiscountsAreNamed) {
   EXPECT_EQ(read_mesh(dir.write("ok.off", ok)).face_count(), 4u);
 }
 
+TEST(BadInput, AnAsciiStlLineOutsideItsGrammarIsNamed) {
+  expect_mesh_error("formal.stl", "solid x\n facet formal 0 0 1\n", "facet 0",
+                    "'facet' must be followed by 'normal', not 'formal' (line 2)");
+  expect_mesh_error("word.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                    " ; endloop\n", "facet 0", "unexpected ';' (line 5)");
+}
+
+TEST(BadInput, OffFaceCountsAndIndicesAreUnsignedDigits) {
+  // "+2" is 0 to assimp's reader, which then skips the face (fuzz target mesh_off).
+  expect_mesh_error("plus.off", "OFF\n2 1 0\n0 0 0\n1 0 0\n+2 0 1\n#c\n", "face 0",
+                    "cannot parse the face (line 5)");
+  expect_mesh_error("plus_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 +1 2\n", "face 0",
+                    "cannot parse the face (line 6)");
+}
+
 TEST(BadInput, AnAsciiStlFacetOfOtherThanThreeVerticesIsNamed) {
-  expect_mesh_error("one.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n    x\n",
+  expect_mesh_error("one.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n",
                     "facet 0", "the facet has 1 vertices, not 3 (line 2)");
 }
 
