@@ -231,6 +231,7 @@ void prescan_ply(const std::string& path) {
     std::string name;
     unsigned long long count = 0;
     std::size_t min_bytes = 0;  // per element in binary files (list items not counted)
+    std::size_t properties = 0;
   };
   std::vector<Element> elements;
   bool ended = false, magic = false;
@@ -259,6 +260,7 @@ void prescan_ply(const std::string& path) {
       is >> type;
       if (type == "list") is >> type;  // the count type; items are not counted here
       elements.back().min_bytes += ply_type_size(type);
+      ++elements.back().properties;
     } else if (word == "end_header") {
       ended = true;
       break;
@@ -272,6 +274,18 @@ void prescan_ply(const std::string& path) {
                          " lines read)",
                      path, "", line_no);
   if (!ended) return;
+  // assimp loops once per declared element even when it has no property to read (1e9
+  // vertices without properties hung it; fuzz target mesh_ply), and a second declaration
+  // of an element is not what it reads either.
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const Element& e = elements[i];
+    for (std::size_t j = 0; j < i; ++j)
+      if (elements[j].name == e.name)
+        throw InputError("element '" + e.name + "' is declared twice in the header", path);
+    if (e.count > 0 && e.properties == 0)
+      throw InputError("element '" + e.name + "' declares " + std::to_string(e.count) +
+                           " entries but no property", path);
+  }
   if (format == "ascii") {
     unsigned long long needed = 0, lines = 0;
     for (const Element& e : elements) needed += e.count;

@@ -291,6 +291,16 @@ TEST(BadInput, AnAsciiStlFacetOfOtherThanThreeVerticesIsNamed) {
                     "facet 0", "the facet has 1 vertices, not 3 (line 2)");
 }
 
+TEST(BadInput, APlyElementWithoutPropertiesOrDeclaredTwiceIsRefusedAtOnce) {
+  // 1e9 vertices without a property hung assimp's reader (fuzz target mesh_ply).
+  expect_input_error("bare.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n",
+                     "element 'vertex' declares 1000000000 entries but no property");
+  expect_input_error("twice.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                     "element vertex 3\nproperty float x\nend_header\n0\n0\n0\n0\n",
+                     "element 'vertex' is declared twice");
+}
+
 TEST(BadInput, APlyHeaderWithoutEndHeaderIsRefusedAtOnce) {
   expect_input_error("upper.ply", "pLy\nformat binary_little_endian 1.0\nproperty float z\n",
                      "no 'end_header' line");
