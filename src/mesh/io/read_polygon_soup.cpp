@@ -256,9 +256,16 @@ void prescan_ply(const std::string& path) {
         throw InputError("cannot read the element declaration '" + line + "'", path, "", line_no);
       elements.push_back(e);
     } else if (word == "property" && !elements.empty()) {
-      std::string type;
+      std::string type, item;
       is >> type;
-      if (type == "list") is >> type;  // the count type; items are not counted here
+      const bool list = type == "list";
+      if (list) is >> type >> item;  // the count type; items are not counted here
+      // An unknown type is 0 bytes to the size check below and not read by assimp either
+      // (1e9 vertices of one such property made it loop for half a minute; mesh_ply).
+      for (const std::string& t : list ? std::vector<std::string>{type, item}
+                                       : std::vector<std::string>{type})
+        if (ply_type_size(t) == 0)
+          throw InputError("unknown property type '" + t.substr(0, 40) + "'", path, "", line_no);
       elements.back().min_bytes += ply_type_size(type);
       ++elements.back().properties;
     } else if (word == "end_header") {

@@ -299,6 +299,11 @@ TEST(BadInput, APlyElementWithoutPropertiesOrDeclaredTwiceIsRefusedAtOnce) {
   expect_input_error("twice.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                      "element vertex 3\nproperty float x\nend_header\n0\n0\n0\n0\n",
                      "element 'vertex' is declared twice");
+  expect_input_error("type.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                     "property float\0\0 x\nend_header\n", 92),
+                     "unknown property type");
+  expect_input_error("list.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar integer v\n"
+                     "end_header\n3 0 1 2\n", "unknown property type 'integer'");
 }
 
 TEST(BadInput, APlyHeaderWithoutEndHeaderIsRefusedAtOnce) {
