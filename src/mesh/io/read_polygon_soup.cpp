@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <cstdint>
@@ -105,49 +106,110 @@ bool off_tokens(std::istream& in, std::vector<std::string>& tokens, std::size_t&
   return false;
 }
 
+/// The next line of an OFF body as assimp's reader splits them: a line ends at \n, \r, \f or
+/// \0 and runs of line ends are skipped (empty lines do not count), but a line of blanks or
+/// a comment (which assimp blanks out) does count: it is read as a vertex or a face.
+/// Starts at the line end before the line (line_no counts the \n passed).
+bool off_body_line(std::istream& in, std::string& line, std::size_t& line_no) {
+  auto is_end = [](int c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; };
+  int c = 0;
+  while ((c = in.peek()) != EOF && is_end(c)) {
+    if (in.get() == '\n') ++line_no;
+  }
+  if (c == EOF) return false;
+  line.clear();
+  while ((c = in.peek()) != EOF && !is_end(c)) line += static_cast<char>(in.get());
+  return true;
+}
+
+// assimp's OFF reader counts the lines of the body its own way (above), takes the first
+// word "OFF" with a suffix as a count, eats a third count for the edges, and skips faces of
+// 0 or more than 9 corners; where its count of lines and ours differ it reads past its
+// arrays (a segmentation fault, found by the fuzz target mesh_off). So only the plain
+// layout is let through: "OFF", three counts, then one line per vertex and per face.
 void prescan_off(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::vector<std::string> tok;
   std::size_t line_no = 0;
   if (!off_tokens(in, tok, line_no)) throw InputError("file holds no OFF header", path);
-  const std::string head = tok[0];
-  if (head.find("OFF") == std::string::npos) throw InputError("missing 'OFF' header", path, "", 1);
+  if (tok[0].find("OFF") == std::string::npos) throw InputError("missing 'OFF' header", path, "", 1);
+  if (tok[0] != "OFF")
+    throw InputError("the header must be the word OFF, not '" + tok[0] + "'", path, "",
+                     static_cast<int>(line_no));
   if (tok.size() == 1 && !off_tokens(in, tok, line_no))
     throw InputError("missing vertex and face counts", path, "", static_cast<int>(line_no));
-  if (tok.size() == 1) return;  // unusual layout: leave it to assimp
+  const std::size_t first = tok[0] == "OFF" ? 1 : 0;
   std::size_t nv = 0, nf = 0;
   try {
-    const std::size_t first = (tok[0].find("OFF") != std::string::npos) ? 1 : 0;
+    if (tok.size() != first + 3) throw std::invalid_argument("count");
     nv = std::stoull(tok.at(first));
     nf = std::stoull(tok.at(first + 1));
+    (void)std::stoull(tok.at(first + 2));
+    if (tok[first][0] == '-' || tok[first + 1][0] == '-') throw std::invalid_argument("sign");
   } catch (const std::exception&) {
-    throw InputError("cannot read the vertex and face counts", path, "", static_cast<int>(line_no));
+    throw InputError("cannot read the counts: the line needs three numbers (vertices, faces, "
+                     "edges)",
+                     path, "", static_cast<int>(line_no));
   }
-  for (std::size_t v = 0; v < nv; ++v)
-    if (!off_tokens(in, tok, line_no))
-      throw MeshError("the file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
-                          " vertices it declares",
-                      path, "vertex " + std::to_string(v));
+  std::string line;
+  auto next = [&](const std::string& element, std::size_t k, std::size_t of, const char* what) {
+    if (!off_body_line(in, line, line_no))
+      throw MeshError("the file ends after " + std::to_string(k) + " of the " + std::to_string(of) +
+                          " " + what + " it declares",
+                      path, element);
+    std::istringstream is(line);
+    tok.clear();
+    for (std::string t; is >> t;) tok.push_back(t);
+    if (tok.empty() || tok[0][0] == '#')
+      throw MeshError("a blank or comment line among the " + std::string(what) +
+                          " (line " + std::to_string(line_no) + "); the OFF reader would read it "
+                          "as one",
+                      path, element);
+  };
+  // Blank and comment lines before the first vertex are passed over (as the reader does).
+  while (in.peek() != EOF) {
+    const auto at = in.tellg();
+    std::string l;
+    if (!std::getline(in, l)) break;
+    const auto t = l.find_first_not_of(" \t\r\f");
+    if (t != std::string::npos && l[t] != '#') {
+      in.seekg(at - std::streamoff(1));  // the line end before it: off_body_line starts there
+      break;
+    }
+    ++line_no;
+  }
+  for (std::size_t v = 0; v < nv; ++v) next("vertex " + std::to_string(v), v, nv, "vertices");
   for (std::size_t f = 0; f < nf; ++f) {
-    if (!off_tokens(in, tok, line_no))
-      throw MeshError("the file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
-                          " faces it declares",
-                      path, "face " + std::to_string(f));
+    const std::string element = "face " + std::to_string(f);
+    next(element, f, nf, "faces");
     long long n = 0;
+    // The reader reads these as unsigned digits ("+2" is 0 to it, so the face is skipped).
+    auto digits = [](const std::string& t) {
+      return std::all_of(t.begin(), t.end(), [](unsigned char ch) { return std::isdigit(ch); });
+    };
     try {
+      if (!digits(tok[0])) throw std::invalid_argument("count");
       n = std::stoll(tok[0]);
       for (long long k = 1; k <= n && k < static_cast<long long>(tok.size()); ++k) {
         const long long i = std::stoll(tok[k]);
         if (i < 0 || i >= static_cast<long long>(nv)) out_of_range(path, f, i, nv, line_no);
+        if (!digits(tok[k])) throw std::invalid_argument("index");
       }
     } catch (const std::logic_error&) {
-      throw MeshError("cannot parse the face (line " + std::to_string(line_no) + ")", path,
-                      "face " + std::to_string(f));
+      throw MeshError("cannot parse the face (line " + std::to_string(line_no) + ")", path, element);
     }
     if (n < 0 || static_cast<long long>(tok.size()) < n + 1)
       throw MeshError("face lists fewer vertex indices than it declares (line " +
                           std::to_string(line_no) + ")",
-                      path, "face " + std::to_string(f));
+                      path, element);
+    if (n == 0)
+      throw MeshError("face declares no vertices (line " + std::to_string(line_no) + ")", path,
+                      element);
+    if (n > 9)
+      throw MeshError("face has " + std::to_string(n) +
+                          " corners, more than the OFF reader takes (9); triangulate the file "
+                          "(line " + std::to_string(line_no) + ")",
+                      path, element);
   }
 }
 
@@ -169,13 +231,20 @@ void prescan_ply(const std::string& path) {
     std::string name;
     unsigned long long count = 0;
     std::size_t min_bytes = 0;  // per element in binary files (list items not counted)
+    std::size_t properties = 0;
   };
   std::vector<Element> elements;
-  bool ended = false;
+  bool ended = false, magic = false;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_no == 1) {
+      std::string first = line;
+      std::transform(first.begin(), first.end(), first.begin(),
+                     [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+      magic = first.rfind("ply", 0) == 0;  // assimp takes "pLy" and "ply..." too
+    }
     std::istringstream is(line);
     std::string word;
     is >> word;
@@ -187,16 +256,43 @@ void prescan_ply(const std::string& path) {
         throw InputError("cannot read the element declaration '" + line + "'", path, "", line_no);
       elements.push_back(e);
     } else if (word == "property" && !elements.empty()) {
-      std::string type;
+      std::string type, item;
       is >> type;
-      if (type == "list") is >> type;  // the count type; items are not counted here
+      const bool list = type == "list";
+      if (list) is >> type >> item;  // the count type; items are not counted here
+      // An unknown type is 0 bytes to the size check below and not read by assimp either
+      // (1e9 vertices of one such property made it loop for half a minute; mesh_ply).
+      for (const std::string& t : list ? std::vector<std::string>{type, item}
+                                       : std::vector<std::string>{type})
+        if (ply_type_size(t) == 0)
+          throw InputError("unknown property type '" + t.substr(0, 40) + "'", path, "", line_no);
       elements.back().min_bytes += ply_type_size(type);
+      ++elements.back().properties;
     } else if (word == "end_header") {
       ended = true;
       break;
     }
   }
-  if (!ended) return;  // not a PLY header we understand: assimp reports it
+  // assimp's reader loops without end, or reads past its buffer, on a header that never
+  // ends (found by the fuzz target mesh_ply); a file that does not start with "ply" is left
+  // to assimp to refuse.
+  if (!ended && magic)
+    throw InputError("the PLY header has no 'end_header' line (" + std::to_string(line_no) +
+                         " lines read)",
+                     path, "", line_no);
+  if (!ended) return;
+  // assimp loops once per declared element even when it has no property to read (1e9
+  // vertices without properties hung it; fuzz target mesh_ply), and a second declaration
+  // of an element is not what it reads either.
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const Element& e = elements[i];
+    for (std::size_t j = 0; j < i; ++j)
+      if (elements[j].name == e.name)
+        throw InputError("element '" + e.name + "' is declared twice in the header", path);
+    if (e.count > 0 && e.properties == 0)
+      throw InputError("element '" + e.name + "' declares " + std::to_string(e.count) +
+                           " entries but no property", path);
+  }
   if (format == "ascii") {
     unsigned long long needed = 0, lines = 0;
     for (const Element& e : elements) needed += e.count;
@@ -235,6 +331,68 @@ void prescan_ply(const std::string& path) {
 // assimp tells a binary STL from an ASCII one by its size (84 + 50 n bytes for the n
 // triangles its header declares); a binary file whose count does not match is refused with
 // "Failed to determine STL storage representation", naming neither the count nor the size.
+// assimp's ASCII STL reader throws at a vertex or normal that is not three numbers, with
+// its parser's message (naming no line) and leaking the meshes it had built so far. So
+// those lines are checked here first, naming the line and the facet.
+// Likewise at a facet of other than three vertices (it throws when the next facet begins).
+void prescan_stl_ascii(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::size_t line_no = 0, facet = 0, corners = 0, facet_line = 0;
+  auto complete = [&] {
+    if (facet > 0 && corners != 3)
+      throw MeshError("the facet has " + std::to_string(corners) + " vertices, not 3 (line " +
+                          std::to_string(facet_line) + ")",
+                      path, "facet " + std::to_string(facet - 1));
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::istringstream is(line);
+    std::string keyword;
+    if (!(is >> keyword)) continue;
+    static const char* const words[] = {"solid", "facet", "outer", "vertex", "endloop",
+                                         "endfacet", "endsolid"};
+    if (std::find(std::begin(words), std::end(words), keyword) == std::end(words))
+      throw MeshError("unexpected '" + keyword.substr(0, 40) + "' (line " + std::to_string(line_no) +
+                          "): an ASCII STL holds solid, facet normal, outer loop, vertex, endloop, "
+                          "endfacet and endsolid lines",
+                      path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
+    if (keyword == "facet" || keyword == "endsolid") complete();
+    if (keyword == "facet") {
+      ++facet;
+      corners = 0;
+      facet_line = line_no;
+      std::string normal;
+      if (!(is >> normal)) continue;  // assimp reads a bare "facet" as a zero normal
+      if (normal != "normal")
+        throw MeshError("'facet' must be followed by 'normal', not '" + normal.substr(0, 40) +
+                            "' (line " + std::to_string(line_no) + ")",
+                        path, "facet " + std::to_string(facet - 1));
+    } else if (keyword == "vertex") {
+      ++corners;
+    } else {
+      continue;
+    }
+    const std::string what = keyword == "vertex" ? "a vertex" : "a facet normal";
+    for (int k = 0; k < 3; ++k) {
+      std::string token;
+      char* end = nullptr;
+      if (!(is >> token) || (std::strtod(token.c_str(), &end), end != token.c_str() + token.size()))
+        throw MeshError(what + " needs three numbers" +
+                            (token.empty() ? std::string() : ", not '" + token + "'") +
+                            " (line " + std::to_string(line_no) + ")",
+                        path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
+      std::size_t i = (token[0] == '-' || token[0] == '+') ? 1 : 0, digits = 0;
+      while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i]))) ++i, ++digits;
+      if (digits > 19)  // the OBJ reader's limit (check_obj_coordinates): the same parser
+        throw MeshError("number '" + token + "' has more than 19 digits before the decimal "
+                            "point; write it with an exponent (line " + std::to_string(line_no) + ")",
+                        path, "facet " + std::to_string(facet == 0 ? 0 : facet - 1));
+    }
+  }
+  complete();
+}
+
 void prescan_stl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[512] = {};
@@ -245,7 +403,7 @@ void prescan_stl(const std::string& path) {
   bool text = got >= i + 5 && std::string(head + i, 5) == "solid";
   for (std::size_t k = 0; text && k < got; ++k)
     text = head[k] != '\0';
-  if (text) return;  // ASCII STL: assimp's parser reports its own errors
+  if (text) return prescan_stl_ascii(path);
   const auto size = static_cast<unsigned long long>(std::filesystem::file_size(path));
   if (size < 84)
     throw MeshError("the file has " + std::to_string(size) +

@@ -229,6 +229,93 @@ TEST(BadInput, SelfIntersectionOnlyWhenAsked) {
   EXPECT_FALSE(clean_polygon_soup(ss, check).report.has_rejections());
 }
 
+TEST(BadInput, AnAsciiStlVertexOrNormalThatIsNotThreeNumbersNamesTheLineAndFacet) {
+  // assimp's reader threw here with its parser's message and leaked its meshes (found by
+  // the fuzz target mesh_stl; corpus input mesh_stl_vertex_not_numbers).
+  const std::string facet = " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                            "   vertex 0 1 0\n  endloop\n endfacet\n";
+  expect_mesh_error("letters.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex a b c\n",
+                    "facet 0", "a vertex needs three numbers, not 'a' (line 4)");
+  expect_mesh_error("short.stl", "solid x\n" + facet + " facet normal 0 0 1\n  outer loop\n   vertex 1 2\n",
+                    "facet 1", "a vertex needs three numbers (line 11)");
+  expect_mesh_error("normal.stl", "solid x\n facet normal 0 zero 1\n", "facet 0",
+                    "a facet normal needs three numbers, not 'zero' (line 2)");
+  expect_mesh_error("digits.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex "
+                    "120000000000000000000000000000.0 0 0\n", "facet 0", "more than 19 digits");
+  // The same facet with good numbers is read.
+  const TempDir dir;
+  EXPECT_EQ(read_mesh(dir.write("one.stl", "solid x\n" + facet + "endsolid x\n")).face_count(), 1u);
+}
+
+TEST(BadInput, OffFacesOfNoOrMoreThanNineCornersAreNamed) {
+  // assimp skipped such a face and then read past its face array: a segmentation fault
+  // when a line followed (found by the fuzz target mesh_off).
+  expect_mesh_error("none.off", "OFF\n2 1 0\n0 0 0\n1 0 0\n0 1 0\n# 0 OF1 2\n", "face 0",
+                    "face declares no vertices (line 5)");
+  expect_mesh_error("many.off", "OFF\n2 1 0\n0 0 0\n1 0 0\n12 0 1 0 1 0 1 0 1 0 1 0 1\n#c\n",
+                    "face 0", "face has 12 corners, more than the OFF reader takes (9)");
+}
+
+TEST(BadInput, OffLayoutsTheReaderMiscountsAreNamed) {
+  // Each of these made assimp's count of lines differ from the file's (fuzz target mesh_off).
+  expect_input_error("suffix.off", "OFF1\n 3 0\n0 0 0\n1 0 0\n0 1 0\n", "the header must be the word OFF");
+  expect_input_error("two.off", "OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "three numbers");
+  expect_mesh_error("blank.off", "OFF\n3 1 0\n0 0 0\n  \n1 0 0\n0 1 0\n3 0 1 2\n", "vertex 1",
+                    "a blank or comment line among the vertices (line 4)");
+  expect_mesh_error("comment.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n# faces\n3 0 1 2\n", "face 0",
+                    "(line 6)");
+  // Comments before the first vertex, empty lines and CR LF line ends are read.
+  const TempDir dir;
+  const std::string ok = "OFF\r\n# c\r\n4 4 0\r\n\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n\r\n0 0 1\r\n"
+                         "3 1 2 3\r\n3 0 2 1\r\n3 0 3 2\r\n3 0 1 3\r\n";
+  EXPECT_EQ(read_mesh(dir.write("ok.off", ok)).face_count(), 4u);
+}
+
+TEST(BadInput, AnAsciiStlLineOutsideItsGrammarIsNamed) {
+  expect_mesh_error("formal.stl", "solid x\n facet formal 0 0 1\n", "facet 0",
+                    "'facet' must be followed by 'normal', not 'formal' (line 2)");
+  expect_mesh_error("word.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                    " ; endloop\n", "facet 0", "unexpected ';' (line 5)");
+}
+
+TEST(BadInput, OffFaceCountsAndIndicesAreUnsignedDigits) {
+  // "+2" is 0 to assimp's reader, which then skips the face (fuzz target mesh_off).
+  expect_mesh_error("plus.off", "OFF\n2 1 0\n0 0 0\n1 0 0\n+2 0 1\n#c\n", "face 0",
+                    "cannot parse the face (line 5)");
+  expect_mesh_error("plus_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 +1 2\n", "face 0",
+                    "cannot parse the face (line 6)");
+}
+
+TEST(BadInput, AnAsciiStlFacetOfOtherThanThreeVerticesIsNamed) {
+  expect_mesh_error("one.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n",
+                    "facet 0", "the facet has 1 vertices, not 3 (line 2)");
+}
+
+TEST(BadInput, APlyElementWithoutPropertiesOrDeclaredTwiceIsRefusedAtOnce) {
+  // 1e9 vertices without a property hung assimp's reader (fuzz target mesh_ply).
+  expect_input_error("bare.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n",
+                     "element 'vertex' declares 1000000000 entries but no property");
+  expect_input_error("twice.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                     "element vertex 3\nproperty float x\nend_header\n0\n0\n0\n0\n",
+                     "element 'vertex' is declared twice");
+  expect_input_error("type.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                     "property float\0\0 x\nend_header\n", 92),
+                     "unknown property type");
+  expect_input_error("list.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar integer v\n"
+                     "end_header\n3 0 1 2\n", "unknown property type 'integer'");
+}
+
+TEST(BadInput, APlyHeaderWithoutEndHeaderIsRefusedAtOnce) {
+  expect_input_error("upper.ply", "pLy\nformat binary_little_endian 1.0\nproperty float z\n",
+                     "no 'end_header' line");
+  // assimp's reader looped without end on it (found by the fuzz target mesh_ply).
+  expect_input_error("open.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                     "property float z\nend_headr\n0 0 0\n1 0 0\n0 1 0\n",
+                     "the PLY header has no 'end_header' line");
+}
+
 TEST(BadInput, UnreadableFilesAreInputErrors) {
   expect_input_error("empty.stl", "", "file is empty");
   expect_input_error("empty.obj", "", "file is empty");
