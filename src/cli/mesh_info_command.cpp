@@ -27,7 +27,7 @@ namespace memshell::cli {
 
 int mesh_info(const MeshInfoOptions& o) {
   const Log log = stderr_log();
-  const mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
+  mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
   const mesh::TriangleMesh& m = imported.mesh;
   mesh::Topology topo;
   mesh::Quality q;
