@@ -100,6 +100,11 @@ memshell_stage(memshell_mesh_io mesh/io DEPS memshell_mesh assimp::assimp CGAL::
 memshell_stage(memshell_discretisation discretisation DEPS memshell_mesh)
 memshell_stage(memshell_physics physics DEPS memshell_discretisation)
 memshell_stage(memshell_assembly assembly DEPS memshell_physics OpenMP::OpenMP_CXX)
+# The assembler threads over element colours. Eigen's own OpenMP products inside a serial
+# (small) assembly would split an element's dense products by the thread count, so the
+# result would depend on it; elements with many quadrature points (ring quadrature at
+# extraordinary vertices) are large enough for Eigen to do so.
+target_compile_definitions(memshell_assembly PRIVATE EIGEN_DONT_PARALLELIZE)
 memshell_stage(memshell_solver solver DEPS memshell_assembly CHOLMOD::CHOLMOD)
 target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 # MUMPS stays in src/solver (sparse_ldlt.cpp): no public header includes it.

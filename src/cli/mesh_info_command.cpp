@@ -5,6 +5,8 @@
 // do with the mesh (control_mesh.h): extraordinary vertices (control valence != 6; a boundary
 // vertex with k faces has control valence k + 3), faces with two or more of them, and
 // whether one global subdivision of the control mesh will therefore be applied.
+// "self_intersections" lists the intersecting face pairs (CGAL PMP, mesh/io/self_intersections.h)
+// with a point of each intersection; they also count as a reported problem.
 
 #include <cmath>
 #include <filesystem>
@@ -27,7 +29,7 @@ namespace memshell::cli {
 
 int mesh_info(const MeshInfoOptions& o) {
   const Log log = stderr_log();
-  mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
+  const mesh::io::ImportResult imported = load_mesh_argument(o.mesh, log, {}, o.max_memory_bytes);
   const mesh::TriangleMesh& m = imported.mesh;
   mesh::Topology topo;
   mesh::Quality q;
@@ -67,9 +69,20 @@ int mesh_info(const MeshInfoOptions& o) {
        << (lf["global_subdivision"].get<bool>() ? "yes" : "no") << ", " << lf["control_points"]
        << " control points (" << lf["ghost_control_points"] << " ghosts)";
   }
-  os << '\n' << "problems: " << imported.report.problems.size() << '\n';
-  for (const auto& p : imported.report.problems)
-    os << "  " << p.kind << " (" << mesh::io::to_string(p.action) << "): " << p.message << '\n';
+  const nlohmann::json& crossings = j["self_intersections"];
+  os << '\n' << "self-intersections: " << crossings["count"];
+  if (!crossings["pairs"].empty()) {
+    const nlohmann::json& c = crossings["pairs"].front();
+    const nlohmann::json& x = c["position"];
+    os << " (first: faces " << c["faces"][0] << " and " << c["faces"][1] << " at "
+       << mesh::io::format_point(Eigen::Vector3d(x[0].get<double>(), x[1].get<double>(),
+                                                 x[2].get<double>()))
+       << ")";
+  }
+  os << '\n' << "problems: " << j["problems"].size() << '\n';
+  for (const auto& p : j["problems"])
+    os << "  " << p["kind"].get<std::string>() << " (" << p["action"].get<std::string>()
+       << "): " << p["message"].get<std::string>() << '\n';
   std::cout << os.str();
   return 0;
 }

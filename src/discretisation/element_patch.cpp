@@ -104,19 +104,21 @@ ElementBasis evaluate_patch(const Patch& patch, const Eigen::MatrixX2d& params,
 
 std::vector<ElementBasis> build_element_bases(const ControlMesh& control,
                                               const std::vector<Patch>& patches,
-                                              const TriangleRule& rule) {
-  Eigen::MatrixX2d params(rule.size(), 2);
-  for (int q = 0; q < rule.size(); ++q) params.row(q) = rule.points[q].transpose();
+                                              const TriangleRule& rule,
+                                              const RingQuadrature& rings) {
   // The basis values depend only on the valence of v0 (the parameters are the same for
-  // every face), so each valence is evaluated once: exact evaluation at an extraordinary
-  // vertex costs a subdivide-until-regular recursion per point.
+  // every face of that valence), so each valence is evaluated once: exact evaluation at an
+  // extraordinary vertex costs a subdivide-until-regular recursion per point.
   std::map<int, ElementBasis> by_valence;
   std::vector<ElementBasis> out;
   out.reserve(patches.size());
   for (const Patch& p : patches) {
     auto it = by_valence.find(p.valence);
     if (it == by_valence.end()) {
-      it = by_valence.emplace(p.valence, evaluate_patch(p, params, rule.weights)).first;
+      const TriangleRule r = ring_rule(rule, rings.depth_for(p.valence, rule.degree));
+      Eigen::MatrixX2d params(r.size(), 2);
+      for (int q = 0; q < r.size(); ++q) params.row(q) = r.points[q].transpose();
+      it = by_valence.emplace(p.valence, evaluate_patch(p, params, r.weights)).first;
     }
     ElementBasis eb = it->second;
     eb.controls = p.controls;

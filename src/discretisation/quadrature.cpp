@@ -3,11 +3,13 @@
 // 6 permutations; Dunavant's weights sum to 1 and are scaled by the triangle area 1/2.
 #include "memshell/discretisation/quadrature.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "memshell/core/error.h"
+#include "memshell/discretisation/loop_basis.h"
 
 namespace memshell::discretisation {
 namespace {
@@ -49,10 +51,29 @@ TriangleRule make_rule(int degree, std::initializer_list<Orbit> orbits) {
   return r;
 }
 
+// Stroud's conical product rule with m^2 points (Stroud 1971, sect. 2.7): the collapsed
+// square (u, v) -> (u, (1 - u) v) with Gauss-Legendre in u and v; the Jacobian 1 - u is
+// a polynomial, so a polynomial of total degree p becomes one of degree p + 1 in u and
+// p in v, exact for p <= 2m - 2. Not symmetric, but positive weights and interior points
+// for any m, where tabulated symmetric rules of higher degree are long tables.
+TriangleRule conical_rule(int m) {
+  const LineRule g = gauss_legendre(m);
+  TriangleRule r;
+  r.degree = 2 * m - 2;
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < m; ++j) {
+      const double u = g.points[i], v = g.points[j];
+      r.points.emplace_back(u, (1.0 - u) * v);
+      r.weights.push_back(g.weights[i] * g.weights[j] * (1.0 - u));
+    }
+  }
+  return r;
+}
+
 }  // namespace
 
 const std::vector<int>& available_triangle_rules() {
-  static const std::vector<int> sizes{1, 3, 6, 7, 12, 16};
+  static const std::vector<int> sizes{1, 3, 6, 7, 12, 16, 25, 36, 49, 64};
   return sizes;
 }
 
@@ -92,11 +113,89 @@ TriangleRule triangle_rule(int points) {
                             0.032458497623198},
                            {0.008394777409958, 0.263112829634638, 0.728492392955404,
                             0.027230314174435}});
+    case 25:
+      return conical_rule(5);
+    case 36:
+      return conical_rule(6);
+    case 49:
+      return conical_rule(7);
+    case 64:
+      return conical_rule(8);
     default:
-      throw InputError("no symmetric triangle rule with " + std::to_string(points) +
-                           " points (available: 1, 3, 6, 7, 12, 16)",
+      throw InputError("no triangle rule with " + std::to_string(points) +
+                           " points (available: 1, 3, 6, 7, 12, 16, 25, 36, 49, 64)",
                        "", "--quadrature");
   }
+}
+
+namespace {
+
+// Appends `base` mapped affinely onto the triangle (p0, p1, p2) of the reference triangle.
+void add_mapped(TriangleRule& out, const TriangleRule& base, const Eigen::Vector2d& p0,
+                const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
+  const Eigen::Vector2d e1 = p1 - p0, e2 = p2 - p0;
+  const double jac = std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+  for (int q = 0; q < base.size(); ++q) {
+    out.points.push_back(p0 + base.points[q].x() * e1 + base.points[q].y() * e2);
+    out.weights.push_back(base.weights[q] * jac);
+  }
+}
+
+}  // namespace
+
+TriangleRule ring_rule(const TriangleRule& base, int depth) {
+  if (depth < 0 || depth > max_ring_depth) {
+    throw Error("ring_rule: depth " + std::to_string(depth) + " outside 0.." +
+                std::to_string(max_ring_depth));
+  }
+  TriangleRule out;
+  out.degree = base.degree;
+  out.points.reserve(static_cast<std::size_t>(base.size()) * (3 * depth + 1));
+  out.weights.reserve(out.points.capacity());
+  // The regular sub-triangles of level k, in the corner triangle of size s = 2^-(k-1):
+  // the sub-triangles j = 0, 1, 2 of loop_subdivision_matrix.h, so that the points of one
+  // level lie where the subdivide-until-regular evaluation stops after k steps.
+  double s = 1.0;
+  for (int k = 1; k <= depth; ++k, s *= 0.5) {
+    const double h = 0.5 * s;
+    add_mapped(out, base, {h, 0}, {s, 0}, {h, h});
+    add_mapped(out, base, {h, h}, {0, h}, {h, 0});
+    add_mapped(out, base, {0, h}, {h, h}, {0, s});
+  }
+  add_mapped(out, base, {0, 0}, {s, 0}, {0, s});
+  return out;
+}
+
+int ring_depth(int valence, double tolerance) {
+  if (valence < 3 || valence > max_valence) {
+    throw MeshError("ring_depth: valence " + std::to_string(valence) + " outside 3.." +
+                    std::to_string(max_valence));
+  }
+  if (!(tolerance > 0.0)) {
+    throw InputError("quadrature tolerance must be > 0, got " + std::to_string(tolerance), "",
+                     "--quadrature-tolerance");
+  }
+  if (valence == 6 || tolerance >= 1.0) return 0;
+  const double n = valence;
+  const double lambda = 0.375 + 0.25 * std::cos(2.0 * std::numbers::pi / n);
+  const double mu = std::max({lambda * lambda, 0.375 + 0.25 * std::cos(4.0 * std::numbers::pi / n),
+                              0.125});
+  // n = 3: cos(4 pi / 3) = cos(2 pi / 3), so the "second" Fourier mode is the subdominant
+  // pair itself and does not count.
+  const double mu_eff = valence == 3 ? std::max(lambda * lambda, 0.125) : mu;
+  const double rate = 2.0 * std::log(mu_eff / lambda);  // < 0
+  const int d = static_cast<int>(std::ceil(std::log(tolerance) / rate - 1e-9));
+  return std::clamp(d, 0, max_ring_depth);
+}
+
+double matched_ring_tolerance(int rule_degree) {
+  return rule_degree <= 5 ? 1e-4 : rule_degree <= 8 ? 1e-6 : 1e-8;
+}
+
+int RingQuadrature::depth_for(int valence, int rule_degree) const {
+  if (valence == 6) return 0;
+  if (depth >= 0) return std::min(depth, max_ring_depth);
+  return ring_depth(valence, tolerance > 0.0 ? tolerance : matched_ring_tolerance(rule_degree));
 }
 
 LineRule gauss_legendre(int n) {

@@ -6,6 +6,7 @@
 #include "memshell/core/error.h"
 #include "memshell/discretisation/control_mesh.h"
 #include "memshell/mesh/connectivity.h"
+#include "memshell/mesh/io/self_intersections.h"
 
 namespace memshell::output {
 
@@ -87,8 +88,18 @@ nlohmann::json mesh_report(const mesh::TriangleMesh& m, const mesh::io::MeshRepo
   j["area"] = q.area;
   if (topo.closed && q.volume) j["volume"] = *q.volume;
   j["loop_subdivision"] = loop_facts(m);
+  const mesh::io::SelfIntersections crossings = mesh::io::find_self_intersections(m);
+  j["self_intersections"] = {{"count", crossings.count}, {"pairs", nlohmann::json::array()}};
+  for (const auto& c : crossings.pairs)
+    j["self_intersections"]["pairs"].push_back(
+        {{"faces", {c.first.value, c.second.value}},
+         {"position", {c.position.x(), c.position.y(), c.position.z()}}});
+  // The crossings count as problems of the mesh beside those its import found.
+  std::vector<mesh::io::MeshProblem> problems = report.problems;
+  for (auto& p : mesh::io::self_intersection_problems(crossings, mesh::io::ProblemAction::reported))
+    problems.push_back(std::move(p));
   j["problems"] = nlohmann::json::array();
-  for (const auto& p : report.problems)
+  for (const auto& p : problems)
     j["problems"].push_back({{"kind", p.kind},
                              {"action", mesh::io::to_string(p.action)},
                              {"element_type", p.element_type},

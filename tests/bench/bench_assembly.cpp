@@ -14,7 +14,12 @@
 // The current configuration is the reference one with a smooth normal bump of 1 % of the
 // size, so that no kernel sees a special (umbilic, flat) point.
 //
-// Usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor]
+// Usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor] [--quadrature P]
+//                     [--ring-depth D] [--ring-tolerance T]
+//   --quadrature P      triangle rule points (quadrature.h; default 6)
+//   --ring-depth D      subdivision rings at every extraordinary vertex (0: one rule per face)
+//   --ring-tolerance T  ring depth from this tolerance (ring_depth(); default matched to
+//                       the rule, matched_ring_tolerance())
 //   SPEC: a generator spec (generator_spec.h), e.g. icosphere:R=1,level=5 or disk:R=1,h=0.02
 #include <sys/resource.h>
 #include <time.h>
@@ -88,12 +93,15 @@ double peak_rss_mib() {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor]\n");
+    std::fprintf(stderr,
+                 "usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor] "
+                 "[--quadrature P] [--ring-depth D] [--ring-tolerance T]\n");
     return 2;
   }
   const std::string spec = argv[1];
   int threads = 1, repeat = 3;
   bool factor = true;
+  discretisation::LoopSurfaceOptions so;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc)
@@ -102,6 +110,12 @@ int main(int argc, char** argv) {
       repeat = std::atoi(argv[++i]);
     else if (a == "--no-factor")
       factor = false;
+    else if (a == "--quadrature" && i + 1 < argc)
+      so.quadrature = std::atoi(argv[++i]);
+    else if (a == "--ring-depth" && i + 1 < argc)
+      so.rings.depth = std::atoi(argv[++i]);
+    else if (a == "--ring-tolerance" && i + 1 < argc)
+      so.rings.tolerance = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "bench_assembly: unknown argument %s\n", a.c_str());
       return 2;
@@ -114,7 +128,6 @@ int main(int argc, char** argv) {
   const double t_mesh = seconds_since(t0);
 
   t0 = Clock::now();
-  discretisation::LoopSurfaceOptions so;
   so.fit = discretisation::FitMode::control;  // no fit solve: the basis build is measured
   const discretisation::LoopSurface surface(input, so);
   const double t_basis = seconds_since(t0);

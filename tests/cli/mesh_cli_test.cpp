@@ -75,6 +75,50 @@ TEST_F(MeshCli, InfoJsonOnTorusSaysGenusOne) {
   EXPECT_LT(j["volume"].get<double>(), 2 * M_PI * M_PI * 3.0);
 }
 
+TEST_F(MeshCli, InfoReportsSelfIntersectionsWithFacePairAndPosition) {
+  mesh::TriangleMesh pushed = mesh::icosphere(1.0, 2);
+  pushed.positions[mesh::VertexId(7)] *= -1.5;  // through the far side of the sphere
+  const std::string path = file("pushed.obj");
+  mesh::io::write_mesh(path, pushed);
+  const Result r = run("mesh info " + q(path) + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& si = j["self_intersections"];
+  ASSERT_GT(si["count"].get<int>(), 0) << si;
+  ASSERT_FALSE(si["pairs"].empty());
+  const auto& first = si["pairs"][0];
+  ASSERT_EQ(first["faces"].size(), 2u);
+  EXPECT_LT(first["faces"][0].get<int>(), first["faces"][1].get<int>());
+  ASSERT_EQ(first["position"].size(), 3u);
+  // The intersections lie inside the unit sphere's hull (the pushed vertex is at 1.5).
+  EXPECT_LT(std::hypot(first["position"][0].get<double>(), first["position"][1].get<double>(),
+                       first["position"][2].get<double>()),
+            1.5);
+  bool listed = false;
+  for (const auto& p : j["problems"])
+    if (p["kind"] == "self_intersection") {
+      listed = true;
+      EXPECT_EQ(p["element_type"], "face_pair");
+      EXPECT_EQ(p["count"], si["count"]);
+      EXPECT_EQ(p["elements"][0], first["faces"]);
+    }
+  EXPECT_TRUE(listed) << j["problems"];
+
+  const Result text = run("mesh info " + q(path));
+  ASSERT_EQ(text.code, 0) << text.err;
+  const std::string expected = "self-intersections: " + std::to_string(si["count"].get<int>()) +
+                               " (first: faces " + std::to_string(first["faces"][0].get<int>()) +
+                               " and " + std::to_string(first["faces"][1].get<int>()) + " at (";
+  EXPECT_NE(text.out.find(expected), std::string::npos) << text.out;
+
+  const Result clean = run("mesh info 'icosphere:R=1,level=2' --json");
+  ASSERT_EQ(clean.code, 0) << clean.err;
+  const auto jc = nlohmann::json::parse(clean.out);
+  EXPECT_EQ(jc["self_intersections"]["count"], 0);
+  EXPECT_TRUE(jc["self_intersections"]["pairs"].empty());
+  EXPECT_TRUE(jc["problems"].empty());
+}
+
 TEST_F(MeshCli, InfoJsonOnAnnulusListsTwoBoundaryLoops) {
   const std::string path = file("annulus.ply");
   const mesh::TriangleMesh ring = mesh::annulus(1.0, 2.0, 0.25);

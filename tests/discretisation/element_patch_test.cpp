@@ -39,8 +39,12 @@ TEST(ElementPatch, PartitionOfUnityAtEveryQuadraturePoint) {
       for (const ElementBasis& e : *list) {
         for (int q = 0; q < e.quadrature_count(); ++q) {
           const Eigen::VectorXd sums = e.at(q).colwise().sum();
+          // Derivatives grow towards an extraordinary vertex (the ring quadrature has
+          // points down to 2^-48 from it), so their sums vanish relative to their size.
+          const Eigen::VectorXd scale = e.at(q).cwiseAbs().colwise().sum();
           EXPECT_NEAR(sums[0], 1.0, 1e-13) << m.source;
-          for (int c = 1; c < 6; ++c) EXPECT_NEAR(sums[c], 0.0, 1e-11) << m.source << " col " << c;
+          for (int c = 1; c < 6; ++c)
+            EXPECT_NEAR(sums[c], 0.0, 1e-11 + 1e-14 * scale[c]) << m.source << " col " << c;
         }
       }
     }

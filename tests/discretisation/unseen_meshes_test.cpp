@@ -114,7 +114,7 @@ TEST(UnseenMeshes, IcosphereJitteredOnceThenRefined) {
   EXPECT_GT(s.min_order(&Level::area), 2.4);
   EXPECT_GT(s.total_order(&Level::willmore), 1.1);
   EXPECT_GT(s.order(&Level::willmore, 2), 0.85);
-  EXPECT_GT(s.min_order(&Level::gaussian), 1.8);
+  EXPECT_GT(s.min_order(&Level::gaussian), 1.6);  // with the rings: 2.2, 2.0, 1.76
   EXPECT_LT(s.levels.back().willmore, 1.2e-3);
   const Study i = study("(a) interpolate", meshes, unit_sphere, 0.0, FitMode::interpolate);
   EXPECT_LT(s.levels.back().willmore, 0.2 * i.levels.back().willmore);
@@ -128,7 +128,9 @@ TEST(UnseenMeshes, CubeSpheres) {
   // gauss p 1.6 1.9 2.0. Exact interpolation: willmore 6.0e-2 -> 4.4e-3, p 1.4 1.2 1.2.
   EXPECT_GT(s.min_order(&Level::area), 2.5);
   EXPECT_GT(s.min_order(&Level::willmore), 1.15);
-  EXPECT_GT(s.min_order(&Level::gaussian), 1.5);
+  // Gauss-Bonnet: what the ring quadrature leaves is the 6-point rule's error on the
+  // smooth sub-triangles, without a clean order (ring_quadrature_test.cpp); bounded.
+  for (const Level& l : s.levels) EXPECT_LT(l.gaussian, 5e-5);  // measured <= 1.4e-5
   EXPECT_LT(s.levels.back().willmore, 5e-4);
 }
 
@@ -138,7 +140,8 @@ TEST(UnseenMeshes, RandomDelaunaySpheres) {
   //  normal fit:      area p 2.1 2.4 (sep 0.5), 2.1 2.2 (sep 0); willmore 0.07-0.08
   //                   (sep 0.5) and 0.22-0.25 (sep 0) at every size: no convergence (each
   //                   extraordinary vertex costs O(h^2) and there are O(1/h^2) of them,
-  //                   docs/convergence.md); gauss 3e-4..1e-3 (x 4 pi).
+  //                   docs/convergence.md); gauss 3e-4..1e-3 (x 4 pi) with one rule per
+  //                   face, 1.2e-5 with the ring quadrature.
   //  control fit:     area p 2.0 2.0 (both separations); willmore 0.12 (sep 0.5) and 0.31
   //                   (sep 0) at every size; gauss 1e-3..2e-3 (x 4 pi), no order.
   //  interpolate fit: diverges (willmore 1.6, 11, 550 for sep 0.5), area p 2.6 3.0 for
@@ -165,7 +168,9 @@ TEST(UnseenMeshes, RandomDelaunaySpheres) {
     for (const Level& l : i.levels)
       EXPECT_GT(l.amplification, 1.0) << "the energy warning must fire";
     if (separation > 0) {
-      EXPECT_GT(i.min_order(&Level::area), 2.3);
+      // 2.6 3.0 with one rule per face; 2.26 2.8 with the ring quadrature, which resolves
+      // the folded net's Jacobian near the extraordinary vertices.
+      EXPECT_GT(i.min_order(&Level::area), 2.2);
     }
   }
 }
@@ -185,7 +190,9 @@ TEST(UnseenMeshes, RandomDelaunaySphereRefined) {
   EXPECT_GT(s.min_order(&Level::area), 2.3);
   EXPECT_GT(s.total_order(&Level::willmore), 0.95);
   EXPECT_GT(s.order(&Level::willmore, 2), 0.85);
-  EXPECT_GT(s.order(&Level::gaussian, 2), 2.0);
+  // Gauss-Bonnet: what the ring quadrature leaves is the 6-point rule's error on the
+  // smooth sub-triangles, without a clean order (ring_quadrature_test.cpp); bounded.
+  for (const Level& l : s.levels) EXPECT_LT(l.gaussian, 1e-4);  // measured <= 3.4e-5
   EXPECT_LT(s.levels.back().willmore, 1.1e-2);
   const Study c =
       study("(c') random sphere refined control", meshes, unit_sphere, 0.0, FitMode::control);

@@ -37,10 +37,13 @@ Patch gather_patch(const ControlMesh& control, const mesh::Connectivity& conn, m
 ElementBasis evaluate_patch(const Patch& patch, const Eigen::MatrixX2d& params,
                             const std::vector<double>& weights);
 
-/// Basis data of every integrated face at the triangle rule's points, in face order.
+/// Basis data of every integrated face, in face order: at the triangle rule's points on
+/// faces whose v0 is regular, at the points of ring_rule(rule, rings.depth_for(n, rule.degree)) on
+/// faces at a vertex of valence n != 6 (quadrature.h).
 std::vector<ElementBasis> build_element_bases(const ControlMesh& control,
                                               const std::vector<Patch>& patches,
-                                              const TriangleRule& rule);
+                                              const TriangleRule& rule,
+                                              const RingQuadrature& rings = {});
 
 /// Basis data along every boundary edge of the real surface (an edge of an integrated face
 /// whose other side is a ghost triangle), at Gauss-Legendre points t in [0, 1]; weights

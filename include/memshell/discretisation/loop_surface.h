@@ -69,6 +69,7 @@ struct LoopSurfaceOptions {
   FitMode fit = FitMode::normal_interpolate;
   int quadrature = 0;  ///< points of the triangle rule (quadrature.h); 0 = default
   int boundary_quadrature = default_line_rule_points;  ///< Gauss points per boundary edge
+  RingQuadrature rings;  ///< faces at extraordinary vertices (quadrature.h)
   ControlMeshOptions control;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // The facts `memshell mesh info --json` prints about a mesh (docs/reference/output-files.md):
 // counts, topology, boundary loops, valences, quality, bounding box, area and volume, the
-// Loop control mesh it makes, and the problems its import found. One builder for the
+// Loop control mesh it makes, its self-intersecting face pairs (CGAL PMP), and the problems
+// its import found (the self-intersections among them). One builder for the
 // command line and the Python package.
 
 #include <string>
