@@ -47,7 +47,11 @@ def test_quadrature_changes_the_rule():
     default = memshell.LoopSurface(m).energy()
     finer = memshell.LoopSurface(m, quadrature=12).energy()
     assert finer["quadrature_rule"] == 12 and default["quadrature_rule"] != 12
-    assert finer["quadrature_points"] == 12 * finer["elements"]
+    # 12 points on each of the 260 faces away from the twelve valence-5 vertices; the 60
+    # faces at them are integrated over their subdivision rings: 12 (3 depth + 1) points each.
+    regular = finer["elements"] - 60
+    rings, rest = divmod(finer["quadrature_points"] - 12 * regular, 12 * 60)
+    assert rest == 0 and rings > 1 and (rings - 1) % 3 == 0
 
 
 def test_fields_of_a_sphere():
