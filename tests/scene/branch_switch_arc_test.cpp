@@ -6,14 +6,19 @@
 // branch_switch the path leaves along the pear mode (ArcLengthContinuation::switch_branch)
 // and follows the pear branch, which runs back to lower H0 with one unstable mode
 // (subcritical: docs/stability.md, where the imperfect branches fold at a distance
-// ~ f^(2/3) from H0* = 0.128734). Without branch_switch the same path stays on the
+// ~ f^(2/3) from H0* = 0.129005). Without branch_switch the same path stays on the
 // up-down-symmetric prolate.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "memshell/core/error.h"
 #include "scene/run_test_helpers.h"
@@ -26,11 +31,62 @@ namespace {
 
 using test::measure;
 using test::run_source_case;
+namespace fs = std::filesystem;
+
+/// The limit points (nm) of steps/step_NNNN.vtp of a run (the ascii Points array).
+Eigen::MatrixX3d step_points(const fs::path& run, std::size_t step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "step_%04zu.vtp", step);
+  std::ifstream in(run / "steps" / name);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string t = text.str();
+  const std::size_t at = t.find("Name=\"Points\"");
+  EXPECT_NE(at, std::string::npos) << (run / "steps" / name);
+  if (at == std::string::npos) return {};
+  std::istringstream values(t.substr(t.find('>', at) + 1));
+  std::vector<double> v;
+  double x = 0.0;
+  while (values >> x) v.push_back(x);
+  Eigen::MatrixX3d p(static_cast<Eigen::Index>(v.size() / 3), 3);
+  for (Eigen::Index i = 0; i < p.rows(); ++i)
+    for (int c = 0; c < 3; ++c) p(i, c) = v[static_cast<std::size_t>(3 * i + c)];
+  return p;
+}
+
+Eigen::MatrixX3d centred(const Eigen::MatrixX3d& p) { return p.rowwise() - p.colwise().mean(); }
+
+/// The mirror z -> -z of the symmetric start as a vertex permutation (nearest image).
+std::vector<int> mirror_permutation(const Eigen::MatrixX3d& start) {
+  const Eigen::MatrixX3d d = centred(start);
+  std::vector<int> perm(static_cast<std::size_t>(d.rows()));
+  for (Eigen::Index i = 0; i < d.rows(); ++i) {
+    const Eigen::RowVector3d image(d(i, 0), d(i, 1), -d(i, 2));
+    Eigen::Index nearest = 0;
+    (d.rowwise() - image).rowwise().squaredNorm().minCoeff(&nearest);
+    perm[static_cast<std::size_t>(i)] = static_cast<int>(nearest);
+  }
+  return perm;
+}
+
+/// RMS over the points of the antisymmetric part (d - M d_perm) / 2 of the centred points
+/// (nm): zero on the up-down symmetric prolate, growing with the pear (the odd amplitude
+/// of docs/stability.md, tools/vesicle_pear_odd_amplitude.py).
+double odd_amplitude(const Eigen::MatrixX3d& points, const std::vector<int>& perm) {
+  const Eigen::MatrixX3d d = centred(points);
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < d.rows(); ++i) {
+    Eigen::RowVector3d image = d.row(perm[static_cast<std::size_t>(i)]);
+    image.z() = -image.z();
+    sum += (0.5 * (d.row(i) - image)).squaredNorm();
+  }
+  return std::sqrt(sum / static_cast<double>(d.rows()));
+}
 
 // H0* of this mesh and reference protocol: the fold of the symmetric case's own tiny
 // imperfection, and the f^(2/3) extrapolation of the imperfect folds (docs/stability.md,
 // "Sub- or supercritical": 0.1287344 and 0.12874).
-constexpr double kCriticalH0 = 0.128734;
+constexpr double kCriticalH0 = 0.129005;
 
 TEST(ArcLengthBranchSwitch, PearBifurcationIsLocatedAndThePathFollowsThePearBranch) {
   const RunResult r = run_source_case("vesicle_pear_branch.toml",
@@ -64,19 +120,25 @@ TEST(ArcLengthBranchSwitch, PearBifurcationIsLocatedAndThePathFollowsThePearBran
   EXPECT_EQ(cp.step, static_cast<int>(first) - 1);  // detected at the step that crossed
 
   // On the pear branch: equilibria with one unstable mode, running back below H0*
-  // (subcritical), the up-down asymmetry growing from zero.
-  double previous_skew = 0.0;
+  // (subcritical), the up-down asymmetry growing from zero. The asymmetry is the odd
+  // amplitude of the written limit points (odd_amplitude above); the vertex skewness
+  // `up_down` is not monotone along the branch (docs/stability.md).
+  const fs::path out = fs::temp_directory_path() / "memshell_branch_arc_switch";
+  const Eigen::MatrixX3d start = step_points(out, 0);
+  const std::vector<int> mirror = mirror_permutation(start);
+  double previous_odd = odd_amplitude(step_points(out, first - 1), mirror);
+  EXPECT_LT(previous_odd, 1e-3);  // nm: the prolate
   for (std::size_t k = first; k < steps.size(); ++k) {
-    const double skew = std::abs(measure(steps[k], "up_down"));
+    const double odd = odd_amplitude(step_points(out, k), mirror);
     EXPECT_LT(steps[k].residual, 1e-9) << "step " << k;
     EXPECT_EQ(steps[k].negative_eigenvalues, 1) << "step " << k;
-    EXPECT_GT(skew, previous_skew) << "step " << k;
+    EXPECT_GT(odd, previous_odd) << "step " << k;
     if (k > first) {
       EXPECT_LT(measure(steps[k], "arc_dp_ds"), 0.0) << "step " << k;
     }
-    previous_skew = skew;
+    previous_odd = odd;
   }
-  EXPECT_GT(previous_skew, 1e-3);  // 100 x the prolate's bound above
+  EXPECT_GT(previous_odd, 0.05);  // nm, 50 x the prolate's bound above
   EXPECT_LT(steps.back().parameter, cp.parameter);
   EXPECT_LT(steps.back().parameter, steps[first].parameter);
 }
