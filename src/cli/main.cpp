@@ -147,6 +147,9 @@ int dispatch(int argc, char** argv, std::string& context) {
   run_cmd->add_flag("--axisymmetric", run.axisymmetric,
                     "Solve the case as an axisymmetric problem (1D, docs/axisymmetric.md); "
                     "exit 2 naming the key if it is not axisymmetric");
+  run_cmd->add_flag("--allow-self-intersections", run.allow_self_intersections,
+                    "Run a mesh that intersects itself (default: refused, exit 2 naming the "
+                    "first intersecting face pair)");
 
   auto* mesh_cmd = app.add_subcommand("mesh", "Inspect, repair and convert meshes");
   mesh_cmd->require_subcommand(1);

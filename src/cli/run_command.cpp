@@ -63,6 +63,7 @@ int run(const RunOptions& o) {
   settings.quiet = o.quiet;
   settings.resume = o.resume;
   settings.max_memory_bytes = o.max_memory_bytes;
+  settings.allow_self_intersections = o.allow_self_intersections;
   if (!o.resume.empty() && !fs::is_directory(o.resume))
     throw InputError("no run directory to resume", o.resume, "--resume");
   // Resuming into the directory resumed: the new files hold every earlier step (run_case

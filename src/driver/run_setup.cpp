@@ -5,7 +5,9 @@
 
 #include "memshell/driver/arc_length_path.h"
 #include "memshell/driver/load_stepping_path.h"
+#include "memshell/core/error.h"
 #include "memshell/mesh/connectivity.h"
+#include "memshell/mesh/io/self_intersections.h"
 #include "memshell/mesh/topology.h"
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/normal_subspace.h"
@@ -67,6 +69,22 @@ mesh::TriangleMesh prepare_mesh(const model::Case& c, const RunSettings& setting
   const mesh::Connectivity conn(m);
   const mesh::Topology topo = mesh::compute_topology(m, conn);
   for (const auto& w : scene::validate_case_mesh(c, m, conn.boundary_loops())) log.warning(w);
+  // A membrane that passes through itself has no inside (its volume and pressure mean
+  // nothing) and its contact is not modelled: such an input is refused unless asked for.
+  const mesh::io::SelfIntersections crossings = mesh::io::find_self_intersections(m);
+  if (crossings.count > 0) {
+    const mesh::io::MeshProblem p = mesh::io::self_intersection_problems(
+        crossings, settings.allow_self_intersections ? mesh::io::ProblemAction::reported
+                                                     : mesh::io::ProblemAction::rejected)
+                                        .front();
+    if (!settings.allow_self_intersections) {
+      const std::string key = c.mesh.file.empty() ? "mesh.generator" : "mesh.file";
+      throw InputError("mesh " + m.source + " intersects itself: " + p.message +
+                           " (--allow-self-intersections runs it anyway)",
+                       c.file, key, c.line(key));
+    }
+    log.warning(m.source + ": the mesh intersects itself: " + p.message);
+  }
   summary.mesh =
       output::MeshSummary{topo.vertices, topo.faces, topo.boundary_loops.size(), topo.genus};
   return m;

@@ -17,6 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "memshell/mesh/generators.h"
+#include "memshell/mesh/io/write_mesh.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -53,6 +56,34 @@ TEST_F(InputErrors, TheMeshGaugeIsRefusedWithLocalAreaArcLengthAndOnOpenPatches)
     EXPECT_TRUE(contains(r.err, "solver.update")) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json")) << c;
   }
+}
+
+// A mesh that passes through itself (an icosphere with one vertex pushed through the far
+// side) is refused before any work, naming the key, the mesh and the first face pair;
+// --allow-self-intersections runs it with the same sentence as a warning.
+TEST_F(InputErrors, ASelfIntersectingMeshIsRefusedNamingTheFacePairUnlessAllowed) {
+  memshell::mesh::TriangleMesh pushed = memshell::mesh::icosphere(10.0, 2);
+  pushed.positions[memshell::mesh::VertexId(7)] *= -1.5;
+  memshell::mesh::io::write_mesh(file("pushed.obj"), pushed);
+  const std::string c = write("pushed.toml",
+                              "[case]\nname = \"pushed\"\n[mesh]\nfile = \"pushed.obj\"\n"
+                              "[material]\nkB = 20.0\n[constraints]\narea = \"global\"\n"
+                              "[solver]\nmax_iterations = 2\nstability = false\n"
+                              "[output]\nformats = []\n");
+  const Result r = run("run " + q(c) + " --out o");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "mesh.file")) << r.err;
+  EXPECT_TRUE(contains(r.err, "pushed.obj intersects itself: faces ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--allow-self-intersections")) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o")) << r.err;
+
+  const Result allowed = run("run " + q(c) + " --out o --allow-self-intersections");
+  EXPECT_NE(allowed.code, 2) << allowed.err;  // 0 or 3: it is solved
+  EXPECT_TRUE(contains(allowed.err, "warning")) << allowed.err;
+  EXPECT_TRUE(contains(allowed.err, "intersects itself: faces ")) << allowed.err;
+  EXPECT_TRUE(fs::exists(dir_ / "o" / "summary.json") ||
+              fs::exists(dir_ / "o.failed-1" / "summary.json"))
+      << allowed.err;
 }
 
 TEST_F(InputErrors, EnergyFlagsAreCheckedLikeTheCaseFileKeys) {

@@ -57,6 +57,7 @@ struct RunOptions {
   double max_memory_bytes = 0;
   bool overwrite = false;  ///< the run's files replace earlier results, whatever the outcome
   bool axisymmetric = false;  ///< solve with the 1D stage (driver/axisymmetric_run.h)
+  bool allow_self_intersections = false;  ///< run a self-intersecting mesh (with a warning)
 };
 int run(const RunOptions& o);
 

@@ -66,6 +66,9 @@ struct RunSettings {
   /// Memory budget in bytes (0: 80 % of the physical memory); a larger resource estimate
   /// (resource_estimate.h) refuses the run before any work with InputError.
   double max_memory_bytes = 0;
+  /// A self-intersecting input mesh (mesh/io/self_intersections.h) is refused with
+  /// MeshError naming the first face pair; true runs it with a warning instead.
+  bool allow_self_intersections = false;
   /// Read inside every Newton iteration, line search, arc-length corrector, Lanczos
   /// operation and relaxation pass. On a stop the step being solved is dropped, the summary
   /// is rewritten with status "interrupted" (the outputs of the converged steps are on disk
