@@ -83,9 +83,9 @@ double odd_amplitude(const Eigen::MatrixX3d& points, const std::vector<int>& per
   return std::sqrt(sum / static_cast<double>(d.rows()));
 }
 
-// H0* of this mesh and reference protocol: the fold of the symmetric case's own tiny
-// imperfection, and the f^(2/3) extrapolation of the imperfect folds (docs/stability.md,
-// "Sub- or supercritical": 0.1287344 and 0.12874).
+// H0* of this mesh and reference protocol: the crossing located on the symmetric run and
+// the f^(2/3) extrapolation of the imperfect folds (docs/stability.md, "Sub- or
+// supercritical": 0.1290054 and 0.12900).
 constexpr double kCriticalH0 = 0.129005;
 
 TEST(ArcLengthBranchSwitch, PearBifurcationIsLocatedAndThePathFollowsThePearBranch) {

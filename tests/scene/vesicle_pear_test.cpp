@@ -37,7 +37,7 @@ TEST(VesiclePear, ProlateLosesUpDownSymmetryAtTheRitzSpontaneousCurvature) {
   EXPECT_EQ(steps[0].negative_eigenvalues, 0);
   EXPECT_EQ(steps[1].negative_eigenvalues, 0);
   EXPECT_EQ(steps[2].negative_eigenvalues, 1);  // the pear mode, not degenerate (m = 0)
-  // The followed branch is the symmetric prolate on both sides (measured ~4e-7).
+  // The followed branch is the symmetric prolate on both sides (measured <= 6e-6).
   for (const auto& s : steps) EXPECT_LT(std::abs(test::measure(s, "up_down")), 1e-4);
 
   // R0 = sqrt(A / 4 pi) of the start mesh (area held by the global constraint).
@@ -48,11 +48,11 @@ TEST(VesiclePear, ProlateLosesUpDownSymmetryAtTheRitzSpontaneousCurvature) {
   EXPECT_EQ(cp.step, 2);
   EXPECT_EQ(cp.type, "bifurcation");
   EXPECT_TRUE(cp.located);
-  EXPECT_LT(cp.cosine, 1e-2);  // measured 3e-4 (a limit point has cosine ~1)
+  EXPECT_LT(cp.cosine, 1e-2);  // measured 9e-6 (a limit point has cosine ~1)
   const double c0 = 2.0 * cp.parameter * R0;
   std::printf("vesicle pear: H0* = %.6f /nm, c0* = %.4f, cosine %.2e, eigenvalue at 0.13 %.3e\n",
               cp.parameter, c0, cp.cosine, steps[2].smallest_eigenvalues.front());
-  // Measured 3.9225 here (H0* = 0.12911 /nm; the case's finer ramp: 3.938); Ritz 3.88 within 3 %.
+  // Measured 3.942 here (H0* = 0.12972 /nm; the case's finer ramp: 3.950); Ritz 3.88 within 3 %.
   EXPECT_GT(c0, 3.80);
   EXPECT_LT(c0, 4.00);
   EXPECT_NEAR(c0, 3.88, 0.03 * 3.88);
