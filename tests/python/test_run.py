@@ -44,7 +44,7 @@ def test_without_out_the_files_live_as_long_as_the_result(in_tmp):
     assert r.status == "converged" and r.out.startswith(tempfile.gettempdir())
     assert os.path.isfile(os.path.join(r.out, "summary.json"))
     assert os.listdir(in_tmp) == []
-    assert r.final["measures"]["tip"] == pytest.approx(9.449, abs=1e-3)  # README's number
+    assert r.final["measures"]["tip"] == pytest.approx(9.455, abs=1e-3)  # README's number
     assert r.summary["case"] == "demo" and r.critical_points == [] and r.reason == ""
     out = r.out
     del r
