@@ -147,6 +147,10 @@ int dispatch(int argc, char** argv, std::string& context) {
   run_cmd->add_flag("--axisymmetric", run.axisymmetric,
                     "Solve the case as an axisymmetric problem (1D, docs/axisymmetric.md); "
                     "exit 2 naming the key if it is not axisymmetric");
+  run_cmd->add_option("--progress-interval", run.progress_interval_s,
+                      "Off a terminal: a progress line (step, Newton iteration, residual, "
+                      "elapsed time) at most every this many seconds inside a step; 0: at every "
+                      "Newton iteration, negative: none (default 10)");
   run_cmd->add_flag("--allow-self-intersections", run.allow_self_intersections,
                     "Run a mesh that intersects itself (default: refused, exit 2 naming the "
                     "first intersecting face pair)");

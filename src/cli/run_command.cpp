@@ -13,6 +13,7 @@
 
 #include "memshell/cli/commands.h"
 #include "memshell/cli/progress_bar.h"
+#include "memshell/cli/progress_lines.h"
 #include "memshell/cli/stop_signals.h"
 #include "memshell/core/error.h"
 #include "memshell/core/log.h"
@@ -75,11 +76,16 @@ int run(const RunOptions& o) {
 
   const LogLevel level = o.quiet ? LogLevel::warning : o.verbose ? LogLevel::debug : LogLevel::info;
   // A progress bar only on a terminal, and not with --verbose (every iteration is a line
-  // then); elsewhere (pipes, CI, files) plain lines.
+  // then); elsewhere (pipes, nohup, files) plain lines: the log's line per step and, inside
+  // a long step, a progress line per --progress-interval (progress_lines.h).
   std::unique_ptr<ProgressBar> bar;
+  std::unique_ptr<ProgressLines> lines;
   if (!o.quiet && !o.verbose && ::isatty(STDERR_FILENO) == 1) {
     bar = std::make_unique<ProgressBar>();
     settings.progress = [b = bar.get()](const driver::RunProgress& p) { b->update(p); };
+  } else if (!o.quiet && !o.verbose && o.progress_interval_s >= 0.0) {
+    lines = std::make_unique<ProgressLines>(o.progress_interval_s);
+    settings.progress = [l = lines.get()](const driver::RunProgress& p) { l->update(p); };
   }
   const Log log = bar ? bar->log_sink(level) : stderr_log(level);
   log.info("memshell run: case '" + c.name + "' (" + o.case_file + "), output in " +

@@ -261,6 +261,16 @@ TEST(RunCli, ProgressBarOnATerminalPlainLinesOtherwise) {
   EXPECT_EQ(pipe.find('\r'), std::string::npos) << pipe;
   EXPECT_EQ(pipe.find("ETA"), std::string::npos);
   EXPECT_NE(pipe.find("step 3/3"), std::string::npos) << pipe;
+  // Off a terminal, inside a step: a plain progress line per interval (0: every Newton
+  // iteration), none with --quiet.
+  ASSERT_EQ(shell(run_cmd + " --progress-interval 0 < /dev/null", dir / "lines.log"), 0);
+  const std::string lines = read(dir / "lines.log");
+  EXPECT_EQ(lines.find('\r'), std::string::npos) << lines;
+  EXPECT_NE(lines.find("progress: step 1/3  p = 0.5  newton 1  rel "), std::string::npos) << lines;
+  EXPECT_NE(lines.find("progress: step 3/3"), std::string::npos) << lines;
+  EXPECT_EQ(pipe.find("progress: "), std::string::npos) << pipe;  // 10 s: a short run has none
+  ASSERT_EQ(shell(run_cmd + " --progress-interval 0 --quiet < /dev/null", dir / "quiet.log"), 0);
+  EXPECT_EQ(read(dir / "quiet.log").find("progress: "), std::string::npos);
   // --verbose: one line per Newton iteration with residual, energy, step and solve time.
   ASSERT_EQ(shell(run_cmd + " --verbose", dir / "verbose.log"), 0);
   const std::string verbose = read(dir / "verbose.log");

@@ -58,6 +58,9 @@ struct RunOptions {
   bool overwrite = false;  ///< the run's files replace earlier results, whatever the outcome
   bool axisymmetric = false;  ///< solve with the 1D stage (driver/axisymmetric_run.h)
   bool allow_self_intersections = false;  ///< run a self-intersecting mesh (with a warning)
+  /// Off a terminal: seconds between progress lines inside a step (cli/progress_lines.h);
+  /// < 0: none.
+  double progress_interval_s = 10.0;
 };
 int run(const RunOptions& o);
 
