@@ -41,6 +41,29 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CHOLMOD REQUIRED)
+# The distributed backend (solver/petsc_*, docs/parallel.md): ON when Debian's PETSc
+# (libpetsc-real-dev, with OpenMPI and MUMPS) is found. Its MUMPS is the MPI build, whose
+# symbols (dmumps_c, and the MPI stubs of the sequential build's libmpiseq) clash with the
+# sequential MUMPS: a PETSc build links the serial LDL^T to the MPI MUMPS as well, run on
+# MPI_COMM_SELF.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(PETSC QUIET IMPORTED_TARGET PETSc)
+endif()
+# MPI's C interface from C++ (not the deprecated C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+set(_memshell_petsc_default OFF)
+if(PETSC_FOUND AND MPI_CXX_FOUND)
+  set(_memshell_petsc_default ON)
+endif()
+option(MEMSHELL_PETSC "Build the distributed PETSc backend (MPI + MUMPS)" ${_memshell_petsc_default})
+if(MEMSHELL_PETSC)
+  if(NOT PETSC_FOUND OR NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "MEMSHELL_PETSC needs PETSc and MPI (tools/setup-deps installs libpetsc-real-dev)")
+  endif()
+  set(MUMPS_PARALLEL ON)
+endif()
 find_package(MUMPS REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
@@ -104,6 +127,12 @@ memshell_stage(memshell_solver solver DEPS memshell_assembly CHOLMOD::CHOLMOD)
 target_include_directories(memshell_solver SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 # MUMPS stays in src/solver (sparse_ldlt.cpp): no public header includes it.
 target_link_libraries(memshell_solver PRIVATE MUMPS::MUMPS)
+# PETSc and MPI stay in src/solver (petsc_*.cpp, mpi_session.cpp): no public header includes
+# them; the stages above ask solver::petsc_available().
+if(MEMSHELL_PETSC)
+  target_link_libraries(memshell_solver PRIVATE PkgConfig::PETSC MPI::MPI_CXX)
+  target_compile_definitions(memshell_solver PRIVATE MEMSHELL_PETSC=1)
+endif()
 memshell_stage(memshell_output output DEPS memshell_discretisation memshell_mesh_io
   nlohmann_json::nlohmann_json)
 # The case model: every case-file section's schema and parser (read by scene and cli).

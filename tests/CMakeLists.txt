@@ -8,10 +8,18 @@ include(GoogleTest)
 # memshell_test_program(NAME LABEL LIB SOURCES... [NEEDS_EXE]): one GoogleTest program whose
 # tests carry LABEL. End-to-end tests find the executable and the source tree through
 # compile definitions.
+# In a build with the PETSc backend every program's main holds MPI and PETSc (mpi_main.cpp).
+if(MEMSHELL_PETSC)
+  add_library(memshell_test_main STATIC mpi_main.cpp)
+  target_link_libraries(memshell_test_main PUBLIC memshell_solver GTest::gtest)
+  set(MEMSHELL_TEST_MAIN memshell_test_main)
+else()
+  set(MEMSHELL_TEST_MAIN GTest::gtest_main)
+endif()
 function(memshell_test_program name label lib)
   cmake_parse_arguments(ARG "NEEDS_EXE" "" "SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest ${MEMSHELL_TEST_MAIN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     MEMSHELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -113,6 +121,27 @@ set_tests_properties(include_flow.model_includes_scene PROPERTIES
 memshell_include_flow_probe(scene_includes_driver memshell_scene scene_includes_driver.cpp)
 set_tests_properties(include_flow.scene_includes_driver PROPERTIES
   PASS_REGULAR_EXPRESSION "memshell/driver/run_case.h: No such file or directory")
+
+# The distributed backend (docs/parallel.md): the PETSc LDL^T's unit tests on two processes,
+# and whole runs on one and two processes against the serial backend (energies to 1e-10,
+# Newton iterations, inertia; only rank 0 writes). One thread per process.
+if(MEMSHELL_PETSC)
+  find_program(MEMSHELL_PYTHON3_PARALLEL python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  set(_mpi_env "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  add_test(NAME parallel.petsc_ldlt_on_two_processes
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:test_solver>
+            --gtest_filter=PetscLdlt.*)
+  set_tests_properties(parallel.petsc_ldlt_on_two_processes PROPERTIES LABELS unit
+    ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
+  set(_compare ${MEMSHELL_PYTHON3_PARALLEL} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/backend_compare.py
+    $<TARGET_FILE:memshell> ${MPIEXEC_EXECUTABLE})
+  add_test(NAME parallel.sphere_relax_matches_serial
+    COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_relax.toml --set mesh.level=2)
+  add_test(NAME parallel.pressure_buckling_matches_serial
+    COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_pressure_buckling.toml)
+  set_tests_properties(parallel.sphere_relax_matches_serial
+    parallel.pressure_buckling_matches_serial PROPERTIES LABELS integration TIMEOUT 1800)
+endif()
 
 add_subdirectory(docs)  # scripts that check the docs and the product text
 

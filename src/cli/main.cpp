@@ -7,11 +7,13 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <sstream>
 
 #include "memshell/cli/commands.h"
 #include "memshell/core/error.h"
 #include "memshell/scene/resource_estimate.h"
+#include "memshell/solver/mpi_session.h"
 #include "memshell/version.h"
 
 namespace {
@@ -119,7 +121,7 @@ void parse_levels(const std::string& levels, cli::ConvergenceStudyOptions& o) {
                      "--levels");
 }
 
-int dispatch(int argc, char** argv, std::string& context) {
+int dispatch(int argc, char** argv, std::string& context, const solver::MpiSession& mpi) {
   check_command_words(argc, argv);
   CLI::App app{"memshell: Helfrich membrane mechanics on Loop subdivision surfaces"};
   app.set_version_flag("--version", std::string("memshell ") + memshell::version_string);
@@ -144,6 +146,11 @@ int dispatch(int argc, char** argv, std::string& context) {
                     "Delete the earlier results in the output directory when the run ends "
                     "(default: kept, moved to DIR.old-N if this run succeeds, else this run "
                     "goes to DIR.failed-N)");
+  run_cmd
+      ->add_option("--backend", run.backend,
+                   "Where Newton's factorisations run: serial (default; CHOLMOD and MUMPS in "
+                   "this process) or petsc (MUMPS through PETSc over the processes of "
+                   "mpirun -n N; docs/parallel.md)");
   run_cmd->add_flag("--axisymmetric", run.axisymmetric,
                     "Solve the case as an axisymmetric problem (1D, docs/axisymmetric.md); "
                     "exit 2 naming the key if it is not axisymmetric");
@@ -193,11 +200,18 @@ int dispatch(int argc, char** argv, std::string& context) {
     return code == 0 ? 0 : 2;
   }
 
+  // Only `run --backend petsc` shares its work between the processes of an MPI run; any
+  // other command would run N times over, each printing and writing.
+  if (mpi.size() > 1 && !run_cmd->parsed())
+    throw InputError("this command runs in one process, this run has " +
+                     std::to_string(mpi.size()) + " (only run --backend petsc uses mpirun -n N)");
   if (run_cmd->parsed()) {
     context = "run " + run.case_file;
     require_non_empty(run_out, run.out_dir, "a directory");
     if (threads_opt->count() > 0) run.threads = parse_threads(threads);
     run.max_memory_bytes = run_memory.bytes();
+    run.rank = mpi.rank();
+    run.processes = mpi.size();
     return cli::run(run);
   }
   if (info_cmd->parsed()) {
@@ -231,38 +245,58 @@ int dispatch(int argc, char** argv, std::string& context) {
   return 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The exit code of the command, its error messages printed (by rank 0; other ranks print
+/// theirs with their rank, in case the failure is theirs alone).
+int run_command(int argc, char** argv, const solver::MpiSession& mpi) {
   std::string context = "memshell";
+  const std::string who = mpi.root() ? "error: " : "rank " + std::to_string(mpi.rank()) + ": error: ";
   try {
-    return dispatch(argc, argv, context);
+    return dispatch(argc, argv, context, mpi);
   } catch (const memshell::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << who << e.what() << '\n';
     return 2;
   } catch (const memshell::MeshError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << who << e.what() << '\n';
     return 2;
   } catch (const memshell::ConvergenceError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << who << e.what() << '\n';
     return 3;
   } catch (const memshell::Error& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << who << e.what() << '\n';
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: " << context
+    std::cerr << who << context
               << ": out of memory (the input is larger than this machine holds; --max-memory "
                  "sets the budget the resource estimate refuses inputs against)\n";
     return 1;
   } catch (const std::exception& e) {
     // Exceptions of the libraries (standard library, Eigen, Spectra, CHOLMOD, assimp, CGAL)
     // are not messages for the user: say which command failed and keep their text as detail.
-    std::cerr << "error: " << context
+    std::cerr << who << context
               << ": internal failure in a numerical or file library (detail: " << e.what()
               << "); the input may be outside the range the solver handles\n";
     return 1;
   } catch (...) {
-    std::cerr << "error: " << context << ": internal failure (unknown exception)\n";
+    std::cerr << who << context << ": internal failure (unknown exception)\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // MPI and PETSc for the process's lifetime (a build with the PETSc backend; otherwise
+  // nothing): the one place that starts and ends them.
+  std::optional<solver::MpiSession> mpi;
+  try {
+    mpi.emplace();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+  const int code = run_command(argc, argv, *mpi);
+  // A failure in a run of several processes: the others may be waiting in a collective
+  // operation for this one, so the run is ended with this exit code (mpirun passes it on).
+  if (code != 0 && mpi->size() > 1) mpi->abort(code);
+  return code;
 }

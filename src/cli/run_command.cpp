@@ -1,5 +1,5 @@
 // `memshell run CASE.toml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet]
-// [--resume DIR] [--overwrite] [--axisymmetric]`:
+// [--resume DIR] [--overwrite] [--axisymmetric] [--backend serial|petsc]`:
 // load and validate the case (with overrides), stage the output directory
 // (output/run_directory.h: locked, written beside the target and published at the end) and
 // hand over to driver::run_case. Validation errors are InputErrors (exit 2, mapped in main).
@@ -21,6 +21,7 @@
 #include "memshell/driver/axisymmetric_run.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/driver/run_case.h"
+#include "memshell/solver/linear_backend.h"
 
 namespace memshell::cli {
 
@@ -40,9 +41,41 @@ bool same_directory(const fs::path& a, const fs::path& b) {
   return fs::equivalent(a, b, ec);
 }
 
+/// --backend: petsc needs a build with it; more than one process needs petsc (the serial
+/// backend would solve the same run twice, both writing).
+solver::LinearBackend backend(const RunOptions& o) {
+  if (o.backend != "serial" && o.backend != "petsc")
+    throw InputError("unknown backend '" + o.backend + "' (serial, petsc)", "", "--backend");
+  if (o.backend == "petsc" && !solver::petsc_available())
+    throw InputError("this build has no PETSc backend (configure with MEMSHELL_PETSC=ON; "
+                     "docs/parallel.md)", "", "--backend");
+  if (o.backend == "serial" && o.processes > 1)
+    throw InputError("the serial backend runs in one process, this run has " +
+                         std::to_string(o.processes) + " (use --backend petsc)", "", "--backend");
+  if (o.backend == "petsc" && o.axisymmetric)
+    throw InputError("--axisymmetric solves in one process: not with --backend petsc", "",
+                     "--backend");
+  return o.backend == "petsc" ? solver::LinearBackend::petsc : solver::LinearBackend::serial;
+}
+
+/// A process other than rank 0 of an MPI run: the same solve, no files, no output but
+/// warnings (rank 0 prints the same ones).
+int run_alongside(const scene::LoadedCase& loaded, driver::RunSettings settings) {
+  settings.out_dir.clear();
+  settings.quiet = true;
+  if (!settings.resume.empty() && !fs::is_directory(settings.resume))
+    throw InputError("no run directory to resume", settings.resume.string(), "--resume");
+  const StopSignals signals;
+  settings.stop = signals.token();
+  const driver::RunResult r = driver::run_case(loaded, settings, Log{});
+  if (r.interrupted) return StopSignals::exit_code(r.stop_reason);
+  return r.converged ? 0 : 1;
+}
+
 }  // namespace
 
 int run(const RunOptions& o) {
+  const solver::LinearBackend chosen = backend(o);  // (a flag: checked before the case)
   const scene::LoadedCase loaded = scene::load_case(o.case_file, o.set);
   const scene::Case& c = loaded.model;
   // --axisymmetric: the case is mapped (or refused) before the output directory exists.
@@ -54,6 +87,7 @@ int run(const RunOptions& o) {
   }
 
   driver::RunSettings settings;
+  settings.backend = chosen;
   // A resumed run writes into the directory it resumes unless --out says otherwise.
   const fs::path target = !o.out_dir.empty()            ? fs::path(o.out_dir)
                           : !o.resume.empty()           ? fs::path(o.resume)
@@ -63,6 +97,7 @@ int run(const RunOptions& o) {
   settings.quiet = o.quiet;
   settings.resume = o.resume;
   settings.max_memory_bytes = o.max_memory_bytes;
+  if (o.rank != 0) return run_alongside(loaded, settings);
   if (!o.resume.empty() && !fs::is_directory(o.resume))
     throw InputError("no run directory to resume", o.resume, "--resume");
   // Resuming into the directory resumed: the new files hold every earlier step (run_case

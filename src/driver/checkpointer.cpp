@@ -91,6 +91,7 @@ void Checkpointer::write(std::size_t next_step, const assembly::State& state,
 }
 
 void Checkpointer::write(const scene::Checkpoint& checkpoint) const {
+  if (out_dir_.empty()) return;  // writes nothing (RunSettings::out_dir)
   scene::write_checkpoint(out_dir_ / scene::kCheckpointFile, checkpoint);
 }
 

@@ -39,6 +39,7 @@ solver::NewtonOptions newton_options(const model::Case& c, const scene::Scene& s
   nopt.trust_region = c.solver.trust_region;
   nopt.compute_inertia = c.solver.stability;
   nopt.stop = settings.stop;
+  nopt.backend = settings.backend;
   nopt.linear.stop = settings.stop;
   nopt.linear.inertia_control = c.solver.inertia_control;
   // Load scale for the relative residual: the bending force of one element, kB / h (pN).

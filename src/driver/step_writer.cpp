@@ -42,6 +42,7 @@ void carry_over(const fs::path& from_dir, const fs::path& to_dir, const std::str
 
 void write_summary(const fs::path& out_dir, output::RunSummary& summary, double wall_time_s) {
   summary.wall_time_s = wall_time_s;
+  if (out_dir.empty()) return;  // (a process that writes nothing: RunSettings::out_dir)
   output::write_summary(out_dir / "summary.json", summary);
   output::write_history(out_dir / "history.csv", summary.steps);
 }
@@ -49,6 +50,7 @@ void write_summary(const fs::path& out_dir, output::RunSummary& summary, double 
 StepWriter::StepWriter(scene::Scene& scene, const model::Case& c, fs::path out_dir,
                        const Eigen::MatrixX3d& X0)
     : scene_(scene), c_(c), out_dir_(std::move(out_dir)), splits_(std::max(1, c.output.refine)) {
+  if (out_dir_.empty()) return;  // writes nothing (RunSettings::out_dir)
   reference_ = scene_.surface_at(X0).limit_mesh(splits_);
   fs::create_directories(out_dir_ / "steps");
 }
@@ -58,6 +60,7 @@ bool StepWriter::writes_vtp(std::size_t i, bool last) const {
 }
 
 void StepWriter::carry_over_steps(const fs::path& from, std::size_t steps) {
+  if (out_dir_.empty()) return;
   const std::size_t n_steps = c_.continuation.values.size();
   for (std::size_t k = 0; k < steps; ++k)
     if (writes_vtp(k, k + 1 == n_steps)) {
@@ -69,6 +72,7 @@ void StepWriter::carry_over_steps(const fs::path& from, std::size_t steps) {
 }
 
 void StepWriter::carry_over_final(const fs::path& from) {
+  if (out_dir_.empty()) return;
   for (const auto& format : c_.output.formats) carry_over(from, out_dir_, "final." + format);
 }
 
@@ -127,7 +131,7 @@ std::vector<output::VtkField> StepWriter::fields(
 void StepWriter::write(std::size_t i, const assembly::State& state,
                        const std::optional<scene::StateStability>& stability, int index,
                        double time, bool last) {
-  if (!writes_vtp(i, last)) return;
+  if (out_dir_.empty() || !writes_vtp(i, last)) return;
   const discretisation::LimitMesh lm = scene_.surface_at(state.x).limit_mesh(splits_);
   const std::string name = step_file(index);
   output::write_vtp(out_dir_ / name, lm.mesh, fields(lm, state, stability));

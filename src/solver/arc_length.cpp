@@ -58,7 +58,7 @@ class ArcLengthCorrector {
         o_(newton.options()),
         set_(set_parameter),
         h_(h),
-        kkt_(a_.pattern()),
+        kkt_(a_.pattern(), 0, {}, o_.backend),
         values_(a_.make_values()),
         side_(a_.make_values()) {}
 

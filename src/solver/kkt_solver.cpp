@@ -71,16 +71,21 @@ Schur schur(const F& f, const Eigen::MatrixXd& c, const Eigen::MatrixXd& r_x,
 }  // namespace
 
 KktSolver::KktSolver(const assembly::SparsePattern& pattern, int embedded_constraints,
-                     std::vector<int> order)
-    : pattern_(pattern), embedded_(embedded_constraints), order_(std::move(order)) {
-  // A bordered matrix is indefinite by construction: only the LDL^T takes it.
-  if (embedded_ == 0) llt_ = std::make_unique<SparseCholesky>(pattern, FactorMethod::supernodal_llt);
+                     std::vector<int> order, LinearBackend backend)
+    : pattern_(pattern), embedded_(embedded_constraints), order_(std::move(order)),
+      backend_(backend) {
+  // A bordered matrix is indefinite by construction: only the LDL^T takes it. The
+  // distributed backend has only the LDL^T (header comment).
+  if (embedded_ == 0 && backend_ == LinearBackend::serial)
+    llt_ = std::make_unique<SparseCholesky>(pattern, FactorMethod::supernodal_llt);
+  else if (backend_ == LinearBackend::petsc)
+    ldlt_ = make_ldlt(pattern_, backend_, order_);  // collective: analysed by all at once
 }
 
 KktSolver::~KktSolver() = default;
 
-SparseLdlt& KktSolver::ldlt() {
-  if (!ldlt_) ldlt_ = std::make_unique<SparseLdlt>(pattern_, order_);
+SymmetricFactorization& KktSolver::ldlt() {
+  if (!ldlt_) ldlt_ = make_ldlt(pattern_, backend_, order_);
   return *ldlt_;
 }
 
@@ -182,7 +187,7 @@ KktSolution KktSolver::solve(const Eigen::VectorXd& k_values, const Eigen::Matri
       if (m == 0 && options.inertia_control) continue;
     }
     // K + tau I is not PD: the LDL^T's inertia tells whether the reduced Hessian is.
-    SparseLdlt& f = ldlt();
+    SymmetricFactorization& f = ldlt();
     options.stop.throw_if_stopped();
     ++sol.factorizations;
     const FactorStatus st = f.factorize(k_values, tau, pattern_.size - embedded_);
@@ -320,7 +325,7 @@ ConstrainedInertia KktSolver::constrained_inertia(const Eigen::VectorXd& k_value
       return out;
     }
   }
-  SparseLdlt& f = ldlt();
+  SymmetricFactorization& f = ldlt();
   const FactorStatus st = f.factorize(k_values, 0.0);
   out.hessian = f.inertia();
   if (st != FactorStatus::failed) note_inertia(0.0, st == FactorStatus::ok && out.hessian.negative == 0);

@@ -52,7 +52,7 @@ NewtonSolver::NewtonSolver(const assembly::Assembler& assembler, NewtonOptions o
     : assembler_(assembler),
       options_(std::move(options)),
       log_(std::move(log)),
-      kkt_(assembler.pattern()),
+      kkt_(assembler.pattern(), 0, {}, options_.backend),
       values_(assembler.make_values()),
       trial_(assembler.make_values()) {}
 

@@ -6,6 +6,9 @@
 #include <vector>
 
 #include <dmumps_c.h>
+#ifdef MEMSHELL_MUMPS_MPI
+#include <mpi.h>
+#endif
 
 #include "memshell/core/error.h"
 
@@ -19,7 +22,20 @@ double& cntl(DMUMPS_STRUC_C& id, int k) { return id.cntl[k - 1]; }
 int info(const DMUMPS_STRUC_C& id, int k) { return id.info[k - 1]; }
 int infog(const DMUMPS_STRUC_C& id, int k) { return id.infog[k - 1]; }
 
-constexpr int use_comm_world = -987654;  // MUMPS's code for the (dummy) MPI_COMM_WORLD
+#ifdef MEMSHELL_MUMPS_MPI
+/// The MPI build of MUMPS (a build with the PETSc backend): this process alone.
+int self_communicator() {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised)
+    throw Error("the LDL^T factorisation of this build needs MPI: an MpiSession "
+                "(memshell/solver/mpi_session.h) must be alive");
+  return static_cast<int>(MPI_Comm_c2f(MPI_COMM_SELF));
+}
+#else
+/// The sequential MUMPS: its code for the (dummy) MPI_COMM_WORLD.
+int self_communicator() { return -987654; }
+#endif
 
 // A pivot with |d| <= this times ||K|| (after MUMPS's scaling) counts as null. Above
 // SparseCholesky's 1e-13: with pivoting, the last pivot of an exactly singular matrix
@@ -66,7 +82,7 @@ SparseLdlt::SparseLdlt(const assembly::SparsePattern& pattern, const std::vector
   m.values.assign(m.rows.size(), 0.0);
 
   DMUMPS_STRUC_C& id = m.id;
-  id.comm_fortran = use_comm_world;
+  id.comm_fortran = self_communicator();
   id.par = 1;  // the host works (sequential)
   id.sym = 2;  // general symmetric: LDL^T with 1x1 and 2x2 pivots
   m.call(-1);

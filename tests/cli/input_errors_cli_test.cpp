@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "memshell/solver/linear_backend.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -52,6 +54,26 @@ TEST_F(InputErrors, TheMeshGaugeIsRefusedWithLocalAreaArcLengthAndOnOpenPatches)
     EXPECT_EQ(r.code, 2) << c << ": " << r.err;
     EXPECT_TRUE(contains(r.err, "solver.update")) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json")) << c;
+  }
+}
+
+// --backend: an unknown name, and petsc in a build without it, are exit 2 naming the flag
+// with nothing written; the serial backend is refused with the axisymmetric solver's peer.
+TEST_F(InputErrors, TheBackendFlagIsCheckedAndPetscNeedsABuildWithIt) {
+  const Result bogus = run("run " + demo() + " --out o --quiet --backend cuda");
+  EXPECT_EQ(bogus.code, 2) << bogus.err;
+  EXPECT_TRUE(contains(bogus.err, "--backend")) << bogus.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  const Result petsc = run("run " + demo() + " --out o --quiet --backend petsc --axisymmetric");
+  EXPECT_EQ(petsc.code, 2) << petsc.err;
+  EXPECT_TRUE(contains(petsc.err, "--backend")) << petsc.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  if (!memshell::solver::petsc_available()) {
+    const Result r = run("run " + demo() + " --out o --quiet --backend petsc");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "--backend")) << r.err;
+    EXPECT_TRUE(contains(r.err, "MEMSHELL_PETSC")) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "o"));
   }
 }
 

@@ -57,6 +57,9 @@ struct RunOptions {
   double max_memory_bytes = 0;
   bool overwrite = false;  ///< the run's files replace earlier results, whatever the outcome
   bool axisymmetric = false;  ///< solve with the 1D stage (driver/axisymmetric_run.h)
+  std::string backend = "serial";  ///< --backend: serial | petsc (docs/parallel.md)
+  int rank = 0;       ///< this process's MPI rank: only rank 0 writes files and prints
+  int processes = 1;  ///< processes of the MPI run
 };
 int run(const RunOptions& o);
 

@@ -32,6 +32,7 @@
 #include "memshell/core/stop_token.h"
 #include "memshell/output/run_writer.h"
 #include "memshell/model/case_file.h"
+#include "memshell/solver/linear_backend.h"
 
 namespace memshell::driver {
 
@@ -50,8 +51,12 @@ struct RunProgress {
 };
 
 struct RunSettings {
-  std::filesystem::path out_dir;  ///< created by the caller
+  /// Created by the caller; empty: nothing is written (the processes other than rank 0 of
+  /// an MPI run, which solve alongside it).
+  std::filesystem::path out_dir;
   int threads = 0;                ///< 0 = all cores (already merged with solver.threads)
+  /// Where Newton's factorisations run (solver/linear_backend.h, docs/parallel.md).
+  solver::LinearBackend backend = solver::LinearBackend::serial;
   bool quiet = false;             ///< no progress output
   /// Progress display (e.g. the terminal bar of the CLI); empty = none.
   std::function<void(const RunProgress&)> progress;

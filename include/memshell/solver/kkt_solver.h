@@ -38,6 +38,11 @@
 // Without inertia control (root finding on unstable branches) the exact step at tau = 0 is
 // taken whenever K and S are nonsingular.
 //
+// With LinearBackend::petsc (linear_backend.h) every factorisation is the distributed LDL^T
+// (PetscLdlt), PD or not: its inertia decides where the serial path's LL^T succeeds or
+// fails, so the shift search takes the same path; the Schur complement of the bordered
+// constraints is formed on every process from the gathered solves, as here.
+//
 // What is reported as "negative eigenvalues of the constrained Hessian": neg(Z^T K Z) at
 // tau = 0 by the formula above; -1 when K or S is (numerically) singular, where the
 // formula does not apply (e.g. unremoved rigid-body modes).
@@ -50,8 +55,9 @@
 
 #include "memshell/assembly/sparse_pattern.h"
 #include "memshell/core/stop_token.h"
+#include "memshell/solver/linear_backend.h"
 #include "memshell/solver/sparse_cholesky.h"
-#include "memshell/solver/sparse_ldlt.h"
+#include "memshell/solver/symmetric_factorization.h"
 
 namespace memshell::solver {
 
@@ -127,8 +133,10 @@ class KktSolver {
   ///   shift goes on H only, only the LDL^T is used, and the constrained inertia is
   ///   neg(Z^T H Z) = neg(K) - p - neg(S) (Haynsworth again, for J of full rank)
   /// @param[in] order  pivot order for the LDL^T (SparseLdlt), e.g. grouped_amd_order
+  /// @param[in] backend  where the factorisations run (linear_backend.h)
   explicit KktSolver(const assembly::SparsePattern& pattern, int embedded_constraints = 0,
-                     std::vector<int> order = {});
+                     std::vector<int> order = {},
+                     LinearBackend backend = LinearBackend::serial);
   ~KktSolver();
 
   /// Solve the bordered system above.
@@ -159,7 +167,7 @@ class KktSolver {
                                          double singular_tolerance = 1e-12);
 
  private:
-  SparseLdlt& ldlt();
+  SymmetricFactorization& ldlt();
   /// The starting shift of a search (header comment).
   double first_shift(double tau_floor, double tau_min, bool inertia_control,
                      double residual) const;
@@ -170,8 +178,9 @@ class KktSolver {
   const assembly::SparsePattern& pattern_;
   int embedded_ = 0;
   std::vector<int> order_;
-  std::unique_ptr<SparseCholesky> llt_;  // null with embedded constraints
-  std::unique_ptr<SparseLdlt> ldlt_;
+  LinearBackend backend_ = LinearBackend::serial;
+  std::unique_ptr<SparseCholesky> llt_;  // null with embedded constraints and with petsc
+  std::unique_ptr<SymmetricFactorization> ldlt_;
   double next_shift_ = 0.0;         // where the next shift search starts
   double last_residual_ = 0.0;      // |(r_x, r_c)| of the last solve
   double indefinite_shift_ = -1.0;  // largest tau with K + tau I seen indefinite; < 0: none

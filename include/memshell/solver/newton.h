@@ -107,6 +107,10 @@ struct NewtonOptions {
   /// Give up (line_search_failed) when tau exceeds this times max |K_ii|.
   double trust_region_max_shift = 1e6;
   KktOptions linear;
+  /// Where the plain Newton step's and the arc-length corrector's factorisations run
+  /// (linear_backend.h); read when the solver is made. The subspace passes and the mesh
+  /// gauge's bordered system stay serial.
+  LinearBackend backend = LinearBackend::serial;
   /// Row scale kappa of the mesh gauge (pN/nm; set_gauge); 0 = the mean |K_ii| of the
   /// first assembled Hessian. It conditions the system only: the answer does not depend on it.
   double gauge_scale = 0.0;

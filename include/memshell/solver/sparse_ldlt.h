@@ -11,6 +11,10 @@
 // (ordering, elimination tree); every factorize() reuses that analysis. Failures are
 // reported through status() (SparseCholesky's habit), never thrown, except that a failed
 // analysis (out of memory) throws.
+//
+// A build with the PETSc backend links the MPI build of MUMPS (the sequential one defines the
+// same symbols): this factorisation then runs on MPI_COMM_SELF and needs MPI initialised
+// (mpi_session.h), else it throws.
 
 #include <memory>
 #include <vector>
@@ -19,21 +23,22 @@
 
 #include "memshell/assembly/sparse_pattern.h"
 #include "memshell/solver/sparse_cholesky.h"
+#include "memshell/solver/symmetric_factorization.h"
 
 namespace memshell::solver {
 
-class SparseLdlt {
+class SparseLdlt final : public SymmetricFactorization {
  public:
   /// Symbolic analysis of the pattern (values are not needed).
   /// @param[in] pattern  upper-triangular CSC pattern; must outlive this object
   /// @param[in] order    optional pivot order: order[i] = position of unknown i (0-based);
   ///                     empty = MUMPS's own choice
   explicit SparseLdlt(const assembly::SparsePattern& pattern, const std::vector<int>& order = {});
-  ~SparseLdlt();
+  ~SparseLdlt() override;
   SparseLdlt(const SparseLdlt&) = delete;
   SparseLdlt& operator=(const SparseLdlt&) = delete;
 
-  int size() const { return pattern_.size; }
+  int size() const override { return pattern_.size; }
 
   /// Numeric factorisation of K + shift I. ok: nonsingular (inertia().zero == 0);
   /// singular: a pivot was null (inertia() still counts the signs); failed: non-finite
@@ -43,16 +48,16 @@ class SparseLdlt {
   /// @param[in] shifted_count  the shift goes on the first shifted_count diagonal entries
   ///                           only (-1: all), not on the zero block of a bordered matrix
   FactorStatus factorize(const Eigen::Ref<const Eigen::VectorXd>& values, double shift = 0.0,
-                         int shifted_count = -1);
-  FactorStatus status() const { return status_; }
+                         int shifted_count = -1) override;
+  FactorStatus status() const override { return status_; }
   double shift() const { return shift_; }
 
   /// Inertia of K + shift I of the last factorisation (status ok or singular).
-  Inertia inertia() const { return inertia_; }
+  Inertia inertia() const override { return inertia_; }
 
   /// Solve (K + shift I) X = B for one or more right-hand sides (n x k).
   /// Requires status() == ok.
-  Eigen::MatrixXd solve(const Eigen::Ref<const Eigen::MatrixXd>& b) const;
+  Eigen::MatrixXd solve(const Eigen::Ref<const Eigen::MatrixXd>& b) const override;
 
  private:
   struct Impl;

@@ -1,0 +1,59 @@
+#include "memshell/solver/mpi_session.h"
+
+#include <string>
+
+#include "memshell/core/error.h"
+
+#ifdef MEMSHELL_PETSC
+#include <mpi.h>
+#include <petscsys.h>
+#endif
+
+namespace memshell::solver {
+
+#ifdef MEMSHELL_PETSC
+
+MpiSession::MpiSession() {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) {
+    // Serialized: the solve may run on another thread than main's, never two at once;
+    // OpenMP threads of the assembly make no MPI calls.
+    int provided = 0;
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS)
+      throw Error("MPI could not be initialised");
+    owns_mpi_ = true;
+  }
+  PetscBool petsc = PETSC_FALSE;
+  PetscInitialized(&petsc);
+  if (!petsc) {
+    // (PetscOptionsSetValue may be called before PetscInitialize.)
+    PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
+    PetscOptionsSetValue(nullptr, "-skip_petscrc", nullptr);
+    if (PetscInitializeNoArguments() != 0) throw Error("PETSc could not be initialised");
+    owns_petsc_ = true;
+    PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+    PetscOptionsClear(nullptr);
+  }
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+  if (owns_petsc_) PetscFinalize();
+  if (owns_mpi_) MPI_Finalize();
+}
+
+void MpiSession::abort(int code) const {
+  if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+}
+
+#else
+
+MpiSession::MpiSession() = default;
+MpiSession::~MpiSession() = default;
+void MpiSession::abort(int) const {}
+
+#endif
+
+}  // namespace memshell::solver
