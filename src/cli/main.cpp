@@ -212,6 +212,7 @@ int dispatch(int argc, char** argv, std::string& context, const solver::MpiSessi
     run.max_memory_bytes = run_memory.bytes();
     run.rank = mpi.rank();
     run.processes = mpi.size();
+    run.local_processes = mpi.local_size();
     return cli::run(run);
   }
   if (info_cmd->parsed()) {

@@ -3,11 +3,14 @@
 // load and validate the case (with overrides), stage the output directory
 // (output/run_directory.h: locked, written beside the target and published at the end) and
 // hand over to driver::run_case. Validation errors are InputErrors (exit 2, mapped in main).
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <unistd.h>
 
@@ -94,6 +97,12 @@ int run(const RunOptions& o) {
                           : !c.output.directory.empty() ? fs::path(c.output.directory)
                                                         : fs::path("out") / c.name;
   settings.threads = o.threads > 0 ? o.threads : c.solver.threads;
+  // "All cores" with several processes on this machine: its cores shared between them,
+  // not all of them for each (which would run cores x processes threads); an
+  // OMP_NUM_THREADS of the environment is OpenMP's to apply.
+  if (settings.threads == 0 && o.local_processes > 1 && std::getenv("OMP_NUM_THREADS") == nullptr)
+    settings.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
+                                       o.local_processes);
   settings.quiet = o.quiet;
   settings.resume = o.resume;
   settings.max_memory_bytes = o.max_memory_bytes;

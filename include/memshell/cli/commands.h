@@ -60,6 +60,7 @@ struct RunOptions {
   std::string backend = "serial";  ///< --backend: serial | petsc (docs/parallel.md)
   int rank = 0;       ///< this process's MPI rank: only rank 0 writes files and prints
   int processes = 1;  ///< processes of the MPI run
+  int local_processes = 1;  ///< of them on this machine (they share its cores)
 };
 int run(const RunOptions& o);
 

@@ -26,6 +26,8 @@ class MpiSession {
   /// This process's rank in the run and the number of processes (MPI_COMM_WORLD).
   int rank() const { return rank_; }
   int size() const { return size_; }
+  /// The processes of the run on this machine (this one included).
+  int local_size() const { return local_size_; }
   /// Rank 0: the one process that writes files and prints progress.
   bool root() const { return rank_ == 0; }
   /// Ends every process of the run with this exit code (MPI_Abort; the processes may be
@@ -37,6 +39,7 @@ class MpiSession {
   bool owns_petsc_ = false;
   int rank_ = 0;
   int size_ = 1;
+  int local_size_ = 1;
 };
 
 }  // namespace memshell::solver
