@@ -195,6 +195,22 @@ FactorStatus PetscLdlt::factorize(const Eigen::Ref<const Eigen::VectorXd>& value
   return status_ = inertia_.zero > 0 ? FactorStatus::singular : FactorStatus::ok;
 }
 
+FactorStatistics PetscLdlt::statistics() const {
+  FactorStatistics out;
+  PetscInt entries = 0, max_mib = 0, total_mib = 0;
+  PetscReal flops = 0.0;
+  check(MatMumpsGetInfog(impl_->f, 29, &entries), "INFOG(29)");
+  check(MatMumpsGetInfog(impl_->f, 21, &max_mib), "INFOG(21)");
+  check(MatMumpsGetInfog(impl_->f, 22, &total_mib), "INFOG(22)");
+  check(MatMumpsGetRinfog(impl_->f, 3, &flops), "RINFOG(3)");
+  // (MUMPS: a negative count is in millions.)
+  out.entries = entries < 0 ? -1e6 * static_cast<double>(entries) : static_cast<double>(entries);
+  out.flops = flops;
+  out.peak_mb_max = static_cast<double>(max_mib);
+  out.peak_mb_total = static_cast<double>(total_mib);
+  return out;
+}
+
 Eigen::MatrixXd PetscLdlt::solve(const Eigen::Ref<const Eigen::MatrixXd>& b) const {
   MEMSHELL_ASSERT(status_ == FactorStatus::ok, "solve without a factorisation");
   Impl& m = *impl_;
@@ -224,6 +240,7 @@ PetscLdlt::PetscLdlt(const assembly::SparsePattern& pattern) : pattern_(pattern)
   throw Error("this build has no PETSc backend (configure with MEMSHELL_PETSC=ON)");
 }
 PetscLdlt::~PetscLdlt() = default;
+FactorStatistics PetscLdlt::statistics() const { throw Error("this build has no PETSc backend"); }
 int PetscLdlt::first_row() const { return 0; }
 int PetscLdlt::last_row() const { return size(); }
 // (Unreachable: the constructor throws.)

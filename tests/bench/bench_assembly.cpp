@@ -14,7 +14,12 @@
 // The current configuration is the reference one with a smooth normal bump of 1 % of the
 // size, so that no kernel sees a special (umbilic, flat) point.
 //
-// Usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor]
+// --ldlt adds the numeric LDL^T of the same matrix: MUMPS in this process (SparseLdlt) and,
+// in a build with the PETSc backend, MUMPS through PETSc over the processes of the run
+// (PetscLdlt; `mpiexec -n N bench_assembly ... --ldlt`, rank 0 prints) with MUMPS's factor
+// statistics (entries, flops, memory of the largest process and of all).
+//
+// Usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor] [--ldlt]
 //   SPEC: a generator spec (generator_spec.h), e.g. icosphere:R=1,level=5 or disk:R=1,h=0.02
 #include <sys/resource.h>
 #include <time.h>
@@ -41,7 +46,11 @@
 #include "memshell/physics/slope_penalty.h"
 #include "memshell/physics/tension.h"
 #include "memshell/physics/volume.h"
+#include "memshell/solver/linear_backend.h"
+#include "memshell/solver/mpi_session.h"
+#include "memshell/solver/petsc_ldlt.h"
 #include "memshell/solver/sparse_cholesky.h"
+#include "memshell/solver/sparse_ldlt.h"
 
 namespace {
 
@@ -84,16 +93,43 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+/// --ldlt (header comment): the JSON fields of both LDL^T factorisations of K + shift I.
+std::string ldlt_fields(const assembly::SparsePattern& p, const Eigen::VectorXd& h, double shift,
+                        int repeat, int processes) {
+  char buf[640];
+  solver::SparseLdlt serial(p);
+  serial.factorize(h, shift);
+  const double t_serial = median_time("c_ldlt", repeat, [&] { serial.factorize(h, shift); });
+  std::snprintf(buf, sizeof buf, ", \"t_ldlt\": %.6g, \"ldlt_negative\": %d", t_serial,
+                serial.inertia().negative);
+  std::string out = buf;
+  if (!solver::petsc_available()) return out + ", \"t_petsc_ldlt\": null";
+  solver::PetscLdlt petsc(p);
+  petsc.factorize(h, shift);
+  const double t = median_time("c_petsc_ldlt", repeat, [&] { petsc.factorize(h, shift); });
+  const solver::FactorStatistics st = petsc.statistics();
+  std::snprintf(buf, sizeof buf,
+                ", \"processes\": %d, \"t_petsc_ldlt\": %.6g, \"petsc_negative\": %d, "
+                "\"factor_entries\": %.6g, \"factor_flops\": %.6g, \"factor_mb_max\": %.6g, "
+                "\"factor_mb_total\": %.6g",
+                processes, t, petsc.inertia().negative, st.entries, st.flops, st.peak_mb_max,
+                st.peak_mb_total);
+  return out + buf;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MPI and PETSc in a build with the PETSc backend (its serial LDL^T needs them too).
+  const solver::MpiSession mpi;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor]\n");
+    std::fprintf(stderr,
+                 "usage: bench_assembly SPEC [--threads N] [--repeat R] [--no-factor] [--ldlt]\n");
     return 2;
   }
   const std::string spec = argv[1];
   int threads = 1, repeat = 3;
-  bool factor = true;
+  bool factor = true, ldlt = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc)
@@ -102,6 +138,8 @@ int main(int argc, char** argv) {
       repeat = std::atoi(argv[++i]);
     else if (a == "--no-factor")
       factor = false;
+    else if (a == "--ldlt")
+      ldlt = true;
     else {
       std::fprintf(stderr, "bench_assembly: unknown argument %s\n", a.c_str());
       return 2;
@@ -203,7 +241,7 @@ int main(int argc, char** argv) {
   assembler.assemble(s, {true, true}, values);
 
   double t_symbolic = 0.0, t_numeric = 0.0, t_solve = 0.0, shift = 0.0;
-  std::string status = "skipped";
+  std::string status = "skipped", ldlt_json;
   if (factor) {
     t0 = Clock::now();
     const double c0 = cpu_seconds();
@@ -229,7 +267,9 @@ int main(int argc, char** argv) {
         const Eigen::MatrixXd sol = llt.solve(rhs);
         if (!std::isfinite(sol(0, 0))) std::abort();
       });
+    if (ldlt) ldlt_json = ldlt_fields(assembler.pattern(), values.hessian, shift, repeat, mpi.size());
   }
+  if (!mpi.root()) return 0;
 
   std::printf(
       "{\"spec\": \"%s\", \"closed\": %s, \"threads\": %d, \"vertices\": %zu, \"controls\": %zu, "
@@ -242,6 +282,7 @@ int main(int argc, char** argv) {
       surface.control_count(), surface.elements().size(), qp, assembler.free_dof_count(),
       assembler.pattern().nonzeros(), t_mesh, t_basis, t_setup, t_assembly, t_gradient, t_energy,
       t_symbolic, t_numeric, t_solve, status.c_str(), shift, qp / t_assembly, peak_rss_mib());
+  std::printf("%s", ldlt_json.c_str());
   for (const auto& [name, c] : cpu_times) std::printf(", \"%s\": %.6g", name.c_str(), c);
   std::printf("}\n");
   return 0;

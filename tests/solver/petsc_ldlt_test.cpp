@@ -144,6 +144,24 @@ TEST(PetscLdlt, SingularAndNonFiniteMatricesAreReported) {
   EXPECT_EQ(f.inertia().negative, 4);
 }
 
+TEST(PetscLdlt, StatisticsCountTheDenseFactor) {
+  SKIP_WITHOUT_PETSC();
+  // A dense n x n matrix: L has n (n + 1) / 2 entries, the elimination about n^3 / 3 flops.
+  std::mt19937 rng(13);
+  const int n = 40;
+  assembly::SparsePattern p;
+  Eigen::VectorXd v;
+  to_sparse(random_symmetric(n, 7, 0, rng), p, v);
+  PetscLdlt f(p);
+  ASSERT_EQ(f.factorize(v), FactorStatus::ok);
+  const FactorStatistics st = f.statistics();
+  EXPECT_GE(st.entries, n * (n + 1) / 2.0);
+  EXPECT_LE(st.entries, 1.5 * n * n);
+  EXPECT_GT(st.flops, 0.2 * n * n * n);
+  EXPECT_LT(st.flops, 2.0 * n * n * n);
+  EXPECT_GE(st.peak_mb_total, st.peak_mb_max);
+}
+
 TEST(PetscLdlt, KktSolverGivesTheSerialStepAndInertia) {
   SKIP_WITHOUT_PETSC();
   // An indefinite K (3 negative eigenvalues) with 2 constraint columns: the exact step

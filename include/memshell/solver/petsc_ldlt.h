@@ -19,6 +19,14 @@
 
 namespace memshell::solver {
 
+/// MUMPS's statistics of the last factorisation (over all processes).
+struct FactorStatistics {
+  double entries = 0.0;       ///< entries in the factors, INFOG(29)
+  double flops = 0.0;         ///< floating-point operations of the elimination, RINFOG(3)
+  double peak_mb_max = 0.0;  ///< memory of the factorisation (10^6 bytes), largest process, INFOG(21)
+  double peak_mb_total = 0.0;  ///< the same summed over the processes, INFOG(22)
+};
+
 class PetscLdlt final : public SymmetricFactorization {
  public:
   /// The distributed matrix, its preallocation and MUMPS's analysis of the pattern.
@@ -35,6 +43,9 @@ class PetscLdlt final : public SymmetricFactorization {
   FactorStatus status() const override { return status_; }
   Inertia inertia() const override { return inertia_; }
   Eigen::MatrixXd solve(const Eigen::Ref<const Eigen::MatrixXd>& b) const override;
+
+  /// Statistics of the last factorisation (status ok or singular).
+  FactorStatistics statistics() const;
 
   /// The rows [first, last) this process owns.
   int first_row() const;
