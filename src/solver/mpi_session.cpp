@@ -1,6 +1,9 @@
 #include "memshell/solver/mpi_session.h"
 
+#include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "memshell/core/error.h"
 
@@ -30,7 +33,18 @@ MpiSession::MpiSession() {
     // (PetscOptionsSetValue may be called before PetscInitialize.)
     PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
     PetscOptionsSetValue(nullptr, "-skip_petscrc", nullptr);
-    if (PetscInitializeNoArguments() != 0) throw Error("PETSc could not be initialised");
+    // PetscInitialize reads the options of these variables (and acts on some, -info, at
+    // once): hidden from it, put back for the process and its children. (At start-up, before
+    // any thread of memshell's reads the environment.)
+    std::vector<std::pair<std::string, std::string>> hidden;
+    for (const char* name : {"PETSC_OPTIONS", "PETSC_OPTIONS_YAML"})
+      if (const char* value = std::getenv(name)) {
+        hidden.emplace_back(name, value);
+        ::unsetenv(name);
+      }
+    const PetscErrorCode code = PetscInitializeNoArguments();
+    for (const auto& [name, value] : hidden) ::setenv(name.c_str(), value.c_str(), 1);
+    if (code != 0) throw Error("PETSc could not be initialised");
     owns_petsc_ = true;
     PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
     PetscOptionsClear(nullptr);

@@ -3,7 +3,9 @@
 and `mpiexec -n N memshell run CASE --backend petsc` for each N given must agree in every
 step's energies (each term relative to the total energy), area and volume, Newton
 iterations and inertia (negative eigenvalues), and in the critical points found (type,
-parameter to 1e-8); only rank 0 writes (one output directory, no other files).
+parameter to 1e-8); only rank 0 writes (one output directory, no other files). The PETSc
+runs get PETSC_OPTIONS asking for PETSc's and MUMPS's diagnostics, which memshell must not
+pass on: nothing of them may appear in the output.
 
 usage: backend_compare.py EXE MPIEXEC CASE [--ranks 1 2] [--set KEY=VALUE]... [--rtol 1e-10]
 """
@@ -15,20 +17,27 @@ import sys
 import tempfile
 
 
-def clean_env():
+# Options that would print if PETSc read them (its log, -info lines, MUMPS's statistics).
+LEAKING_OPTIONS = "-info -log_view -mat_mumps_icntl_4 3 -mat_mumps_icntl_13 0"
+LEAK_MARKS = ("<sys>", "PETSc", "MUMPS", "Log Summary", "ICNTL")
+
+
+def clean_env(petsc_options=None):
     """The environment of a fresh launch: one thread per process (two processes share two
     cores), OpenMPI allowed to run as root, nothing of an enclosing MPI job."""
     env = {k: v for k, v in os.environ.items()
            if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PETSC_OPTIONS"))}
+    if petsc_options:
+        env["PETSC_OPTIONS"] = petsc_options
     env["OMP_NUM_THREADS"] = "1"
     env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
     env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     return env
 
 
-def run(cmd, cwd):
-    p = subprocess.run(cmd, cwd=cwd, env=clean_env(), capture_output=True, text=True,
-                       timeout=1200)
+def run(cmd, cwd, petsc_options=None):
+    p = subprocess.run(cmd, cwd=cwd, env=clean_env(petsc_options), capture_output=True,
+                       text=True, timeout=1200)
     if p.returncode != 0:
         sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}\n{p.stdout}\n{p.stderr}")
     return p
@@ -96,8 +105,13 @@ def main():
         for n in a.ranks:
             out = f"petsc{n}"
             before = set(os.listdir(tmp))
-            run([a.mpiexec, "--oversubscribe", "-n", str(n), a.exe, "run", a.case, "--out", out,
-                 "--quiet", "--backend", "petsc", *sets], tmp)
+            p = run([a.mpiexec, "--oversubscribe", "-n", str(n), a.exe, "run", a.case, "--out",
+                     out, "--quiet", "--backend", "petsc", *sets], tmp, LEAKING_OPTIONS)
+            leaked = [l for l in (p.stdout + p.stderr).splitlines()
+                      if any(mark in l for mark in LEAK_MARKS)]
+            if leaked:
+                ok = False
+                print(f"FAIL -n {n}: PETSC_OPTIONS reached PETSc:\n" + "\n".join(leaked[:5]))
             made = set(os.listdir(tmp)) - before
             if made != {out}:
                 ok = False

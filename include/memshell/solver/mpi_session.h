@@ -6,7 +6,8 @@
 //
 // PETSc is initialised without the command line (memshell's flags are not PETSc's), with
 // its signal handler off (SIGINT and SIGTERM are the command line's: cli/stop_signals.h),
-// without reading .petscrc files, and its options database is emptied afterwards: the
+// without reading .petscrc files or PETSC_OPTIONS, and its options database is emptied
+// afterwards: the
 // backend sets every solver parameter in code (petsc_ldlt.cpp), so no PETSC_OPTIONS of the
 // environment changes a result. PETSc errors are returned, not printed, and become
 // memshell::Error.
