@@ -46,8 +46,10 @@ TEST(BuddingSnapArc, TheClosingNeckFoldsAndTheBudSnapsToALowerBranch) {
   ASSERT_TRUE(top + 1 != folds.end()) << "no fold after the upper one";
   const auto& upper = *top;
   const auto& lower = *(top + 1);
-  EXPECT_NEAR(upper.parameter, 0.031146, 5e-5);  // measured 0.0311464
-  EXPECT_NEAR(lower.parameter, 0.030762, 5e-5);  // measured 0.0307622
+  // Measured with the ring quadrature at the disk's extraordinary vertices (one rule per
+  // face gave 0.0311464 and 0.0307622: the folds are sensitive to the discretisation).
+  EXPECT_NEAR(upper.parameter, 0.031062, 5e-5);  // measured 0.0310622
+  EXPECT_NEAR(lower.parameter, 0.030417, 5e-5);  // measured 0.0304170
   EXPECT_GT(upper.parameter - lower.parameter, 2e-4);
   ASSERT_LT(static_cast<std::size_t>(lower.step), steps.size() - 1);  // not at the end point
 
@@ -59,7 +61,7 @@ TEST(BuddingSnapArc, TheClosingNeckFoldsAndTheBudSnapsToALowerBranch) {
   for (std::size_t k = k2 + 1; k < steps.size(); ++k) EXPECT_EQ(negative(k), 0) << "step " << k;
 
   // The bud jumps down: lower at equal H0 on the branch after the second fold.
-  EXPECT_GT(measure(steps[k1], "bud_height"), 210.0);
+  EXPECT_GT(measure(steps[k1], "bud_height"), 205.0);  // measured 207.5 nm
   EXPECT_LT(measure(steps.back(), "bud_height"), measure(steps[k1], "bud_height") - 5.0);
 
   // The paper's model holds on every point: J = 1 and the coat keeps its area.
