@@ -94,7 +94,7 @@ TEST(Stability, SphereUnderPressureBifurcatesOnTheGaugeManifold) {
   const auto& cp = r.summary.critical_points.front();
   EXPECT_TRUE(cp.located);
   EXPECT_EQ(cp.type, "bifurcation");
-  // Measured -0.12336 at level 1 (-0.12041 at level 2; the stabilisation: -0.12054).
+  // Measured -0.12336 at level 1 (-0.120369 at level 2; the stabilisation: -0.120158 there).
   EXPECT_NEAR(cp.parameter, p_c, 0.04 * std::abs(p_c));
 }
 
