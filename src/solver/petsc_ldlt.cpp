@@ -54,7 +54,20 @@ struct PetscLdlt::Impl {
   void owned_rows(const assembly::SparsePattern& p);
   void create_matrix(PetscInt n);
   void create_factor();
+  /// Puts row_values into the matrix (this process's rows) and assembles it.
+  void set_values();
 };
+
+void PetscLdlt::Impl::set_values() {
+  for (PetscInt r = 0; r < last - first; ++r) {
+    const PetscInt row = first + r, k0 = row_starts[r];
+    check(MatSetValues(a, 1, &row, row_starts[r + 1] - k0, columns.data() + k0,
+                       row_values.data() + k0, INSERT_VALUES),
+          "MatSetValues");
+  }
+  check(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
 
 void PetscLdlt::Impl::owned_rows(const assembly::SparsePattern& p) {
   const PetscInt local = last - first;
@@ -130,14 +143,7 @@ PetscLdlt::PetscLdlt(const assembly::SparsePattern& pattern)
   m.create_matrix(n);
   // MUMPS analyses the pattern only, but PETSc assembles the matrix before: zeros will do.
   std::fill(m.row_values.begin(), m.row_values.end(), 0.0);
-  for (PetscInt r = 0; r < m.last - m.first; ++r) {
-    const PetscInt row = m.first + r, k0 = m.row_starts[r];
-    check(MatSetValues(m.a, 1, &row, m.row_starts[r + 1] - k0, m.columns.data() + k0,
-                       m.row_values.data() + k0, INSERT_VALUES),
-          "MatSetValues");
-  }
-  check(MatAssemblyBegin(m.a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(m.a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  m.set_values();
   m.create_factor();
 }
 
@@ -167,14 +173,7 @@ FactorStatus PetscLdlt::factorize(const Eigen::Ref<const Eigen::VectorXd>& value
   int all_finite = finite ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &all_finite, 1, MPI_INT, MPI_LAND, PETSC_COMM_WORLD);
   if (!all_finite) return status_ = FactorStatus::failed;
-  for (PetscInt r = 0; r < m.last - m.first; ++r) {
-    const PetscInt row = m.first + r, k0 = m.row_starts[r];
-    check(MatSetValues(m.a, 1, &row, m.row_starts[r + 1] - k0, m.columns.data() + k0,
-                       m.row_values.data() + k0, INSERT_VALUES),
-          "MatSetValues");
-  }
-  check(MatAssemblyBegin(m.a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(m.a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  m.set_values();
   // Out of workspace (INFOG(1) = -8, -9): again with a larger margin, as MUMPS's guide says.
   PetscInt code = 0;
   for (int attempt = 0; attempt < 4; ++attempt) {
