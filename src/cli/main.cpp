@@ -92,6 +92,49 @@ void check_command_words(int argc, char** argv) {
 }
 
 /// The `energy` command and its flags, bound to `energy`.
+/// The `run` command's options, parsed into run (threads as text, checked after parsing).
+struct RunCommand {
+  CLI::App* cmd = nullptr;
+  CLI::Option* out = nullptr;
+  CLI::Option* threads = nullptr;
+};
+RunCommand add_run_command(CLI::App& app, cli::RunOptions& run, std::string& threads,
+                           MemoryFlag& memory) {
+  RunCommand c;
+  auto* run_cmd = c.cmd = app.add_subcommand("run", "Solve the scene described by a case file");
+  run_cmd->add_option("case", run.case_file, "Case file (TOML)")->required();
+  c.out =
+      run_cmd->add_option("--out", run.out_dir, "Output directory (default out/<case name>)");
+  run_cmd->add_option("--set", run.set, "Override a case key: --set solver.tolerance=1e-9")
+      ->take_all();
+  c.threads = run_cmd->add_option("--threads", threads, "Threads (default: all cores)");
+  run_cmd->add_flag("--quiet", run.quiet, "Print only errors");
+  run_cmd->add_flag("--verbose", run.verbose,
+                    "Also print every Newton iteration (residual, energy, step, linear-solve time)");
+  run_cmd->add_option("--resume", run.resume, "Continue the run in this directory");
+  memory.add(run_cmd);
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "Delete the earlier results in the output directory when the run ends "
+                    "(default: kept, moved to DIR.old-N if this run succeeds, else this run "
+                    "goes to DIR.failed-N)");
+  run_cmd
+      ->add_option("--backend", run.backend,
+                   "Where Newton's factorisations run: serial (default; CHOLMOD and MUMPS in "
+                   "this process) or petsc (MUMPS through PETSc over the processes of "
+                   "mpirun -n N; docs/parallel.md)");
+  run_cmd->add_flag("--axisymmetric", run.axisymmetric,
+                    "Solve the case as an axisymmetric problem (1D, docs/axisymmetric.md); "
+                    "exit 2 naming the key if it is not axisymmetric");
+  run_cmd->add_option("--progress-interval", run.progress_interval_s,
+                      "Off a terminal: a progress line (step, Newton iteration, residual, "
+                      "elapsed time) at most every this many seconds inside a step; 0: at every "
+                      "Newton iteration, negative: none (default 10)");
+  run_cmd->add_flag("--allow-self-intersections", run.allow_self_intersections,
+                    "Run a mesh that intersects itself (default: refused, exit 2 naming the "
+                    "first intersecting face pair)");
+  return c;
+}
+
 CLI::App* add_energy_command(CLI::App& app, cli::EnergyOptions& energy) {
   auto* energy_cmd =
       app.add_subcommand("energy", "Area, volume, Willmore and Helfrich energy of a limit surface");
@@ -129,38 +172,9 @@ int dispatch(int argc, char** argv, std::string& context, const solver::MpiSessi
 
   cli::RunOptions run;
   MemoryFlag run_memory, info_memory, repair_memory, convert_memory, energy_memory, conv_memory;
-  auto* run_cmd = app.add_subcommand("run", "Solve the scene described by a case file");
-  run_cmd->add_option("case", run.case_file, "Case file (TOML)")->required();
-  auto* run_out =
-      run_cmd->add_option("--out", run.out_dir, "Output directory (default out/<case name>)");
-  run_cmd->add_option("--set", run.set, "Override a case key: --set solver.tolerance=1e-9")
-      ->take_all();
   std::string threads;
-  auto* threads_opt = run_cmd->add_option("--threads", threads, "Threads (default: all cores)");
-  run_cmd->add_flag("--quiet", run.quiet, "Print only errors");
-  run_cmd->add_flag("--verbose", run.verbose,
-                    "Also print every Newton iteration (residual, energy, step, linear-solve time)");
-  run_cmd->add_option("--resume", run.resume, "Continue the run in this directory");
-  run_memory.add(run_cmd);
-  run_cmd->add_flag("--overwrite", run.overwrite,
-                    "Delete the earlier results in the output directory when the run ends "
-                    "(default: kept, moved to DIR.old-N if this run succeeds, else this run "
-                    "goes to DIR.failed-N)");
-  run_cmd
-      ->add_option("--backend", run.backend,
-                   "Where Newton's factorisations run: serial (default; CHOLMOD and MUMPS in "
-                   "this process) or petsc (MUMPS through PETSc over the processes of "
-                   "mpirun -n N; docs/parallel.md)");
-  run_cmd->add_flag("--axisymmetric", run.axisymmetric,
-                    "Solve the case as an axisymmetric problem (1D, docs/axisymmetric.md); "
-                    "exit 2 naming the key if it is not axisymmetric");
-  run_cmd->add_option("--progress-interval", run.progress_interval_s,
-                      "Off a terminal: a progress line (step, Newton iteration, residual, "
-                      "elapsed time) at most every this many seconds inside a step; 0: at every "
-                      "Newton iteration, negative: none (default 10)");
-  run_cmd->add_flag("--allow-self-intersections", run.allow_self_intersections,
-                    "Run a mesh that intersects itself (default: refused, exit 2 naming the "
-                    "first intersecting face pair)");
+  const RunCommand rc = add_run_command(app, run, threads, run_memory);
+  auto* run_cmd = rc.cmd;
 
   auto* mesh_cmd = app.add_subcommand("mesh", "Inspect, repair and convert meshes");
   mesh_cmd->require_subcommand(1);
@@ -214,8 +228,8 @@ int dispatch(int argc, char** argv, std::string& context, const solver::MpiSessi
                      std::to_string(mpi.size()) + " (only run --backend petsc uses mpirun -n N)");
   if (run_cmd->parsed()) {
     context = "run " + run.case_file;
-    require_non_empty(run_out, run.out_dir, "a directory");
-    if (threads_opt->count() > 0) run.threads = parse_threads(threads);
+    require_non_empty(rc.out, run.out_dir, "a directory");
+    if (rc.threads->count() > 0) run.threads = parse_threads(threads);
     run.max_memory_bytes = run_memory.bytes();
     run.rank = mpi.rank();
     run.processes = mpi.size();
