@@ -10,6 +10,7 @@
 #include "memshell/mesh/io/self_intersections.h"
 #include "memshell/mesh/topology.h"
 #include "memshell/scene/case_mesh.h"
+#include "memshell/scene/mesh_gauge_for.h"
 #include "memshell/scene/normal_subspace.h"
 #include "memshell/scene/validate_case_mesh.h"
 
@@ -110,6 +111,11 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
   s.scene = std::make_unique<scene::Scene>(cases.front(), mesh, cases, log);
   const scene::Scene& scene = *s.scene;
   summary.active_terms = scene.active_terms();
+  switch (scene.update()) {
+    case model::SolverSettings::Update::gauge: summary.in_plane = "gauge"; break;
+    case model::SolverSettings::Update::normal: summary.in_plane = "normal"; break;
+    default: summary.in_plane = "stabilisation";
+  }
   summary.dofs = static_cast<std::size_t>(scene.assembler().free_dof_count());
   std::string terms;
   for (const auto& t : summary.active_terms) terms += " " + t;
@@ -150,9 +156,7 @@ Solvers make_solvers(const model::LoadedCase& loaded, const std::vector<model::C
       throw InputError("solver.update = \"gauge\" is not available with continuation.method = "
                        "\"arc_length\" yet; use \"full\"",
                        c.file, "solver.update", c.line("solver.update"));
-    s.gauge = std::make_unique<assembly::MeshGauge>(
-        scene.surface().control_mesh(), scene.assembler(), scene.initial_state().x,
-        assembly::MeshGauge::default_weights(scene.surface().control_mesh()));
+    s.gauge = scene::make_mesh_gauge(scene);
     s.newton->set_gauge(s.gauge.get());
     if (c.material.stabilisation)
       log.warning(c.file + ": material.stabilisation is not used: the mesh gauge places the "

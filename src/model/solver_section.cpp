@@ -70,7 +70,7 @@ SectionSchema solver_schema() {
                "bifurcation, docs/stability.md)"},
       {.name = "update",
        .kinds = kind_string,
-       .default_value = "\"full\"",
+       .default_value = "\"auto\"",
        .help = "`full`: Newton on every free dof with the shear stabilisation "
                "(material.stabilisation); `auto`: `gauge` on closed surfaces without local area "
                "under load stepping, `full` elsewhere; `normal` (closed surfaces, not with "

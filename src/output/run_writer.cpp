@@ -82,6 +82,7 @@ std::string summary_json(const RunSummary& s) {
   j["case_file"] = s.case_file;
   j["description"] = s.description;
   j["active_terms"] = s.active_terms;
+  if (!s.in_plane.empty()) j["in_plane"] = s.in_plane;
   if (s.mesh) {
     j["mesh"] = {{"vertices", s.mesh->vertices},
                  {"faces", s.mesh->faces},

@@ -214,7 +214,7 @@ TEST(ArcLengthCase, TetherUnderForceControlPassesTheForceMaximum) {
 }
 
 /// cases/vesicle_pear.toml's vesicle (level 2, area and reduced volume v = 0.8 held by global
-/// multipliers, previous-step stabilisation), H0 ramped from the mesh's own 0.06 /nm, with the
+/// multipliers, previous-step stabilisation, also under load stepping), H0 ramped from the mesh's own 0.06 /nm, with the
 /// [continuation] section given.
 std::string vesicle_case(const std::string& continuation) {
   return std::string("[case]\nname = \"arc_vesicle\"\n[mesh]\nfile = \"") + MEMSHELL_SOURCE_DIR +
@@ -223,6 +223,7 @@ std::string vesicle_case(const std::string& continuation) {
          "[material.stabilisation]\nmu = 0.002\nreference = \"previous_step\"\npasses = 1\n"
          "[constraints]\narea = \"global\"\nreduced_volume = 0.8\n"
          "[solver]\ntolerance = 1e-10\nmax_iterations = 60\nstability = false\n"
+         "update = \"full\"\n"  // the stabilisation on both paths: the same discrete problem
          "[output]\nformats = []\nevery = 100\n"
          "[continuation]\nparameter = \"material.H0\"\n" +
          continuation;

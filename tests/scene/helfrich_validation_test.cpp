@@ -7,10 +7,11 @@
 // energy is 4 pi kB = 8 pi kappa; L = E + lambda_A (A - A0) + lambda_V (V - V0), so the
 // tension is lambda_A and the pressure (inside - outside) is p = -lambda_V.
 //
-// Relaxation protocol (the same as run_case's stabilisation passes, scene.h): one Newton
-// solve with the stabilisation measured against the previous converged state, then
-// re-reference and solve again until a pass starts in equilibrium of the unstabilised
-// problem to sqrt(tolerance).
+// Relaxation protocol (relax below), as memshell run solves these closed surfaces: the
+// default in-plane scheme is the mesh gauge, one Newton solve. A case that asks for the
+// stabilisation (update = "full") gets run_case's passes instead: one Newton solve with the
+// stabilisation measured against the previous converged state, then re-reference and solve
+// again until a pass starts in equilibrium of the unstabilised problem to sqrt(tolerance).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -26,6 +27,7 @@
 
 #include "memshell/physics/term.h"
 #include "memshell/scene/case_file.h"
+#include "memshell/scene/mesh_gauge_for.h"
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/scene.h"
 #include "memshell/solver/newton.h"
@@ -67,12 +69,24 @@ struct Relaxed {
   double bending() const { return last.energy.category(EnergyCategory::bending); }
 };
 
-/// Newton with stabilisation passes (run_case's protocol, see the file comment).
+/// The scene's in-plane scheme, as memshell run applies it: one Newton solve with the mesh
+/// gauge (the default on closed surfaces), or the stabilisation passes of the file comment.
 Relaxed relax(Scene& scene, assembly::State s, solver::NewtonOptions o = {}, int max_passes = 40) {
   const auto t0 = std::chrono::steady_clock::now();
   o.compute_inertia = false;
   solver::NewtonSolver newton(scene.assembler(), o);
   Relaxed out;
+  const auto gauge = make_mesh_gauge(scene);
+  if (gauge) {
+    newton.set_gauge(gauge.get());
+    out.last = newton.solve(s);
+    out.converged = out.last.converged();
+    out.iterations = out.last.iterations;
+    out.passes = 1;
+    out.state = s;
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
   for (int pass = 0; pass < max_passes; ++pass) {
     solver::NewtonResult r = newton.solve(s);
     if (!r.converged()) {
@@ -213,22 +227,20 @@ const std::string kPressureCase =
 //    singular and only 2 lambda_A + R lambda_V is determined; Newton stalls there
 //    (measured: relative residual 5e-4 after 12 iterations, level 2). docs/vesicles.md.
 TEST(HelfrichValidation, EllipsoidRelaxesToSphereWithLaplaceTension) {
-  // The sphere starts near its equilibrium: the cheaper schedule suffices (same result as
-  // 0.1, 0.01, 0.001 to 7 digits, measured).
-  Schedule sph = relax_schedule(vesicle_case(2, "[1.0, 1.0, 1.0]", kPressureCase), {0.01, 0.001});
-  Schedule ell =
-      relax_schedule(vesicle_case(2, "[1.0, 1.0, 1.1]", kPressureCase), {0.1, 0.01, 0.001});
-  ASSERT_TRUE(sph.result.converged) << solver::to_string(sph.result.last.status);
-  ASSERT_TRUE(ell.result.converged) << solver::to_string(ell.result.last.status);
+  Built bs = build(vesicle_case(2, "[1.0, 1.0, 1.0]", kPressureCase));
+  Built be = build(vesicle_case(2, "[1.0, 1.0, 1.1]", kPressureCase));
+  const Relaxed sph = relax(*bs.scene, bs.scene->initial_state());
+  const Relaxed ell = relax(*be.scene, be.scene->initial_state());
+  ASSERT_TRUE(sph.converged) << solver::to_string(sph.last.status);
+  ASSERT_TRUE(ell.converged) << solver::to_string(ell.last.status);
   const double e_ref = 4 * kPi * kB;
-  const double e_sph = sph.result.bending(), e_ell = ell.result.bending();
-  Scene& scene = *ell.scenes.back()->scene;
-  const double A = ell.result.last.constraint_values[0];
+  const double e_sph = sph.bending(), e_ell = ell.bending();
+  Scene& scene = *be.scene;
+  const double A = ell.last.constraint_values[0];
   const double R = std::sqrt(A / (4 * kPi));
-  const double tension = ell.result.state.multipliers[0];
-  const double a0 =
-      asphericity(*ell.scenes.front()->scene, ell.scenes.front()->scene->initial_state().x);
-  const double a1 = asphericity(scene, ell.result.state.x);
+  const double tension = ell.state.multipliers[0];
+  const double a0 = asphericity(scene, scene.initial_state().x);
+  const double a1 = asphericity(scene, ell.state.x);
   std::printf(
       "sphere: E/4pikB = %.7f (%d passes, %d its, %.1f s); ellipsoid: E/4pikB = %.7f "
       "(%d passes, %d its, %.1f s), asphericity %.4f -> %.5f, tension %.6f, pR/2 %.6f\n",
@@ -244,56 +256,64 @@ TEST(HelfrichValidation, EllipsoidRelaxesToSphereWithLaplaceTension) {
 //     R = 10 nm (H0 R = 1/2) gives E = 4 pi kB (1 - H0 R)^2 = 0.25 x 4 pi kB and
 //     lambda = p R / 2 + kB H0 (1 - H0 R) / R = 0.1 + 0.05 = 0.15 pN/nm: the H0 part is a
 //     third of the tension, so a wrong sign or factor in the H0 terms fails the test.
-//     Measured (level 2): E / 4 pi kB = 0.2502081 (exact 0.2500818 for the discrete area),
-//     lambda = 0.150016 (predicted 0.1500000).
+//     Measured (level 2, the mesh gauge): E / 4 pi kB = 0.2502073 (exact 0.2500615 for the
+//     discrete area), lambda = 0.150000 (predicted 0.1500000).
 TEST(HelfrichValidation, SphereWithSpontaneousCurvatureObeysLaplaceLaw) {
-  Schedule sph = relax_schedule(vesicle_case(2, "[1.0, 1.0, 1.0]", "H0 = 0.05\n" + kPressureCase),
-                                {0.01, 0.001});
-  ASSERT_TRUE(sph.result.converged) << solver::to_string(sph.result.last.status);
+  Built b = build(vesicle_case(2, "[1.0, 1.0, 1.0]", "H0 = 0.05\n" + kPressureCase));
+  const Relaxed sph = relax(*b.scene, b.scene->initial_state());
+  ASSERT_TRUE(sph.converged) << solver::to_string(sph.last.status);
   const double H0 = 0.05, p = 0.02;
-  const double R = std::sqrt(sph.result.last.constraint_values[0] / (4 * kPi));
+  const double R = std::sqrt(sph.last.constraint_values[0] / (4 * kPi));
   const double e_exact = 4 * kPi * kB * (1 - H0 * R) * (1 - H0 * R);
   const double lambda_exact = p * R / 2 + kB * H0 * (1 - H0 * R) / R;
-  const double tension = sph.result.state.multipliers[0];
+  const double tension = sph.state.multipliers[0];
   std::printf("H0 = 0.05: E/4pikB = %.7f (exact %.7f), tension %.6f (Laplace %.6f), %d passes\n",
-              sph.result.bending() / (4 * kPi * kB), e_exact / (4 * kPi * kB), tension,
+              sph.bending() / (4 * kPi * kB), e_exact / (4 * kPi * kB), tension,
               lambda_exact, sph.passes);
   // Level-2 discretisation error of the sphere: 2.3e-4 x 4 pi kB (test 1).
-  EXPECT_NEAR(sph.result.bending(), e_exact, 1e-3 * 4 * kPi * kB);
+  EXPECT_NEAR(sph.bending(), e_exact, 1e-3 * 4 * kPi * kB);
   EXPECT_NEAR(tension, lambda_exact, 0.02 * lambda_exact);
 }
 
 // 2. Newton converges quadratically on a smooth real problem: the ellipsoid above, one
-//    solve with the stabilisation against the start (mu = 0.1 pN/nm). In the quadratic
-//    regime rho_{k+1} <= C rho_k^2 for the relative residuals rho above round-off.
+//    solve with the default in-plane scheme (the mesh gauge), and one with the stabilisation
+//    against the start (update = "full", mu = 0.1 pN/nm). In the quadratic regime
+//    rho_{k+1} <= C rho_k^2 for the relative residuals rho above round-off.
 TEST(HelfrichValidation, NewtonConvergesQuadratically) {
-  Built b = build(
-      vesicle_case(2, "[1.0, 1.0, 1.1]", kPressureCase + "[material.stabilisation]\nmu = 0.1\n"));
-  solver::NewtonOptions o;
-  o.compute_inertia = false;
-  solver::NewtonSolver newton(b.scene->assembler(), o);
-  auto s = b.scene->initial_state();
-  const auto r = newton.solve(s);
-  ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_LE(r.iterations, 15);
-  int pairs = 0;
-  double worst = 0.0;
-  for (std::size_t k = 0; k + 1 < r.history.size(); ++k) {
-    const double a = r.history[k].relative_residual, c = r.history[k + 1].relative_residual;
-    std::printf("  it %d rho %.3e (step alpha %.3g, shift %.2e)\n", r.history[k].iteration, a,
-                r.history[k].step_length, r.history[k].shift);
-    if (a > 1e-2 || c < 1e-14) continue;  // pre-asymptotic, or at round-off
-    ++pairs;
-    worst = std::max(worst, c / (a * a));
+  for (const std::string scheme :
+       {std::string(), std::string("[material.stabilisation]\nmu = 0.1\n[solver]\nupdate = \"full\"\n")}) {
+    SCOPED_TRACE(scheme.empty() ? "mesh gauge" : "stabilisation");
+    Built b = build(vesicle_case(2, "[1.0, 1.0, 1.1]", kPressureCase + scheme));
+    ASSERT_EQ(scheme.empty(), b.scene->update() == model::SolverSettings::Update::gauge);
+    solver::NewtonOptions o;
+    o.compute_inertia = false;
+    solver::NewtonSolver newton(b.scene->assembler(), o);
+    const auto gauge = make_mesh_gauge(*b.scene);
+    if (gauge) newton.set_gauge(gauge.get());
+    auto s = b.scene->initial_state();
+    const auto r = newton.solve(s);
+    ASSERT_TRUE(r.converged()) << r.message;
+    EXPECT_LE(r.iterations, 15);
+    int pairs = 0;
+    double worst = 0.0;
+    for (std::size_t k = 0; k + 1 < r.history.size(); ++k) {
+      const double a = r.history[k].relative_residual, c = r.history[k + 1].relative_residual;
+      std::printf("  it %d rho %.3e (step alpha %.3g, shift %.2e)\n", r.history[k].iteration, a,
+                  r.history[k].step_length, r.history[k].shift);
+      // Pre-asymptotic (large, or not contracting), or at the floor: below 1e-12 the last
+      // step is limited by round-off and, with the gauge, by the -delta diagonal of its rows
+      // (mesh_gauge.h; measured 2.3e-9 -> 9.8e-14).
+      if (a > 3e-2 || c >= a || c < 1e-12) continue;
+      ++pairs;
+      worst = std::max(worst, c / (a * a));
+    }
+    std::printf("  it %d rho %.3e; quadratic pairs %d, max rho_k+1/rho_k^2 = %.3g\n",
+                r.history.back().iteration, r.history.back().relative_residual, pairs, worst);
+    EXPECT_GE(pairs, 2);
+    // A linearly converging Newton (an inexact tangent, or a shift that lags) gives ratios of
+    // 1e2 to 1e4 and more here; the printed lines above are the measured ones.
+    EXPECT_LT(worst, 100.0);
   }
-  std::printf("  it %d rho %.3e; quadratic pairs %d, max rho_k+1/rho_k^2 = %.3g\n",
-              r.history.back().iteration, r.history.back().relative_residual, pairs, worst);
-  EXPECT_GE(pairs, 2);
-  // Measured 40.8 (pair 8.2e-5 -> 2.7e-7, then 2.7e-7 -> 5.0e-14 at 0.67) on the
-  // augmented-Lagrangian line-search path, whose shifts fall with the residual; a linearly
-  // converging Newton (an inexact tangent, or a shift that lags) gives ratios of 1e2 to 1e4
-  // and more here.
-  EXPECT_LT(worst, 100.0);
 }
 
 // 3. Bitwise identical assembly for 1 and 2 threads on a real scene (level 3: 1280 faces,
@@ -340,16 +360,13 @@ TEST(HelfrichValidation, AssemblyIsBitwiseIdenticalAcrossThreadCounts) {
 //    estimate E/(8 pi kappa) = 1 + 3 (v^{-2/3} - 1) = 1.218 at v = 0.9 (excess bending
 //    6 kappa dA/R_V^2 of the ellipsoidal mode, Helfrich's expansion), and the prolate
 //    branch of Seifert, Berndl & Lipowsky, Phys. Rev. A 44, 1182 (1991), ~1.19 at v = 0.9
-//    (read off their energy diagram; not checked against a table here). Measured
-//    (docs/vesicles.md): 1.1901 at level 2, relative to the level-2 sphere 1.1898.
-//    Passes are capped: the energy decreases along the passes (each is a minimisation
-//    started from the previous equilibrium) and moves by < 1e-4 after the 8th (measured).
+//    (read off their energy diagram; not checked against a table here). Measured: 1.1918 at
+//    level 2 with the mesh gauge, in 9 Newton iterations.
 TEST(HelfrichValidation, ReducedVolume09RelaxesToProlate) {
   Built b = build(vesicle_case(2, "[1.0, 1.0, 1.96]",
-                               "[material.stabilisation]\nmu = 0.1\n"
                                "[constraints]\narea = \"global\"\nreduced_volume = 0.9\n"));
-  const Relaxed r = relax(*b.scene, b.scene->initial_state(), {}, 8);
-  ASSERT_TRUE(r.converged || r.passes == 8) << "Newton failed: " << r.last.message;
+  const Relaxed r = relax(*b.scene, b.scene->initial_state());
+  ASSERT_TRUE(r.converged) << "Newton failed: " << r.last.message;
   const double A = r.last.constraint_values[0], V = r.last.constraint_values[1];
   const double e = r.bending() / (4 * kPi * kB);
   const Eigen::Vector3d I = inertia_moments(*b.scene, r.state.x);  // ascending
@@ -381,7 +398,8 @@ TEST(HelfrichValidation, StabilisationBiasShrinksWithMu) {
   std::vector<double> energy;
   for (const char* mu : {"1.0", "0.1", "0.01"}) {
     Built b = build(vesicle_case(2, "[1.0, 1.0, 1.01]",
-                                 kPressureCase + "[material.stabilisation]\nmu = " + mu + "\n"));
+                                 kPressureCase + "[material.stabilisation]\nmu = " + mu +
+                                     "\n[solver]\nupdate = \"full\"\n"));
     solver::NewtonOptions o;
     o.compute_inertia = false;
     solver::NewtonSolver newton(b.scene->assembler(), o);

@@ -264,7 +264,10 @@ TEST(MeshGauge, AutoPicksTheGaugeOnClosedSurfacesUnderLoadStepping) {
   const std::string automatic = "[solver]\nupdate = \"auto\"\n";
   auto update = [](const std::string& text) { return Built(text).scene->update(); };
   EXPECT_EQ(update(sphere + "[constraints]\narea = \"global\"\n" + automatic), U::gauge);
-  EXPECT_EQ(update(sphere + "[constraints]\narea = \"global\"\n"), U::full);
+  // "auto" is the default.
+  EXPECT_EQ(update(sphere + "[constraints]\narea = \"global\"\n"), U::gauge);
+  EXPECT_EQ(update(sphere + "[constraints]\narea = \"global\"\n[solver]\nupdate = \"full\"\n"),
+            U::full);
   EXPECT_EQ(update(sphere + "[constraints]\narea = \"local\"\n" + automatic), U::full);
   EXPECT_EQ(update(sphere +
                    "[constraints]\narea = \"global\"\npressure = 0.0\n[continuation]\n"

@@ -165,23 +165,27 @@ TEST(RunCase, EllipsoidAtFixedAreaRelaxesToTheSphere) {
   EXPECT_NEAR(f.energy.bending, sphere, 0.01 * sphere);
   EXPECT_GT(f.energy.bending, sphere * 0.999);  // a discrete sphere lies above (measured +0.02%)
   // The start is 2.5 % above (the ellipsoid, H spread about 30 %); the relaxed state is round:
-  // H nearly uniform (the vertex H spread of this level-2 mesh, measured 5.4 % with the ring
-  // quadrature at the twelve valence-5 vertices).
-  EXPECT_LT(measure(f, "max_H") - measure(f, "min_H"), 0.06 * measure(f, "max_H"));
+  // H nearly uniform. What is left is the vertex H spread of this level-2 mesh at its twelve
+  // valence-5 vertices: 8.7 % with the mesh gauge's evenly spread points (5.4 % where the
+  // stabilisation keeps the icosphere's own spacing).
+  EXPECT_LT(measure(f, "max_H") - measure(f, "min_H"), 0.10 * measure(f, "max_H"));
   // Free of tension at the sphere (Helfrich sphere with H0 = 0 and free volume).
   EXPECT_NEAR(measure(f, "tension_multiplier"), 0.0, 1e-6);
   EXPECT_EQ(f.negative_eigenvalues.value_or(-1), 0);
   for (const char* file : {"summary.json", "history.csv", "result.pvd", "steps/step_0000.vtp"})
     EXPECT_TRUE(std::filesystem::exists(rs.out_dir / file)) << file;
   const auto j = nlohmann::json::parse(std::ifstream(rs.out_dir / "summary.json"));
-  EXPECT_EQ(j["active_terms"],
-            nlohmann::json({"bending", "shear_stabilisation", "local_area", "area_constraint"}));
+  // The default in-plane scheme on a closed surface is the mesh gauge: no stabilisation term.
+  EXPECT_EQ(j["in_plane"], "gauge");
+  EXPECT_EQ(j["active_terms"], nlohmann::json({"bending", "area_constraint"}));
 }
 
 TEST(RunCase, RigidBodyDofsCarryNoReaction) {
   // 3-2-1 fixed dofs on a closed surface: at equilibrium their reactions vanish (the energy
   // and constraints are invariant under rigid motions), so they do not bias the shape.
-  const LoadedCase lc = load_case_from_string(kEllipsoid, "ellipsoid.toml");
+  // With the stabilisation, which these pins serve (the mesh gauge holds every point).
+  const LoadedCase lc = load_case_from_string(std::string(kEllipsoid) + "[solver]\nupdate = \"full\"\n",
+                                              "ellipsoid.toml");
   Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
   ASSERT_EQ(scene.fixed_dofs().size(), 6u);
   auto s = scene.initial_state();
@@ -207,7 +211,7 @@ TEST(RunCase, UnfinishedStabilisationPassesAreNotedInTheSummary) {
     std::string t(kEllipsoid);
     const std::string key = "mu = 0.01\n";
     t.insert(t.find(key) + key.size(), "passes = 2\n");
-    return t;
+    return t + "[solver]\nupdate = \"full\"\n";  // the passes are the stabilisation's
   }();
   const LoadedCase lc = load_case_from_string(fixed, "ellipsoid.toml");
   RunSettings rs;

@@ -25,9 +25,11 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
-  // Level 1 (42 vertices): one second; the level-2 case gives -0.12016.
+  // With the shear stabilisation (update = "full"); the default, the mesh gauge, is the next
+  // test. Level 1 (42 vertices): one second; the level-2 case gives -0.12016.
   const RunResult r = test::run_source_case(
-      "sphere_pressure_buckling.toml", {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]"},
+      "sphere_pressure_buckling.toml",
+      {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]", "solver.update=\"full\""},
       "stability_test", "sphere");
   ASSERT_TRUE(r.converged);
   const auto& steps = r.summary.steps;
@@ -71,14 +73,14 @@ TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
 }
 
 TEST(Stability, SphereUnderPressureBifurcatesOnTheGaugeManifold) {
-  // The same buckling with the mesh gauge in place of the stabilisation: the start is a
+  // The same buckling with the default in-plane scheme, the mesh gauge: the start is a
   // symmetric icosphere in gauge, where three combinations of the rows are dependent (the
   // bordered matrix is singular without its -delta diagonal: mesh_gauge.h), and the
   // critical point is located by re-solves analysed on the gauge manifold.
   const RunResult r = test::run_source_case(
-      "sphere_pressure_buckling.toml",
-      {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]", "solver.update=\"gauge\""},
+      "sphere_pressure_buckling.toml", {"mesh.level=1", "continuation.values=[0.0, -0.1, -0.15]"},
       "stability_test", "sphere_gauge");
+  ASSERT_EQ(r.summary.in_plane, "gauge");
   ASSERT_TRUE(r.converged);
   const auto& steps = r.summary.steps;
   ASSERT_EQ(steps.size(), 3u);

@@ -2,8 +2,8 @@
 // docs/stability.md "Prolate to pear"): spontaneous-curvature model at fixed area and
 // reduced volume v = 0.8, H0 ramped. The symmetric prolate followed with plain Newton
 // (inertia_control = false) loses stability to the pear mode (m = 0, odd in z) at
-// c0* = 2 H0* R0 = 3.94 (level 2; an axisymmetric Ritz computation of the same model gives
-// 3.88): the negative count goes 0 -> 1 and the critical point is located and classified
+// c0* = 2 H0* R0 = 3.91 (the case's mesh refined once; an axisymmetric Ritz computation of
+// the same model gives 3.88): the negative count goes 0 -> 1 and the critical point is located and classified
 // as a bifurcation. The prolate stays up-down symmetric (skewness ~1e-7) on both sides.
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ TEST(VesiclePear, ProlateLosesUpDownSymmetryAtTheRitzSpontaneousCurvature) {
   const double c0 = 2.0 * cp.parameter * R0;
   std::printf("vesicle pear: H0* = %.6f /nm, c0* = %.4f, cosine %.2e, eigenvalue at 0.13 %.3e\n",
               cp.parameter, c0, cp.cosine, steps[2].smallest_eigenvalues.front());
-  // Measured 3.942 here (H0* = 0.12972 /nm; the case's finer ramp: 3.950); Ritz 3.88 within 3 %.
+  // Measured 3.913 here (H0* = 0.128766 /nm, the mesh gauge); Ritz 3.88 within 3 %.
   EXPECT_GT(c0, 3.80);
   EXPECT_LT(c0, 4.00);
   EXPECT_NEAR(c0, 3.88, 0.03 * 3.88);

@@ -27,7 +27,7 @@ struct SolverSettings {
   /// "Normal-only updates on closed surfaces"), gauge (every free dof, the mesh gauge in
   /// place of the stabilisation), or automatic: the scene picks (scene.h, Scene::update).
   enum class Update { automatic, full, normal, gauge };
-  Update update = Update::full;
+  Update update = Update::automatic;
   /// update = normal: the normals, limit-surface (limit masks) or area-weighted control mesh.
   enum class Normals { limit, control };
   Normals normals = Normals::limit;

@@ -65,6 +65,9 @@ struct RunSummary {
   std::string case_file;
   std::string description;
   std::vector<std::string> active_terms;  ///< names of the physics terms the scene built
+  /// How the control points move in-plane: "gauge" (the mesh gauge), "stabilisation" (the
+  /// shear stabilisation and its passes), "normal" (normal-only updates); "" when not a 3D run.
+  std::string in_plane;
   std::optional<MeshSummary> mesh;        ///< absent if the run stopped before the mesh
   std::size_t dofs = 0;
   std::vector<StepRecord> steps;  ///< converged steps, in order
@@ -75,7 +78,7 @@ struct RunSummary {
 };
 
 /// summary.json text (pretty-printed). Keys: status, reason, case, case_file, description,
-/// active_terms, mesh {vertices, faces, boundary_loops, genus} (or null), dofs, steps
+/// active_terms, in_plane, mesh {vertices, faces, boundary_loops, genus} (or null), dofs, steps
 /// [...] (each with smallest_eigenvalues [...]), final (last step or null),
 /// critical_points [{step, parameter, type, eigenvalue, index, cosine, located}],
 /// wall_time_s, version, overrides {key: value}.
