@@ -16,6 +16,8 @@ if(MEMSHELL_PETSC)
 else()
   set(MEMSHELL_TEST_MAIN GTest::gtest_main)
 endif()
+set(MEMSHELL_VALIDATION_RECORDS ${PROJECT_BINARY_DIR}/validation/records.jsonl)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/validation)
 function(memshell_test_program name label lib)
   cmake_parse_arguments(ARG "NEEDS_EXE" "" "SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -27,8 +29,16 @@ function(memshell_test_program name label lib)
   if(ARG_NEEDS_EXE)  # only end-to-end suites wait for the executable to link
     add_dependencies(${name} memshell)
   endif()
+  # Verified numbers go to MEMSHELL_VALIDATION_RECORD (tests/support/validation_record.h);
+  # validation_report_current (tests/docs) compares them with docs/validation.md after the
+  # validation tests, the cleanup of their fixture.
+  set(_fixture "")
+  if(label STREQUAL "validation")
+    set(_fixture FIXTURES_REQUIRED validation_records)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS ${label})
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS ${label}
+    ENVIRONMENT MEMSHELL_VALIDATION_RECORD=${MEMSHELL_VALIDATION_RECORDS} ${_fixture})
 endfunction()
 
 # memshell_stage_tests(STAGE DIR LIB LABEL [UNIT files...] [VALIDATION files...] [NEEDS_EXE]):

@@ -12,7 +12,7 @@ degrees and the mirrors through the vertices of ring 1.
 Why: the generated disks (memshell's `disk` generator, CGAL-remeshed) have no symmetry, so on
 them a symmetry-breaking bifurcation is always an imperfect one. On this mesh an axisymmetric
 load keeps the D6 symmetry up to rounding, and a mode that breaks it crosses zero at a
-bifurcation proper (docs/cases/budding.md, "A symmetric disk").
+bifurcation proper (docs/tutorials/budding.md, "A symmetric disk").
 """
 import argparse
 import math

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures and results tables of docs/cases/piezo_footprint.md from the out/piezo/* runs.
+"""Figures and results tables of docs/tutorials/piezo.md from the out/piezo/* runs.
 
   piezo_plots.py OUT_DIR IMG_DIR [--phi70]   (tools/piezo-sweep calls it; --phi70: only
                                              piezo_footprint_phi70.png)

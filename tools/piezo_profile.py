@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Radial profiles of a piezo_footprint run and the linear Monge reference.
 
-Used by tools/piezo-sweep (figures of docs/cases/piezo_footprint.md). Reads the ASCII .vtp
+Used by tools/piezo-sweep (figures of docs/tutorials/piezo.md). Reads the ASCII .vtp
 files that `memshell run` writes (points on the limit surface, current configuration),
 bins the out-of-plane displacement u = z - z_outer by the projected radius, and solves the
 linear Monge problem h = c1 + c2 ln r + c3 K0(r/l) + c4 I0(r/l), l = sqrt(kB/(2 gamma))

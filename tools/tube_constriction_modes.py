@@ -1,5 +1,5 @@
 # Azimuthal content of the eigenmodes written by `output.modes = true` (steps/*.vtp) on a tube
-# along z (docs/cases/tube_constriction.md): for each mode the fraction of its squared norm
+# along z (docs/tutorials/constriction.md): for each mode the fraction of its squared norm
 # in the azimuthal orders m = 0..6 (Fourier series in the angle, ring by ring in z) and in
 # the radial / azimuthal / axial components.
 # usage: python3 tools/tube_constriction_modes.py steps/step_0010.vtp [z_bin_nm]

@@ -1,4 +1,4 @@
-# Tube constriction plots (docs/cases/tube_constriction.md), both branches against the collar
+# Tube constriction plots (docs/tutorials/constriction.md), both branches against the collar
 # pressure: (a) neck radius, (b) neck axes ratio, (c) lateral shift of the neck centre,
 # (d) energy of the broken-symmetry branch above the round one, (e) the eigenvalue of the
 # m = 1 pair for three stabilisation moduli.

@@ -24,6 +24,7 @@
 #include "memshell/driver/axisymmetric_run.h"
 #include "memshell/driver/run_case.h"
 #include "memshell/scene/case_file.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 namespace {
@@ -95,7 +96,15 @@ TEST(CrossCheck, PiezoSeventyDegreesFootprint) {
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
   EXPECT_LT(std::abs(relative(p, 6, "z_outer")), 0.006);
+  record_validation("Piezo 70°: u(a), 3D against 1D (nm)",
+                    measure(p.one_d.summary.steps.at(6), "z_outer"), "axisymmetric solver",
+                    measure(p.three_d.summary.steps.at(6), "z_outer"),
+                    "annulus 11..50 nm, 4 → 10 nm");
   EXPECT_LT(std::abs(relative(p, 6, "footprint")), 0.002);
+  record_validation("Piezo 70°: footprint, 3D against 1D (nm)",
+                    measure(p.one_d.summary.steps.at(6), "footprint"), "axisymmetric solver",
+                    measure(p.three_d.summary.steps.at(6), "footprint"),
+                    "annulus 11..50 nm, 4 → 10 nm");
   // The first 70 degree solve is measurably off: the passes are what the agreement needs.
   EXPECT_LT(relative(p, 2, "z_outer"), -0.02);
 }
@@ -116,8 +125,15 @@ TEST(CrossCheck, TetherPlateauForceAndRadius) {
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
   const std::size_t last = p.one_d.summary.steps.size() - 1;
   EXPECT_LT(std::abs(relative(p, last, "force")), 0.005);
+  record_validation("tether force at 9.9 R0, 3D against 1D (pN)",
+                    measure(p.one_d.summary.steps.at(last), "force"), "axisymmetric solver",
+                    measure(p.three_d.summary.steps.at(last), "force"), "graded disk 2.1 → 8.5 nm");
   EXPECT_LT(std::abs(relative(p, last, "rim_force")), 0.005);
   EXPECT_LT(std::abs(relative(p, last, "radius")), 0.025);
+  record_validation("tether radius at 9.9 R0, 3D against 1D (nm)",
+                    measure(p.one_d.summary.steps.at(last), "radius"), "axisymmetric solver",
+                    measure(p.three_d.summary.steps.at(last), "radius"),
+                    "graded disk 2.1 → 8.5 nm");
 }
 
 TEST(CrossCheck, BuddingHeightOnTheSymmetricBranch) {
@@ -135,6 +151,9 @@ TEST(CrossCheck, BuddingHeightOnTheSymmetricBranch) {
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
   for (std::size_t k = 1; k < p.one_d.summary.steps.size(); ++k) {
     EXPECT_LT(std::abs(relative(p, k, "bud_height")), 0.002);
+    record_validation("bud height (nm), 3D against 1D, step " + std::to_string(k),
+                      measure(p.one_d.summary.steps.at(k), "bud_height"), "axisymmetric solver",
+                      measure(p.three_d.summary.steps.at(k), "bud_height"), "disk 16 → 64 nm");
     EXPECT_LT(std::abs(relative(p, k, "coat_area")), 0.002);
   }
 }

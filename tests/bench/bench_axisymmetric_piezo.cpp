@@ -2,7 +2,7 @@
 // dome edge a = 11 nm held at z = 0 and turned to 70 degrees, outer rim R = 200 nm free in z
 // with free slope: the roller), by pseudo-arc-length continuation in the rim angle, at the
 // paper's four tensions and three collocation tolerances. Prints u(a) = z(a) - z(R) and the
-// footprint radius (u = 0.1 u(a)), the numbers docs/cases/piezo_footprint.md reports in 3D.
+// footprint radius (u = 0.1 u(a)), the numbers docs/tutorials/piezo.md reports in 3D.
 //   build/release/tests/bench/bench_axisymmetric_piezo --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 

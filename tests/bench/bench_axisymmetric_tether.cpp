@@ -2,7 +2,7 @@
 // (kB = 20 pN nm (kB = 2 kappa), gamma = 0.1 pN/nm, clamped rim at 30 nm, a rigid patch of
 // radius 5 nm = 0.71 R0 pulled to 70 nm = 9.9 R0) by pseudo-arc-length continuation in the
 // tip height, about 40 points, at three collocation tolerances. Besides the time it reports
-// what docs/cases/tube_pulling.md compares with the 3D runs: the force maximum (located
+// what docs/tutorials/tether.md compares with the 3D runs: the force maximum (located
 // between the points by locate_force_maximum), the undershoot, the force at 9.9 R0 and the
 // tube radius over the band [3 R0, L - 3 R0].
 //   build/release/tests/bench/bench_axisymmetric_tether --benchmark_counters_tabular=true

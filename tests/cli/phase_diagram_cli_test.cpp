@@ -1,4 +1,4 @@
-// tools/phase-diagram end to end (docs/cases/budding.md "The phase diagram"):
+// tools/phase-diagram end to end (docs/tutorials/budding.md "The phase diagram"):
 // six case (ii) runs as parallel processes on a very coarse disk (40 -> 100 nm, two H0
 // steps), then the CSV that classifies every step and marks where a run lost convergence.
 #include <gtest/gtest.h>

@@ -13,6 +13,7 @@
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/mesh/generators.h"
 #include "discretisation/refine_test_mesh.h"
+#include "support/validation_record.h"
 
 namespace memshell::discretisation {
 namespace {
@@ -69,8 +70,13 @@ TEST(SurfaceConvergence, Icosphere) {
   EXPECT_GT(o.order(&Errors::area, 1), 2.0);
   EXPECT_GT(o.order(&Errors::volume, 1), 2.0);
   EXPECT_GT(o.order(&Errors::gaussian, 1), 1.9);
+  record_validation("icosphere ∫K dA: observed order, levels 3 → 4", 2.0, "O(h²)",
+                    o.order(&Errors::gaussian, 1), "icosphere levels 2..4");
   // Willmore: O(h) from the 12 valence-5 vertices (curvature there is not approximated).
   EXPECT_GT(o.order(&Errors::willmore, 1), 0.95);
+  record_validation("icosphere ∫H² dA: observed order, levels 3 → 4",
+                    1.0, "O(h) at valence-5 vertices", o.order(&Errors::willmore, 1),
+                    "icosphere levels 2..4");
   EXPECT_LT(o.e[2].willmore / (4 * pi), 3e-3);
   EXPECT_LT(o.e[2].gaussian / (4 * pi), 1e-4);
 }

@@ -45,3 +45,24 @@ set_tests_properties(exit_codes_reference PROPERTIES LABELS "integration;docs")
 add_test(NAME docs_links
   COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/links_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_links PROPERTIES LABELS "integration;docs")
+
+# docs/validation.md is what the last run of the validation tests recorded: run after them
+# (the cleanup of their fixture), it fails on a record without its row or with other digits.
+add_test(NAME validation_report_current
+  COMMAND ${MEMSHELL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/validation-report --check
+          --records ${PROJECT_BINARY_DIR}/validation/records.jsonl
+          --page ${PROJECT_SOURCE_DIR}/docs/validation.md)
+set_tests_properties(validation_report_current PROPERTIES LABELS "validation;docs"
+  FIXTURES_CLEANUP validation_records)
+
+# The tutorials: every ```sh test block runs and the numbers the page states are the binary's.
+foreach(page demo vesicles tether piezo budding constriction reconstruction)
+  add_test(NAME tutorial_${page}
+    COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_commands_test.py
+            ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell> docs/tutorials/${page}.md)
+endforeach()
+# Under two minutes on two cores: integration; the longer ones: validation.
+set_tests_properties(tutorial_demo tutorial_reconstruction tutorial_constriction
+  PROPERTIES LABELS "integration;docs" TIMEOUT 900)
+set_tests_properties(tutorial_vesicles tutorial_tether tutorial_piezo tutorial_budding
+  PROPERTIES LABELS "validation;docs" TIMEOUT 1800)

@@ -1,5 +1,5 @@
 // The axial band of band_pressure (band_profile: step, cosine and tanh edges) and FD checks
-// of the axis form of the term with a smooth, non-uniform profile (docs/cases/tube_constriction.md).
+// of the axis form of the term with a smooth, non-uniform profile (docs/tutorials/constriction.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

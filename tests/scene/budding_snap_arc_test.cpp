@@ -1,5 +1,5 @@
 // The bud's snap-through followed through its limit points by pseudo-arc-length continuation
-// with local area (cases/budding_snap_arc.toml, docs/cases/budding.md "The snap-through by arc length").
+// with local area (cases/budding_snap_arc.toml, docs/tutorials/budding.md "The snap-through by arc length").
 // Case (ii) (coat radius 80 nm, H0 ramped) on the coarsest disk that shows the whole S
 // (40 -> 100 nm, 1443 dofs; the neck is not resolved there, so the fold's H0 is this mesh's,
 // 0.0311 against 0.0283 on the 16 -> 64 nm disk): the stable bud ends at a fold (inertia

@@ -1,5 +1,5 @@
 // Coat-driven budding (cases/budding_area.toml, cases/budding_h0.toml,
-// docs/cases/budding.md), fast variants on a coarse graded disk (edge 16 -> 64 nm, tanh
+// docs/tutorials/budding.md), fast variants on a coarse graded disk (edge 16 -> 64 nm, tanh
 // width 20 nm so that the coat edge spans more than one element):
 //  - case (ii) at small H0 against the linear (Monge) response of a tensed membrane to a
 //    spontaneous-curvature patch: bud height, energy, linearity in H0, and the coat area;
@@ -23,6 +23,7 @@
 #include "memshell/core/log.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/driver/run_case.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 
@@ -169,7 +170,11 @@ TEST(BuddingH0Case, SmallSpontaneousCurvatureMatchesMonge) {
     SCOPED_TRACE("H0 = " + std::to_string(s.parameter));
     const double h = measure(s, "bud_height"), dE = s.energy.total - E_flat;
     EXPECT_NEAR(h, m.height, 0.01 * m.height);
+    record_validation("bud height h(0) (nm) at H0 = " + std::to_string(s.parameter), m.height,
+                      "Monge, finite differences", h, "disk 16 → 64 nm, 4089 dofs");
     EXPECT_NEAR(dE, m.energy, 0.02 * m.energy);
+    record_validation("bud energy ΔE (pN nm) at H0 = " + std::to_string(s.parameter), m.energy,
+                      "Monge, finite differences", dE, "disk 16 → 64 nm, 4089 dofs");
     // The spherical-cap bound: the coat cannot bend more than H0 in the linear regime.
     EXPECT_LT(measure(s, "max_H"), s.parameter);
     EXPECT_GT(measure(s, "max_H"), 0.8 * s.parameter);
@@ -187,7 +192,7 @@ TEST(BuddingH0Case, SmallSpontaneousCurvatureMatchesMonge) {
     EXPECT_NEAR(measure(r.summary.steps[i], "coat_area"), A_flat, 5e-4 * A_flat);
   // Axisymmetric (linear response to an axisymmetric coat): the mesh's irregularity alone
   // gives delta_h_median 0.07 here; the phase diagram's threshold for "broken symmetry" is
-  // higher (docs/cases/budding.md).
+  // higher (docs/tutorials/budding.md).
   for (std::size_t i = 1; i < 3; ++i) EXPECT_LT(measure(r.summary.steps[i], "delta_h_med"), 0.15);
 }
 
@@ -197,7 +202,7 @@ TEST(BuddingAreaCase, BudRisesWithTheCoatAtThePapersH0) {
   // bud height 50.0, 99.8, 161.7 nm; max H 0.0184, 0.0194, 0.0200; bending energy 3.7,
   // 15.0, 29.5 pN nm against 515..2104 pN nm for the flat coat; the coat keeps its area
   // (4030, 8945, 16435 nm^2). Without the local constraint the coat shrank to 3000..5200 nm^2
-  // and the bud stalled at 38..61 nm (docs/cases/budding.md).
+  // and the bud stalled at 38..61 nm (docs/tutorials/budding.md).
   const RunResult r = run_coarse("budding_area.toml", {"continuation.values=[30.0, 50.0, 70.0]"},
                                  "memshell_budding_area_test");
   ASSERT_TRUE(r.converged) << r.summary.reason;

@@ -1,7 +1,7 @@
 // Physics validation of the Helfrich vesicle solver through Scene + NewtonSolver:
 // closed vesicles relaxing at fixed area and volume, Newton's convergence order,
 // thread-count determinism of a real scene, the prolate branch at reduced volume 0.9, and
-// the bias of the shear stabilisation. docs/vesicles.md reports the numbers printed here.
+// the bias of the shear stabilisation. docs/tutorials/vesicles.md reports the numbers printed here.
 //
 // Conventions (docs/design.md): w = kB (H - H0)^2 with kB = 2 kappa, so the sphere's bending
 // energy is 4 pi kB = 8 pi kappa; L = E + lambda_A (A - A0) + lambda_V (V - V0), so the
@@ -29,6 +29,7 @@
 #include "memshell/scene/case_mesh.h"
 #include "memshell/scene/scene.h"
 #include "memshell/solver/newton.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 namespace {
@@ -211,7 +212,7 @@ const std::string kPressureCase =
 //    Why not fixed area AND fixed volume at v = 1: on the sphere the two constraint
 //    gradients are parallel (the sphere maximises V at given A), the bordered system is
 //    singular and only 2 lambda_A + R lambda_V is determined; Newton stalls there
-//    (measured: relative residual 5e-4 after 12 iterations, level 2). docs/vesicles.md.
+//    (measured: relative residual 5e-4 after 12 iterations, level 2). docs/tutorials/vesicles.md.
 TEST(HelfrichValidation, EllipsoidRelaxesToSphereWithLaplaceTension) {
   // The sphere starts near its equilibrium: the cheaper schedule suffices (same result as
   // 0.1, 0.01, 0.001 to 7 digits, measured).
@@ -236,8 +237,12 @@ TEST(HelfrichValidation, EllipsoidRelaxesToSphereWithLaplaceTension) {
       ell.iterations, ell.seconds, a0, a1, tension, 0.02 * R / 2);
   const double err_sph = std::abs(e_sph - e_ref);
   EXPECT_LT(std::abs(e_ell - e_ref), 2.0 * err_sph + 1e-5 * e_ref);
+  record_validation("relaxed ellipsoid: bending energy / 4π kB", 1.0, "sphere, exact",
+                    e_ell / e_ref, "icosphere level 2, 480 dofs");
   EXPECT_LT(a1, 0.1 * a0);  // the 10 % elongation is gone
   EXPECT_NEAR(tension, 0.02 * R / 2, 0.02 * (0.02 * R / 2));
+  record_validation("relaxed ellipsoid: tension (pN/nm)", 0.02 * R / 2, "Laplace pR/2",
+                    tension, "icosphere level 2, 480 dofs");
 }
 
 // 1b. The same Laplace law with a spontaneous curvature: H0 = 0.05 /nm on the sphere of
@@ -260,7 +265,12 @@ TEST(HelfrichValidation, SphereWithSpontaneousCurvatureObeysLaplaceLaw) {
               lambda_exact, sph.passes);
   // Level-2 discretisation error of the sphere: 2.3e-4 x 4 pi kB (test 1).
   EXPECT_NEAR(sph.result.bending(), e_exact, 1e-3 * 4 * kPi * kB);
+  record_validation("sphere, H0 R = 1/2: bending energy / 4π kB",
+                    e_exact / (4 * kPi * kB), "4π kB (1 − H0 R)²",
+                    sph.result.bending() / (4 * kPi * kB), "icosphere level 2, 480 dofs");
   EXPECT_NEAR(tension, lambda_exact, 0.02 * lambda_exact);
+  record_validation("sphere, H0 R = 1/2: tension (pN/nm)", lambda_exact,
+                    "Laplace pR/2 + kB H0 (1 − H0 R)/R", tension, "icosphere level 2, 480 dofs");
 }
 
 // 2. Newton converges quadratically on a smooth real problem: the ellipsoid above, one
@@ -341,7 +351,7 @@ TEST(HelfrichValidation, AssemblyIsBitwiseIdenticalAcrossThreadCounts) {
 //    6 kappa dA/R_V^2 of the ellipsoidal mode, Helfrich's expansion), and the prolate
 //    branch of Seifert, Berndl & Lipowsky, Phys. Rev. A 44, 1182 (1991), ~1.19 at v = 0.9
 //    (read off their energy diagram; not checked against a table here). Measured
-//    (docs/vesicles.md): 1.1901 at level 2, relative to the level-2 sphere 1.1898.
+//    (docs/tutorials/vesicles.md): 1.1901 at level 2, relative to the level-2 sphere 1.1898.
 //    Passes are capped: the energy decreases along the passes (each is a minimisation
 //    started from the previous equilibrium) and moves by < 1e-4 after the 8th (measured).
 TEST(HelfrichValidation, ReducedVolume09RelaxesToProlate) {
@@ -362,6 +372,8 @@ TEST(HelfrichValidation, ReducedVolume09RelaxesToProlate) {
   EXPECT_GT(e, 1.15);
   EXPECT_LT(e, 1.218);                // below the quasi-spherical estimate
   EXPECT_NEAR(e, 1.19, 0.03 * 1.19);  // within 3 % of the prolate branch
+  record_validation("prolate at v = 0.9: bending energy / 4π kB", 1.19,
+                    "Seifert et al. 1991, read off", e, "icosphere level 2, 480 dofs");
   EXPECT_GT(I[2] / I[0], 1.3);        // elongated
   EXPECT_LT(I[2] / I[1], 1.02);       // two equal large moments: prolate, not oblate
 }
@@ -405,11 +417,13 @@ TEST(HelfrichValidation, StabilisationBiasShrinksWithMu) {
   EXPECT_GT(bias[0] / bias[1], 5.0);  // O(mu)
   EXPECT_LT(bias[0] / bias[1], 30.0);
   EXPECT_LT(bias[1], 2e-3);
+  record_validation("stabilisation bias of one solve at μ = 0.1", 0.0, "unstabilised, extrapolated",
+                    bias[1], "icosphere level 2, 480 dofs");
   EXPECT_LT(bias[2], 1e-3);
 }
 
 // ---------------------------------------------------------------------------------------
-// Study driver for docs/vesicles.md (disabled: run with --gtest_also_run_disabled_tests).
+// Study driver for docs/tutorials/vesicles.md (disabled: run with --gtest_also_run_disabled_tests).
 // Environment: LV level (2), SC mesh.scale ("[1.0, 1.0, 1.1]"), EXTRA TOML appended after
 // "kB = 20.0" (default: area global + volume fixed), OWN=1 keeps the scene's own targets
 // (otherwise area and volume of the level's sphere), SCHED=0.1,0.01 relaxes with that mu

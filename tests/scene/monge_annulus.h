@@ -1,6 +1,6 @@
 #pragma once
 // Test reference, not product code: linear (small-slope) Monge solution of a tense membrane annulus a <= r <= R, the
-// reference for the Piezo1 footprint case (docs/cases/piezo_footprint.md). The energy
+// reference for the Piezo1 footprint case (docs/tutorials/piezo.md). The energy
 //   E = int [ kB/4 (lap h)^2 + gamma/2 |grad h|^2 ] dA     (kB = 2 kappa; w = kB H^2 with
 // H = lap h / 2 to first order) has the Euler-Lagrange equation lap (lap - 1/lambda^2) h = 0,
 // lambda = sqrt(kB / (2 gamma)), whose axisymmetric solutions are

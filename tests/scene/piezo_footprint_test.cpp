@@ -1,4 +1,4 @@
-// Piezo1 dome footprint (cases/piezo_footprint.toml, docs/cases/piezo_footprint.md):
+// Piezo1 dome footprint (cases/piezo_footprint.toml, docs/tutorials/piezo.md):
 //  - the measures on analytic height fields: footprint radius of an exponential profile,
 //    non-axisymmetry (range and m = 3 amplitude) of u0 f(r) (1 + eps cos 3 theta);
 //  - the linear Monge reference satisfies its equation and boundary conditions and tends to
@@ -23,6 +23,7 @@
 #include "memshell/measures/rim_asymmetry.h"
 #include "memshell/driver/run_case.h"
 #include "scene/run_test_helpers.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 
@@ -227,8 +228,12 @@ TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
     // The dome edge is held at z = 0: u(a) = -z_outer.
     const double u_rim = -measure(step, "z_outer"), u_monge = m.height(a) - m.height(R);
     EXPECT_NEAR(u_rim, u_monge, 0.01 * u_monge);
+    record_validation("Piezo 5°: dome-edge height u(a) (nm), γ = " + std::to_string(gamma), u_monge,
+                      "linear Monge", u_rim, "annulus 11..100 nm, 3 → 16 nm");
     const double fp = measure(step, "footprint"), fp_monge = monge_footprint_radius(m, 0.1);
     EXPECT_NEAR(fp, fp_monge, 0.01 * fp_monge);
+    record_validation("Piezo 5°: footprint radius (nm), γ = " + std::to_string(gamma), fp_monge,
+                      "linear Monge", fp, "annulus 11..100 nm, 3 → 16 nm");
     EXPECT_LT(measure(step, "rim_range"), 0.02);  // axisymmetric to the mesh's irregularity
     EXPECT_GT(fp, previous_footprint);            // lower tension, wider footprint
     previous_footprint = fp;
@@ -241,7 +246,7 @@ TEST(PiezoFootprintCase, SmallSlopeMatchesMongeAndShrinksWithTension) {
 
 TEST(PiezoFootprintCase, RegularRimsHalveTheMongeDeficitAndTheRimNoise) {
   // The small-slope set-up above at gamma = 0.1 with mesh.regular_rims: every rim vertex has
-  // 3 faces, so the limit rim has no tangent kinks (docs/cases/piezo_footprint.md, "Regular
+  // 3 faces, so the limit rim has no tangent kinks (docs/tutorials/piezo.md, "Regular
   // rims"). Measured with the default rim penalty: u(a) 0.7253 against Monge 0.7274 (-0.29 %;
   // default rims 0.7234, -0.55 %), footprint 33.156 (-0.01 %), rim_range 4.3e-4 (default rims
   // 1.3e-2); with the case file's penalty 10 (CLI): 0.7249 (-0.35 %), 33.169,
@@ -292,7 +297,7 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
   // gamma = 0.1 pN/nm (lambda = 12.2 nm), the slope ramped 25 -> 50 -> 70 degrees with the
   // augmented-Lagrangian rim (penalty 10 pN/nm^2, 17x softer than the default here; the
   // multipliers per rim edge make the slope exact in the edge mean) and the `initial` shear
-  // reference with mu = 2 gamma (docs/cases/piezo_footprint.md section 5b). With the plain
+  // reference with mu = 2 gamma (docs/tutorials/piezo.md section 5b). With the plain
   // penalty 100 the tangent is indefinite in most iterations on the R = 60 nm, edge 3 -> 8
   // mesh (52 Newton iterations at 30 degrees, 30 of them at a relative residual of 2.4e-5
   // with a diagonal shift of 50-76), and a plain soft penalty imposes the slope loosely;
@@ -375,7 +380,7 @@ TEST(PiezoFootprintCase, StiffPositionPenaltyMeetsTheRimInFewerUzawaUpdates) {
 
 TEST(PiezoFootprintCase, CaseFileRepeatsSeventyDegreesToTheConvergedPasses) {
   // The case file's own ramp (plain penalty 10 rim, previous-step stabilisation with one pass
-  // per step, values 25, 50, 70, 70, 70: docs/cases/piezo_footprint.md section 5e) on the fast
+  // per step, values 25, 50, 70, 70, 70: docs/tutorials/piezo.md section 5e) on the fast
   // mesh. With one pass the last step's size biases the answer (the term resists the step's
   // in-plane motion); the repeated 70-degree steps are passes at the final angle and must
   // reach what 8 passes per step give. Measured: u(a) 9.378 -> 9.723 -> 9.754 nm against

@@ -14,6 +14,7 @@
 #include "memshell/scene/case_file.h"
 #include "memshell/driver/run_case.h"
 #include "scene/run_test_helpers.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 
@@ -60,6 +61,8 @@ TEST(Stability, SphereUnderPressureBifurcatesAtTheOuYangHelfrichPressure) {
   EXPECT_EQ(cp.type, "bifurcation");
   EXPECT_LT(cp.cosine, 1e-3);
   EXPECT_NEAR(cp.parameter, p_c, 0.01 * std::abs(p_c));  // measured -0.12054 at level 1
+  record_validation("sphere buckling pressure (pN/nm²)", p_c, "−6 kB/R³",
+                    cp.parameter, "icosphere level 1, 42 vertices");
 
   // The modes as point data, scaled to largest component 1.
   std::ifstream in(fs::temp_directory_path() / "memshell_stability_test_sphere" / "steps" /
@@ -96,6 +99,8 @@ TEST(Stability, SphereUnderPressureBifurcatesOnTheGaugeManifold) {
   EXPECT_EQ(cp.type, "bifurcation");
   // Measured -0.12336 at level 1 (-0.120369 at level 2; the stabilisation: -0.120158 there).
   EXPECT_NEAR(cp.parameter, p_c, 0.04 * std::abs(p_c));
+  record_validation("sphere buckling pressure, mesh gauge (pN/nm²)", p_c, "−6 kB/R³",
+                    cp.parameter, "icosphere level 1, 42 vertices");
 }
 
 TEST(Stability, BranchSwitchWithoutAStableNeighbourStaysOnTheSymmetricBranch) {

@@ -1,4 +1,4 @@
-// Tube constriction (docs/cases/tube_constriction.md): the neck_shape
+// Tube constriction (docs/tutorials/constriction.md): the neck_shape
 // moments on exact round and elliptic cylinders, the validation of the axial band keys of
 // band_pressure, and a coarse, short version of cases/tube_constriction.toml: a clamped
 // tube of radius R0 = ½√(kB/γ) (kB = 2κ, Derényi et al. 2002) squeezed by an inward
@@ -23,6 +23,7 @@
 #include "memshell/mesh/generators.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/driver/run_case.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 
@@ -296,6 +297,8 @@ TEST(TubeConstriction, CoarseTubeNeckStaysRoundThenLosesAxisymmetryAtALocatedBif
   // 1.0019 / 0.9987): the limit surface of a 15-gon control polygon against the exact
   // cylinder. Bound 0.5 %: about twice that.
   EXPECT_NEAR(measure(steps[0], "radius_mid") / kR0, 1.0, 0.005);
+  record_validation("unloaded tube radius / R0", 1.0, "Derényi ½√(kB/γ)",
+                    measure(steps[0], "radius_mid") / kR0, "tube, 3 nm edges, 345 control points");
   EXPECT_NEAR(measure(steps[0], "neck_radius") / kR0, 1.0, 0.005);
   // The neck narrows monotonically (measured 7.060, 2.384, 1.869, 1.706, 1.618 nm) and
   // stays round on the symmetric branch (ratio 1 to 1e-15).

@@ -1,4 +1,4 @@
-// Tube pulling (docs/cases/tube_pulling.md): the tube_radius measure on exact
+// Tube pulling (docs/tutorials/tether.md): the tube_radius measure on exact
 // cylinders, the rigid displaced patch (select_controls.h), and a coarse, short version of
 // cases/tube_pulling.toml checked against Derényi et al. 2002 (f0 = 2π√(kB γ),
 // R0 = ½√(kB/γ), kB = 2κ) and against its own rescaled copy (the f ∝ √(kB γ),
@@ -19,6 +19,7 @@
 #include "memshell/mesh/generators.h"
 #include "memshell/scene/case_file.h"
 #include "memshell/driver/run_case.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 
@@ -165,12 +166,16 @@ TEST(TubePulling, CoarseTetherFollowsDerenyiAndScales) {
   // Measured on this coarse mesh (centre edge 0.3 R0, ~520 control points): peak 1.308 f0,
   // f(7 R0) = 0.985 f0 (patch 0.987 f0), R = 1.040 R0 over [3 R0, L - 3 R0]; the full case
   // (centre edge 0.21 R0, 10 R0 long) is within 1 % in force and 3 % in radius
-  // (docs/cases/tube_pulling.md). The tolerances are twice the coarse-mesh errors: they
+  // (docs/tutorials/tether.md). The tolerances are twice the coarse-mesh errors: they
   // hold the discretisation error of this mesh, and a change in the physics terms, the
   // stabilisation passes or the reaction measure that moves the plateau by more than
   // another 1.5 % of f0 (or the radius by 2 % of R0) fails the test.
   EXPECT_NEAR(f / paper.f0(), 1.0, 0.03);
+  record_validation("tether force / f0 at 7 R0", 1.0, "Derényi 2π√(kB γ)",
+                    f / paper.f0(), "graded disk, coarse");
   EXPECT_NEAR(R / paper.R0(), 1.0, 0.06);
+  record_validation("tether radius / R0 at 7 R0", 1.0, "Derényi ½√(kB/γ)",
+                    R / paper.R0(), "graded disk, coarse");
 
   // The sweep's kB = 100 pN nm, gamma = 3 pN/nm, every length scaled by R0: the reduced
   // curve is the same to the solver tolerance, i.e. f ∝ √(kB γ) and R ∝ √(kB/γ) with

@@ -15,6 +15,7 @@
 #include "memshell/scene/case_file.h"
 #include "memshell/driver/run_case.h"
 #include "run_test_helpers.h"
+#include "support/validation_record.h"
 
 namespace memshell::scene {
 
@@ -56,6 +57,8 @@ TEST(VesiclePear, ProlateLosesUpDownSymmetryAtTheRitzSpontaneousCurvature) {
   EXPECT_GT(c0, 3.80);
   EXPECT_LT(c0, 4.00);
   EXPECT_NEAR(c0, 3.88, 0.03 * 3.88);
+  record_validation("pear bifurcation c0* = 2 H0* R0 at v = 0.8", 3.88, "axisymmetric Ritz",
+                    c0, "prolate, level 2");
 }
 
 }  // namespace
