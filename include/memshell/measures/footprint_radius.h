@@ -1,6 +1,6 @@
 #pragma once
 // Footprint of a rim on a nearly flat patch (the membrane footprint of a Piezo1 dome,
-// docs/cases/piezo_footprint.md): along rays from the rim centre, the radius where the
+// docs/tutorials/piezo.md): along rays from the rim centre, the radius where the
 // out-of-plane displacement u = z - z_ref has fallen to `fraction` of its rim value u_rim
 // (Haselwandter & MacKinnon 2018 call the region inside it the footprint). Each ray is
 // sampled on the height field of the limit surface and the first crossing of

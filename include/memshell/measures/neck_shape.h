@@ -1,6 +1,6 @@
 #pragma once
 // Shape of the cross-section of a tube at a given height (the neck of a constricted tube,
-// docs/cases/tube_constriction.md): area-equivalent radius and the ratio of principal axes,
+// docs/tutorials/constriction.md): area-equivalent radius and the ratio of principal axes,
 // from the second area moments of the enclosed cross-section, measured on the limit surface.
 //
 // The moments come from the divergence theorem on the slab of the enclosed volume between

@@ -1,6 +1,6 @@
 #pragma once
 // Non-axisymmetry of the deformation around a rim (the Piezo1 dome edge,
-// docs/cases/piezo_footprint.md): the out-of-plane displacement u(theta) = z - z_ref is
+// docs/tutorials/piezo.md): the out-of-plane displacement u(theta) = z - z_ref is
 // sampled on the circle of radius `radius` about the rim centre (on the height field of the
 // limit surface) and summarised as
 //   range = (max u - min u) / |mean u|      (0 for an axisymmetric shape),

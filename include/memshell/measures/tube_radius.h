@@ -7,7 +7,7 @@
 // patch through axis_point) and h_tip the largest height of the surface. The band leaves out
 // the hemispherical cap at the tip and the catenoid-like neck at the base (both of width a
 // few R0 = ½√(kB/γ), Derényi et al. 2002, kB = 2κ), where the surface is not a cylinder.
-// Used by the `tube_radius` measure (measures.h; docs/cases/tube_pulling.md).
+// Used by the `tube_radius` measure (measures.h; docs/tutorials/tether.md).
 
 #include <limits>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The Piezo1 footprint measures of a case (docs/cases/piezo_footprint.md) on a flat patch
+// The Piezo1 footprint measures of a case (docs/tutorials/piezo.md) on a flat patch
 // in the plane z = 0 with a rim (the dome edge, selected by the measure's loop) and an
 // outer boundary loop (the reservoir): the current limit surface is sampled as a height
 // field (height_field.h), the displacement is u = z - z_outer with z_outer the mean height

@@ -5,7 +5,7 @@
 // refinement of the control mesh (control_mesh.h: faces with two extraordinary vertices)
 // the edge points between the selected input vertices are control points too; selecting
 // them makes a displaced patch move rigidly, so the limit surface inside it (one ring in
-// from its edge) is exactly translated (docs/cases/tube_pulling.md). Other kinds (loops,
+// from its edge) is exactly translated (docs/tutorials/tether.md). Other kinds (loops,
 // point, group, all) select the input vertices, whose control points keep their indices.
 
 #include <vector>

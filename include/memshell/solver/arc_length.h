@@ -179,7 +179,7 @@ struct ArcRelaxation {
   /// *before* this point's passes, not after: both ends then lie on the path of one problem
   /// (the one the last point is an equilibrium of), while the passes change the problem and
   /// move the point along the hyperplane by their drift. Where the path is steep in u (dp/ds
-  /// small) that drift can flip the sign of dp/ds: a false limit point (docs/cases/budding.md,
+  /// small) that drift can flip the sign of dp/ds: a false limit point (docs/tutorials/budding.md,
   /// "The snap-through by arc length": stable on both sides, a 0.3 pN nm gap between the two
   /// "branches").
   bool secant_before_passes = false;
