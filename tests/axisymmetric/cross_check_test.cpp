@@ -96,7 +96,7 @@ TEST(CrossCheck, PiezoSeventyDegreesFootprint) {
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
   EXPECT_LT(std::abs(relative(p, 6, "z_outer")), 0.006);
-  record_validation("Piezo 70°: u(a), 3D against 1D (nm)",
+  record_validation("Piezo 70°: z_outer = −u(a), 3D against 1D (nm)",
                     measure(p.one_d.summary.steps.at(6), "z_outer"), "axisymmetric solver",
                     measure(p.three_d.summary.steps.at(6), "z_outer"),
                     "annulus 11..50 nm, 4 → 10 nm");

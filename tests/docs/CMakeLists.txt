@@ -61,8 +61,9 @@ foreach(page demo vesicles tether piezo budding constriction reconstruction)
     COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_commands_test.py
             ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell> docs/tutorials/${page}.md)
 endforeach()
-# Under two minutes on two cores: integration; the longer ones: validation.
-set_tests_properties(tutorial_demo tutorial_reconstruction tutorial_constriction
+# These four take about 75 s of CPU together: integration. The other three (vesicles,
+# tether, budding: about 140 s together) are validation.
+set_tests_properties(tutorial_demo tutorial_reconstruction tutorial_constriction tutorial_piezo
   PROPERTIES LABELS "integration;docs" TIMEOUT 900)
-set_tests_properties(tutorial_vesicles tutorial_tether tutorial_piezo tutorial_budding
+set_tests_properties(tutorial_vesicles tutorial_tether tutorial_budding
   PROPERTIES LABELS "validation;docs" TIMEOUT 1800)

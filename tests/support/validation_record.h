@@ -20,6 +20,8 @@
 #include <string>
 #include <string_view>
 
+#include <unistd.h>
+
 namespace validation_record_detail {
 // The test program's start: a function-local static initialised before main runs any test.
 inline std::chrono::steady_clock::time_point process_start() {
@@ -27,6 +29,14 @@ inline std::chrono::steady_clock::time_point process_start() {
   return start;
 }
 inline const auto process_start_at_load = process_start();
+
+// Names this process's records, so that the report keeps only a test's latest run.
+inline std::string run_id() {
+  static const std::string id =
+      std::to_string(::getpid()) + "-" +
+      std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+  return id;
+}
 
 inline std::string json_string(std::string_view s) {
   std::string out = "\"";
@@ -57,7 +67,8 @@ inline void record_validation(std::string_view quantity, double reference, std::
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "";
   const std::string line =
-      "{\"test\": " + validation_record_detail::json_string(test) + ", \"quantity\": " +
+      "{\"test\": " + validation_record_detail::json_string(test) + ", \"run\": " +
+      validation_record_detail::json_string(validation_record_detail::run_id()) + ", \"quantity\": " +
       validation_record_detail::json_string(quantity) + ", \"reference\": " + validation_record_detail::json_number(reference) +
       ", \"source\": " + validation_record_detail::json_string(source) + ", \"value\": " +
       validation_record_detail::json_number(value) + ", \"error\": " + validation_record_detail::json_number(error) +
