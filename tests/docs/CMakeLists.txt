@@ -67,3 +67,9 @@ set_tests_properties(tutorial_demo tutorial_reconstruction tutorial_constriction
   PROPERTIES LABELS "integration;docs" TIMEOUT 900)
 set_tests_properties(tutorial_vesicles tutorial_tether tutorial_budding
   PROPERTIES LABELS "validation;docs" TIMEOUT 1800)
+
+# tools/validation-report itself: --check can fail (a changed digit, a record without a row).
+add_test(NAME validation_report_tool
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation_report_test.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_report_tool PROPERTIES LABELS "integration;docs")
