@@ -73,3 +73,9 @@ add_test(NAME validation_report_tool
   COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation_report_test.py
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_report_tool PROPERTIES LABELS "integration;docs")
+
+# The tutorial test itself fails a page whose number, text or commands are wrong.
+add_test(NAME tutorial_commands_selftest
+  COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_commands_selftest.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(tutorial_commands_selftest PROPERTIES LABELS "integration;docs")

@@ -17,7 +17,8 @@ Its checks are HTML comments (invisible on the rendered page) beside the number 
 
 A .csv file is read as columns (`column[row]`, negative rows from the end), a .json file by
 a dotted path with [index]; the value must agree within tol, and the stated value must also
-appear in the page's visible text, so prose and check cannot drift apart.
+appear in the page's text outside the comments and command blocks, so prose and check
+cannot drift apart.
 """
 import csv
 import json
@@ -56,6 +57,8 @@ def value_at(path, key):
 
 
 def visible(text):
+    """The page's text as read: without the comments and the command blocks."""
+    text = re.sub(r"```sh[^\n]*\n.*?```", "", text, flags=re.S)
     return re.sub(r"<!--.*?-->", "", text, flags=re.S).replace("−", "-")
 
 
