@@ -64,6 +64,9 @@ def main():
         write([base[1]])
         if run("--check") != 0:
             failures.append("--check fails on a row whose test was not run")
+        write([dict(base[0], quantity="renamed", run="3"), base[1]])
+        if run("--check") == 0:
+            failures.append("--check passes a row that its test no longer records")
     if failures:
         print("\n".join(failures))
         return 1
