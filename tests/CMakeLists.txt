@@ -145,10 +145,15 @@ if(MEMSHELL_PETSC)
     ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
   set(_compare ${MEMSHELL_PYTHON3_PARALLEL} ${CMAKE_CURRENT_SOURCE_DIR}/parallel/backend_compare.py
     $<TARGET_FILE:memshell> ${MPIEXEC_EXECUTABLE})
+  # With the stabilisation: the mesh gauge's bordered systems are factorised serially on
+  # every rank (docs/parallel.md), so the default scheme on these closed surfaces would not
+  # exercise the distributed factorisation.
   add_test(NAME parallel.sphere_relax_matches_serial
-    COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_relax.toml --set mesh.level=2)
+    COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_relax.toml --set mesh.level=2
+            --set solver.update="full")
   add_test(NAME parallel.pressure_buckling_matches_serial
-    COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_pressure_buckling.toml)
+    COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_pressure_buckling.toml
+            --set solver.update="full")
   set_tests_properties(parallel.sphere_relax_matches_serial
     parallel.pressure_buckling_matches_serial PROPERTIES LABELS integration TIMEOUT 1800)
 endif()
