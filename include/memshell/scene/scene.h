@@ -77,10 +77,17 @@
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/discretisation/node_patches.h"
 #include "memshell/mesh/triangle_mesh.h"
-#include "memshell/physics/term.h"
 #include "memshell/physics/quadrature_field.h"
+#include "memshell/physics/term.h"
 #include "memshell/scene/case.h"
+#include "memshell/scene/load_terms.h"
+#include "memshell/scene/local_area_terms.h"
+#include "memshell/scene/membrane_terms.h"
+#include "memshell/scene/rim_terms.h"
+#include "memshell/scene/scene_context.h"
 #include "memshell/scene/scene_parameters.h"
+#include "memshell/scene/stabilisation_terms.h"
+#include "memshell/scene/term_set.h"
 
 namespace memshell::physics {
 class BendingTerm;
@@ -101,14 +108,6 @@ class QuadratureField;
 namespace memshell::scene {
 
 class CoatCoordinate;
-
-/// Where a boundary entry or load acts, resolved on the mesh (for measures and output).
-struct RimBinding {
-  int boundary = -1;                        ///< index into Case::boundaries
-  int loop = -1;                            ///< index into Scene::loops()
-  std::vector<int> edges;                   ///< indices into LoopSurface::boundary_edges()
-  std::vector<const physics::Term*> terms;  ///< the penalty terms of this entry
-};
 
 class Scene {
  public:
@@ -133,10 +132,10 @@ class Scene {
   const assembly::Assembler& assembler() const { return *assembler_; }
   /// Names of the physics terms built (summary.json active_terms), in assembly order.
   const std::vector<std::string>& active_terms() const { return active_terms_; }
-  const std::vector<RimBinding>& rims() const { return rims_; }
+  const std::vector<RimBinding>& rims() const { return rim_terms_.rims; }
   /// Mean edge length of the case mesh (nm): the length scale of the defaults.
   double edge_length() const { return h_; }
-  double stabilisation_modulus() const { return mu_; }
+  double stabilisation_modulus() const { return stabilisation_.mu; }
   /// The fixed dofs (3-2-1 choice and displacement loads), in assembler order.
   const std::vector<assembly::FixedDof>& fixed_dofs() const { return fixed_; }
   /// Index of the area / volume constraint in the assembler (-1 if none).
@@ -165,7 +164,7 @@ class Scene {
   /// from now on (not the "initial" reference), and the tangential projection of the
   /// stabilisation takes x and its control-mesh normals as its base.
   void set_reference_configuration(const Eigen::MatrixX3d& x);
-  bool stabilisation_follows_steps() const { return stab_follows_; }
+  bool stabilisation_follows_steps() const { return stabilisation_.follows; }
   /// True if State::X must be set to the converged x after each step (dilational part).
   bool rereferences_state() const { return rereference_state_; }
 
@@ -174,17 +173,19 @@ class Scene {
   /// patches ("weak": one multiplier per node, the fields below are per node and weighted
   /// by the lumped masses m_a; the error is max |g_a| / m_a), J against the state's
   /// reference X (the initial configuration; the state is then never re-referenced).
-  bool has_local_area() const { return local_area_ != nullptr || weak_area_ != nullptr; }
+  bool has_local_area() const { return local_area_.pointwise || local_area_.weak; }
   /// The in-plane scheme: solver.update as given, or for "auto" the mesh gauge on a closed
   /// surface without local area under load stepping (the cases it is built and measured
   /// for: docs/solver.md "The mesh gauge") and the shear stabilisation elsewhere.
   model::SolverSettings::Update update() const { return update_; }
   /// True for the weak form.
-  bool has_weak_local_area() const { return weak_area_ != nullptr; }
+  bool has_weak_local_area() const { return local_area_.weak != nullptr; }
   /// Weak form: the node patches (nullptr otherwise).
-  const discretisation::NodePatches* local_area_patches() const { return node_patches_.get(); }
+  const discretisation::NodePatches* local_area_patches() const {
+    return local_area_.patches.get();
+  }
   /// Weak form: the lumped masses m_a = int N_a dA_ref (nm^2), per node.
-  const std::vector<double>& local_area_masses() const { return node_mass_; }
+  const std::vector<double>& local_area_masses() const { return local_area_.node_mass; }
   /// K_a of the local area term (pN/nm; 0 without one).
   double local_area_modulus() const;
   /// max |J - 1| over all surface quadrature points at state s (0 without local area).
@@ -213,7 +214,7 @@ class Scene {
 
   /// Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): multipliers per rim
   /// quadrature point on the position and slope penalties, fixed during a Newton solve.
-  bool has_rim_multipliers() const { return !augmented_.empty(); }
+  bool has_rim_multipliers() const { return !rim_terms_.augmented.empty(); }
   /// The rim conditions' mismatch at state s over the augmented rims' edges: max |<s>|
   /// (slope, the edge mean of n . unit(tau x n*), ~ rad), max |<x_c - x*_c>| (position, nm),
   /// both what the multipliers per edge drive to zero, and whether every augmented rim meets
@@ -242,73 +243,44 @@ class Scene {
   /// H0 (1/nm) of the last applied case's field (or constant) at reference points (output:
   /// display vertices), with the field's coordinate (coat_coordinate.h).
   std::vector<double> H0_at(const std::vector<Eigen::Vector3d>& reference_points) const;
-  bool has_H0() const { return has_H0_; }
+  bool has_H0() const { return membrane_.has_H0; }
 
  private:
   std::vector<double> H0_values(const Case& c) const;
-  void choose_rigid_body_dofs(const Log& log);
-  void choose_in_plane_rigid_dofs(int axis, const Log& log);
-  /// The boundary entry that carries the reservoir's tension in any step (-1: none); throws
-  /// if there are several, or if another rim is not held (the frame tension pulls every rim).
-  int frame_tension_rim(const Case& c, const std::vector<Case>& steps) const;
+  /// The Loop surface of the case mesh, its reference geometry and quadrature points, and
+  /// the coat's coordinate.
+  void build_surface(const Case& c, const Log& log);
+  /// The global area and volume constraints (constraints.area = "global", volume).
+  void add_global_constraints(const Case& c);
 
   Case case_;
   Case current_case_;  // last case given to apply_case (for H0_at)
   mesh::TriangleMesh mesh_;
   std::vector<std::vector<mesh::VertexId>> loops_;
   std::unique_ptr<discretisation::LoopSurface> surface_;
-  std::vector<std::unique_ptr<physics::Term>> terms_;
-  std::vector<assembly::TermBinding> bindings_;
+  TermSet terms_;
   std::vector<assembly::FixedDof> fixed_;
   std::vector<assembly::GlobalConstraint> constraints_;
   std::unique_ptr<assembly::Assembler> assembler_;
   std::vector<std::string> active_terms_;
-  std::vector<RimBinding> rims_;
 
-  // Typed handles to the owned terms whose parameters change along a continuation.
-  physics::BendingTerm* bending_ = nullptr;
-  physics::TensionTerm* tension_ = nullptr;
-  physics::FrameTensionTerm* frame_tension_ = nullptr;
-  int frame_tension_boundary_ = -1;  ///< the [[boundary]] entry whose tension it carries
-  physics::PressureTerm* pressure_ = nullptr;
-  physics::ShearStabilisationTerm* stabilisation_ = nullptr;
-  physics::TangentialProjection* projection_ = nullptr;  // material.stabilisation.projection
-  physics::LocalAreaTerm* local_area_ = nullptr;  // constraints.area = "local" (pointwise)
-  physics::WeakLocalAreaTerm* weak_area_ = nullptr;  // constraints.area = "local" (weak)
-  std::shared_ptr<const discretisation::NodePatches> node_patches_;
-  std::vector<double> node_mass_;  // weak form: m_a of the initial configuration
-  struct LoadHandle {
-    int load = -1;
-    physics::SurfaceForceTerm* force = nullptr;
-    physics::BandPressureTerm* band = nullptr;
-    std::vector<int> band_elements;  // surface elements with the band pressure
-    std::vector<std::vector<double>> band_profile;  // axis band: profile per element, qp (empty: 1)
-    std::vector<int> fixed;          // indices into fixed_ (displacement)
-  };
-  std::vector<LoadHandle> loads_;
-  std::vector<std::pair<int, physics::SlopePenaltyTerm*>> slopes_;  // boundary index, term
-  struct AugmentedRim {
-    std::vector<int> edges;                          // boundary edge indices
-    physics::PositionPenaltyTerm* position = nullptr;
-    physics::SlopePenaltyTerm* slope = nullptr;      // null for pinned / roller rims
-    double tolerance = 1e-6;
-  };
-  std::vector<AugmentedRim> augmented_;
+  // The sections' terms, with typed handles to those whose numbers a continuation changes.
+  MembraneTerms membrane_;
+  StabilisationTerms stabilisation_;
+  RimTerms rim_terms_;
+  LoadTerms load_terms_;
+  FrameTension frame_tension_;
+  LocalAreaTerms local_area_;
   std::unique_ptr<physics::Term> area_quantity_, volume_quantity_;
 
-  Eigen::MatrixX3d X0_;                  // initial control points
-  std::vector<Eigen::Vector3d> qp_ref_;  // reference quadrature points, flat
-  std::vector<int> qp_counts_;           // per surface element
-  std::vector<double> qp_area_;          // w dA of the reference, flat
+  Eigen::MatrixX3d X0_;                   // initial control points
+  ReferenceQuadrature qp_;                // of the reference limit surface
   std::unique_ptr<CoatCoordinate> coat_;  // s of the H0 field at the qps (if it has a field)
   Eigen::MatrixX3d ref_limit_, ref_normals_;
   double h_ = 1.0;
-  double mu_ = 0.0;
   model::SolverSettings::Update update_ = model::SolverSettings::Update::full;
   double area0_ = 0.0, volume0_ = 0.0;
-  bool stab_follows_ = true;
   bool rereference_state_ = false;
-  bool has_H0_ = false;
   int area_constraint_ = -1, volume_constraint_ = -1;
   SceneParameters current_;
 };
