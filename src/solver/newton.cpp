@@ -46,6 +46,16 @@ std::string format_iteration(const NewtonIteration& it) {
   return buf;
 }
 
+/// The log row of a step before its length is known (a rejected step keeps it so).
+NewtonIteration step_row(const KktSolution& step, int trials) {
+  NewtonIteration row;
+  row.shift = step.shift;
+  row.linear_seconds = step.seconds;
+  row.factorizations = step.factorizations;
+  row.line_search_trials = trials;
+  return row;
+}
+
 }  // namespace
 
 NewtonSolver::NewtonSolver(const assembly::Assembler& assembler, NewtonOptions options, Log log)
@@ -269,11 +279,10 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
   result.reference_residual = ref;
 
   NewtonIteration row;
-  double penalty = 0.0;  // rho of the augmented-Lagrangian merit (constraints only)
-  // Trust region (options.trust_region): the regularisation of K, relative to max |K_ii|
-  // (KktOptions::minimum_shift); 0 = the Newton step. A rejected step leaves the state as it
-  // is and the next iteration solves with a larger shift.
-  double tr_shift = 0.0, tr_nu = 4.0;
+  // The merit's penalty and the trust region's shift over the whole solve. A rejected
+  // trust-region step leaves the state as it is and the next iteration solves with a
+  // larger shift.
+  Globalisation glob;
   bool rejected = false;
   for (int it = 0;; ++it) {
     row.iteration = it;
@@ -316,7 +325,7 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     // Newton step (in the subspace: solve for ds, then du = N ds).
     Eigen::VectorXd deta;  // the gauge multipliers' step
     KktOptions linear = o.linear;
-    if (o.trust_region) linear.minimum_shift = tr_shift;
+    if (o.trust_region) linear.minimum_shift = glob.tr_shift;
     KktSolution step = newton_step(r, linear, deta);
     if (!step.ok)
       return fail(NewtonStatus::singular, "linear system " + step.failure + " at iteration " +
@@ -327,188 +336,22 @@ NewtonResult NewtonSolver::solve_pass(assembly::State& state) {
     const double dx_inf = step.dx.lpNorm<Eigen::Infinity>();
     if (o.max_step_norm > 0.0 && dx_inf > o.max_step_norm) scale = o.max_step_norm / dx_inf;
 
-    // Line search on the merit function (header comment).
-    const double e0 = values_.energy.total;
-    const double slope = values_.gradient.dot(step.dx) * scale;  // dE/dalpha at alpha = 0
-    const bool constrained = m > 0 || gauge_;
-    const bool energy_merit = !constrained && slope < 0.0;
-    // With constraints: the augmented Lagrangian phi = E + lambda^T c + rho/2 |c|^2,
-    // c = G - G0, along (dx, dlambda). Its slope at alpha = 0 is
-    //     D = r_x^T dx + c^T dlambda + rho (C c)^T dx = a - rho |c|^2   (C^T dx = -c),
-    // so rho >= 2a / |c|^2 makes the step a descent direction (Nocedal & Wright 2006,
-    // sec. 18.3 and 17.3); rho never decreases within a solve.
-    // The gauge rows are constraints like the others: eta^T c + rho/2 |c|^2 in phi.
-    const bool lagrangian_merit = constrained && o.linear.inertia_control;
-    double phi0 = 0.0, phi_slope = 0.0;
-    if (lagrangian_merit) {
-      double a = (r.r_x.dot(step.dx) + r.r_c.dot(step.dlambda)) * scale;
-      double cc = r.r_c.squaredNorm();
-      if (gauge_) {
-        a += r.r_g.dot(deta) * scale;
-        cc += r.r_g.squaredNorm();
-      }
-      if (a > 0.0 && cc > 0.0) penalty = std::max(penalty, 2.0 * a / (cc * scale));
-      phi0 = e0 + current.multipliers.dot(r.r_c) + 0.5 * penalty * cc;
-      if (gauge_) phi0 += current.gauge.dot(r.r_g);
-      phi_slope = a - penalty * cc * scale;
-    }
-    auto merit = [&](const assembly::State& s, const assembly::SystemValues& v) {
-      double phi = v.energy.total;
-      for (int k = 0; k < m; ++k) {
-        const double ck = v.constraint_values[k] - assembler_.constraint_target(k);
-        phi += s.multipliers[k] * ck + 0.5 * penalty * ck * ck;
-      }
-      if (gauge_) phi += s.gauge.dot(gauge_trial_.c) + 0.5 * penalty * gauge_trial_.c.squaredNorm();
-      return phi;
-    };
-    double alpha = scale;
-    int trials = 0;
-    bool accepted = false, any_finite = false;
-    assembly::State trial = current;
-    // Near convergence the predicted decrease is below the merit's own rounding (which for
-    // a term like sqrt(1 + d^2) - 1 is absolute, not relative to E): then a trial is judged
-    // by the residual norm instead.
-    auto residual_decreases = [&](const assembly::State& t) {
-      assemble_at(t, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
-      return finite_values(trial_, false) &&
-             residual(t, trial_, &gauge_trial_).norm <= (1.0 - o.armijo * alpha / scale) * r.norm;
-    };
-    // The merit at a trial state (energy-only assembly into trial_); NaN where it is not
-    // finite. Used only where the step descends the merit (energy or augmented Lagrangian).
-    const bool descent = energy_merit || (lagrangian_merit && phi_slope < 0.0);
-    const double f0 = energy_merit ? e0 : phi0;
-    const double d0 = energy_merit ? slope : phi_slope;
-    auto merit_at = [&](const assembly::State& t) {
-      assemble_at(t, assembly::AssemblyRequest{false, false}, false, trial_, gauge_trial_);
-      const double f = energy_merit ? trial_.energy.total : merit(t, trial_);
-      return std::isfinite(f) && trial_.constraint_values.allFinite()
-                 ? f
-                 : std::numeric_limits<double>::quiet_NaN();
-    };
-    rejected = false;
-    if (o.trust_region) {
-      // Levenberg-Marquardt trust region (Nocedal & Wright 2006, sec. 4.3; More 1978): the
-      // step d of (K + tau I) d = -r is the minimiser of the quadratic model in a ball whose
-      // radius shrinks as tau grows. Its predicted decrease of the merit is
-      //     pred = -D - 1/2 d^T K d = 1/2 (-D + tau |d|^2),
-      // D the merit's slope along d (for the energy D = g^T d; with constraints the same
-      // holds for the augmented Lagrangian, using C^T d = -c), since d^T K d = -D - tau |d|^2
-      // on the Newton system. rho = actual / predicted decrease: accept if rho > 1e-4,
-      // widen the region (tau / 4) if rho > 3/4, shrink it (tau x 4) if rho < 1/4.
-      ++trials;
-      trial.x = current.x;
-      assembler_.add_to_free(step.dx, scale, trial.x);
-      trial.multipliers = current.multipliers + scale * step.dlambda;
-      if (gauge_) trial.gauge = current.gauge + scale * deta;
-      double rho = -1.0;
-      if (descent) {
-        const double f = merit_at(trial);
-        if (std::isfinite(f)) {
-          any_finite = true;
-          const double pred = 0.5 * (-d0 + step.shift * scale * scale * step.dx.squaredNorm());
-          if (pred <= o.energy_resolution * (1.0 + std::abs(f0)))
-            rho = residual_decreases(trial) ? 1.0 : -1.0;  // E no longer resolves the step
-          else
-            rho = (f0 - f) / pred;
-        }
-      } else {  // root finding (no inertia control): the residual must fall
-        assemble_at(trial, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
-        if (finite_values(trial_, false)) {
-          any_finite = true;
-          rho = residual(trial, trial_, &gauge_trial_).norm < r.norm ? 1.0 : -1.0;
-        }
-      }
-      // Shrink: tau from 1e-3 max |K_ii| (Marquardt's start), then by nu = 4, 8, 16, ...
-      // over consecutive poor steps (Nielsen 1999). Widen: tau / 4, and never above the
-      // relative residual, so that tau_k = O(|F_k|) and the end is quadratic again
-      // (Yamashita & Fukushima 2001); below 1e-12 it is the Newton step.
-      if (rho < 0.25) {
-        tr_shift = std::max(tr_nu * tr_shift, 1e-3);
-        tr_nu *= 2.0;
-      } else {
-        tr_nu = 4.0;
-        if (rho > 0.75) tr_shift = std::min(tr_shift / 4.0, r.norm / ref);
-        if (tr_shift < 1e-12) tr_shift = 0.0;
-      }
-      if (rho <= 1e-4) {
-        if (tr_shift > o.trust_region_max_shift)
-          return fail(NewtonStatus::line_search_failed,
-                      "trust region collapsed at iteration " + std::to_string(it) + " (shift " +
-                          sci(step.shift) + " pN/nm, no decrease of the merit function)");
-        rejected = true;
-        row = NewtonIteration{};
-        row.shift = step.shift;
-        row.linear_seconds = step.seconds;
-        row.factorizations = step.factorizations;
-        row.line_search_trials = trials;
-        continue;
-      }
-      accepted = true;
-    }
-    while (!o.trust_region) {
-      o.stop.throw_if_stopped();
-      ++trials;
-      trial.x = current.x;
-      assembler_.add_to_free(step.dx, alpha, trial.x);
-      trial.multipliers = current.multipliers + alpha * step.dlambda;
-      if (gauge_) trial.gauge = current.gauge + alpha * deta;
-      if (!o.line_search) {
-        accepted = trial.x.allFinite();
-        break;
-      }
-      if (descent) {
-        const double f = merit_at(trial);
-        if (std::isfinite(f)) {
-          any_finite = true;
-          const double noise = 10.0 * std::numeric_limits<double>::epsilon() * std::abs(f0);
-          if (f <= f0 + o.armijo * (alpha / scale) * d0 + noise) {
-            accepted = true;
-            break;
-          }
-          if (std::abs((alpha / scale) * d0) <= o.energy_resolution * (1.0 + std::abs(f0)) &&
-              residual_decreases(trial)) {
-            accepted = true;
-            break;
-          }
-        }
-      } else {
-        assemble_at(trial, assembly::AssemblyRequest{true, false}, true, trial_, gauge_trial_);
-        if (finite_values(trial_, false)) {
-          any_finite = true;
-          const double rn = residual(trial, trial_, &gauge_trial_).norm;
-          if (rn <= (1.0 - o.armijo * alpha / scale) * r.norm) {
-            accepted = true;
-            break;
-          }
-        }
-      }
-      alpha *= o.backtrack;
-      if (alpha < o.min_step_length * scale) break;
-    }
-    if (!accepted) {
-      if (o.line_search && !any_finite)
-        return fail(NewtonStatus::nan_detected,
-                    "every line-search trial was non-finite at iteration " + std::to_string(it));
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s at iteration %d (alpha down to %.3g)",
-                    o.line_search ? "no sufficient decrease of the merit function"
-                                  : "non-finite full step",
-                    it, alpha);
-      return fail(o.line_search ? NewtonStatus::line_search_failed : NewtonStatus::nan_detected, buf);
-    }
+    // Line search or trust region on the merit function (newton_line_search.cpp).
+    StepOutcome outcome = judge_step(r, step, deta, scale, ref, it, current, glob);
+    if (outcome.kind == StepOutcome::Kind::failed) return fail(outcome.status, outcome.message);
+    rejected = outcome.kind == StepOutcome::Kind::rejected;
+    row = step_row(step, outcome.trials);
+    if (rejected) continue;
+    const double alpha = outcome.alpha;
+    assembly::State& trial = outcome.trial;
     assemble_at(trial, full, true, values_, gauge_values_);
     if (!finite_values(values_, true))
       return fail(NewtonStatus::nan_detected,
                   "non-finite gradient or Hessian after the step of iteration " + std::to_string(it));
     current = std::move(trial);
     r = residual(current, values_, gv);
-    row = NewtonIteration{};
     row.step_length = alpha;
     row.step_norm = alpha * dx_inf;
-    row.shift = step.shift;
-    row.linear_seconds = step.seconds;
-    row.factorizations = step.factorizations;
-    row.line_search_trials = trials;
   }
 }
 

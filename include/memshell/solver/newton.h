@@ -226,6 +226,30 @@ class NewtonSolver {
 
   /// One Newton solve (in the current subspace if there is one).
   NewtonResult solve_pass(assembly::State& state);
+
+  /// The globalisation's state over one solve (newton_line_search.cpp).
+  struct Globalisation {
+    double penalty = 0.0;  ///< rho of the augmented-Lagrangian merit (constraints only)
+    /// Trust region (options.trust_region): the regularisation of K, relative to max |K_ii|
+    /// (KktOptions::minimum_shift; 0 = the Newton step), and its growth factor.
+    double tr_shift = 0.0, tr_nu = 4.0;
+  };
+  /// A Newton step as the line search or the trust region judged it.
+  struct StepOutcome {
+    enum class Kind { accepted, rejected, failed } kind = Kind::failed;
+    assembly::State trial;  ///< accepted: the new iterate
+    double alpha = 0.0;     ///< the step length taken
+    int trials = 0;         ///< merit evaluations
+    NewtonStatus status = NewtonStatus::line_search_failed;  ///< failed: why
+    std::string message;
+  };
+  struct Merit;  ///< the merit function along one step
+  /// Judges the Newton step (dx, dlambda, deta) x scale from `current` at values_.
+  StepOutcome judge_step(const Residual& r, const KktSolution& step,
+                         const Eigen::VectorXd& deta, double scale, double ref, int it,
+                         const assembly::State& current, Globalisation& g);
+  StepOutcome trust_region_step(Merit& merit, double ref, int it, Globalisation& g);
+  StepOutcome backtracking_step(Merit& merit, int it);
   /// N^T K N and N^T C of values_ into reduced_hessian_ / reduced_constraints_.
   void reduce_system();
 
