@@ -25,15 +25,12 @@ std::string edge_name(VertexId a, VertexId b) {
 
 std::string vertex_name(VertexId v) { return "vertex " + std::to_string(v.value); }
 
-}  // namespace
-
-Connectivity::Connectivity(const TriangleMesh& mesh) : mesh_(&mesh) {
+/// Index range and degenerate (repeated-vertex) faces first: everything in the
+/// constructor relies on them.
+void check_face_indices(const TriangleMesh& mesh) {
   const std::size_t nv = mesh.vertex_count();
   const std::size_t nf = mesh.face_count();
-  const std::size_t nh = 3 * nf;
   const std::string& file = mesh.source;
-
-  // Index range and degenerate (repeated-vertex) faces first: everything below relies on them.
   for (std::size_t f = 0; f < nf; ++f) {
     const Face& face = mesh.faces[mesh.face(f)];
     for (int k = 0; k < 3; ++k) {
@@ -50,6 +47,17 @@ Connectivity::Connectivity(const TriangleMesh& mesh) : mesh_(&mesh) {
                       file, "face " + std::to_string(f));
     }
   }
+}
+
+}  // namespace
+
+Connectivity::Connectivity(const TriangleMesh& mesh) : mesh_(&mesh) {
+  const std::size_t nv = mesh.vertex_count();
+  const std::size_t nf = mesh.face_count();
+  const std::size_t nh = 3 * nf;
+  const std::string& file = mesh.source;
+
+  check_face_indices(mesh);
 
   // Sort halfedges by (min vertex, max vertex) to group the halfedges of each edge.
   struct Key {

@@ -178,6 +178,15 @@ class Assembler {
                       bool want_h, Scratch& w, std::vector<double>& slot_energy,
                       std::vector<double>& item_force, SystemValues& out,
                       double* h_values) const;
+  /// The fused path's quadrature loop (fused_assembly.cpp): the per-task energies, the jet
+  /// gradients w.gm / w.cgm and the half-contracted Hessian w.Z of the item's jet terms.
+  void fused_jet_sums(int item, const physics::ElementState& es, const Eigen::VectorXd& lambda,
+                      bool want_g, bool want_h, Scratch& w) const;
+  /// g = V G into w.g_sum (constraint gradients straight into out), the item's force.
+  void fused_gradient(int item, Scratch& w, std::vector<double>& item_force,
+                      SystemValues& out) const;
+  /// H = Z V^T into w.h_sum, exactly symmetric.
+  void fused_hessian(int item, Scratch& w) const;
   /// Copies the element's control points (x, X) and their free-dof indices into w.
   void gather_element(const discretisation::ElementBasis& basis, const State& s,
                       Scratch& w) const;

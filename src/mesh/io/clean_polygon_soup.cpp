@@ -30,7 +30,9 @@ constexpr double kPi = 3.14159265358979323846;
 /// Union-find with path halving (components, vertex fans).
 class DisjointSets {
  public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  explicit DisjointSets(std::size_t n) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), 0);
+  }
   std::size_t find(std::size_t i) {
     while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
     return i;
@@ -74,7 +76,9 @@ std::string fmt_deg(double a) {
 
 struct Geometry {
   const std::vector<Eigen::Vector3d>& x;
-  double area(const Tri& t) const { return 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm(); }
+  double area(const Tri& t) const {
+    return 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+  }
   double longest_edge_sq(const Tri& t) const {
     double m = 0;
     for (int k = 0; k < 3; ++k) m = std::max(m, (x[t[(k + 1) % 3]] - x[t[k]]).squaredNorm());
@@ -101,7 +105,8 @@ struct EdgeUse {
 };
 
 std::uint64_t edge_key(std::size_t a, std::size_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint64_t>(std::max(a, b));
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+         static_cast<std::uint64_t>(std::max(a, b));
 }
 
 /// Edge uses sorted by key: each run of equal keys is one edge.
@@ -132,14 +137,20 @@ void for_each_edge(const std::vector<EdgeUse>& uses, F&& f) {
 std::size_t key_lo(std::uint64_t k) { return static_cast<std::size_t>(k >> 32); }
 std::size_t key_hi(std::uint64_t k) { return static_cast<std::size_t>(k & 0xffffffffu); }
 
-}  // namespace
+/// The soup as the cleaning passes carry it: welded points, triangles with the file's face
+/// of each, and the sorted edge uses.
+struct Work {
+  std::vector<Point3> cgal_points;
+  std::vector<Eigen::Vector3d> x;
+  std::vector<Tri> tris;
+  std::vector<std::size_t> source;
+  std::vector<EdgeUse> uses;
+};
 
-CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& options) {
-  CleanResult result;
-  MeshReport& report = result.report;
+/// 1. Indices and coordinates: nothing else is meaningful if these are broken. False if
+/// the soup is rejected.
+bool check_indices(const PolygonSoup& soup, MeshReport& report) {
   const std::size_t n_in = soup.points.size();
-
-  // 1. Indices and coordinates: nothing else is meaningful if these are broken.
   {
     ProblemBuilder range("index_out_of_range", "face", ProblemAction::rejected);
     for (std::size_t f = 0; f < soup.polygons.size(); ++f)
@@ -147,7 +158,7 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
         if (i < 0 || static_cast<std::size_t>(i) >= n_in) {
           if (range.add({static_cast<std::int64_t>(f)}))
             range.first << "face " << f << " references vertex " << i << ", but there are only "
-                         << n_in << " vertices";
+                        << n_in << " vertices";
           break;
         }
     range.finish(report, "faces with out-of-range vertex indices");
@@ -155,14 +166,16 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     for (std::size_t v = 0; v < n_in; ++v)
       if (!soup.points[v].allFinite())
         if (nan.add({static_cast<std::int64_t>(v)}))
-          nan.first << "vertex " << v << " has a non-finite coordinate " << format_point(soup.points[v]);
+          nan.first << "vertex " << v << " has a non-finite coordinate "
+                    << format_point(soup.points[v]);
     nan.finish(report, "vertices with NaN or infinite coordinates");
-    if (report.has_rejections()) return result;
+    if (report.has_rejections()) return false;
   }
   if (n_in >= (std::size_t(1) << 31)) {
-    MeshProblem p{"index_out_of_range", "vertex", {}, 1, "more than 2^31 vertices", ProblemAction::rejected};
+    MeshProblem p{"index_out_of_range",   "vertex", {}, 1, "more than 2^31 vertices",
+                  ProblemAction::rejected};
     report.problems.push_back(p);
-    return result;
+    return false;
   }
 
   if (soup.ignored_primitives > 0) {
@@ -174,26 +187,21 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     p.action = ProblemAction::repaired;
     report.problems.push_back(std::move(p));
   }
+  return true;
+}
 
-  // 2. Weld coincident points (exact equality, first occurrence keeps its place).
-  std::vector<Point3> cgal_points;
-  cgal_points.reserve(n_in);
-  for (const auto& p : soup.points) cgal_points.emplace_back(p.x(), p.y(), p.z());
-  std::vector<std::vector<std::size_t>> polys(soup.polygons.size());
-  for (std::size_t f = 0; f < polys.size(); ++f)
-    polys[f].assign(soup.polygons[f].begin(), soup.polygons[f].end());
-  result.welded_points = PMP::merge_duplicate_points_in_polygon_soup(cgal_points, polys);
-  std::vector<Eigen::Vector3d> x(cgal_points.size());
-  for (std::size_t v = 0; v < x.size(); ++v)
-    x[v] = Eigen::Vector3d(cgal_points[v].x(), cgal_points[v].y(), cgal_points[v].z());
+/// 3. Triangulate and find degenerate triangles. w.source[t] = the file's face of
+/// triangle t.
+void triangulate(const std::vector<std::vector<std::size_t>>& polys, const CleanOptions& options,
+                 Work& w, MeshReport& report) {
+  const std::vector<Eigen::Vector3d>& x = w.x;
   const Geometry geo{x};
-
-  // 3. Triangulate and find degenerate triangles. source[t] = the file's face of triangle t.
-  std::vector<Tri> tris;
-  std::vector<std::size_t> source;
+  std::vector<Tri>& tris = w.tris;
+  std::vector<std::size_t>& source = w.source;
   ProblemBuilder triangulated("polygon_triangulated", "face", ProblemAction::repaired);
-  ProblemBuilder degenerate("degenerate_face", "face",
-                            options.remove_degenerate ? ProblemAction::repaired : ProblemAction::rejected);
+  ProblemBuilder degenerate(
+      "degenerate_face", "face",
+      options.remove_degenerate ? ProblemAction::repaired : ProblemAction::rejected);
   ProblemBuilder needle("near_degenerate_face", "face", ProblemAction::reported);
   for (std::size_t f = 0; f < polys.size(); ++f) {
     const auto& poly = polys[f];
@@ -230,11 +238,16 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     }
   }
   triangulated.finish(report, "polygons triangulated");
-  degenerate.finish(report, options.remove_degenerate ? "degenerate faces removed"
-                                                      : "degenerate faces; `mesh repair` removes them");
+  degenerate.finish(report, options.remove_degenerate
+                                ? "degenerate faces removed"
+                                : "degenerate faces; `mesh repair` removes them");
   needle.finish(report, "nearly degenerate faces");
+}
 
-  // 4. Duplicate faces: same vertex set, whatever the orientation; keep the first.
+/// 4. Duplicate faces: same vertex set, whatever the orientation; keep the first.
+void remove_duplicate_faces(Work& w, MeshReport& report) {
+  std::vector<Tri>& tris = w.tris;
+  std::vector<std::size_t>& source = w.source;
   {
     ProblemBuilder dup("duplicate_face", "face", ProblemAction::repaired);
     std::map<Tri, std::size_t> seen;
@@ -257,14 +270,20 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     tris.swap(kept);
     source.swap(kept_source);
   }
+}
 
-  // 5. Manifoldness. An edge in more than two faces is non-manifold. A vertex is
-  //    non-manifold when its faces form several fans: corners (3t + k) of the faces at a
-  //    vertex are joined across manifold edges, and more than one class remains.
+/// 5. Manifoldness. An edge in more than two faces is non-manifold. A vertex is
+///    non-manifold when its faces form several fans: corners (3t + k) of the faces at a
+///    vertex are joined across manifold edges, and more than one class remains.
+void check_manifold(Work& w, MeshReport& report) {
+  const std::vector<Eigen::Vector3d>& x = w.x;
+  const std::vector<Tri>& tris = w.tris;
+  const std::vector<std::size_t>& source = w.source;
   const auto corner = [&](std::size_t t, std::size_t v) {
     return 3 * t + (tris[t][0] == v ? 0 : tris[t][1] == v ? 1 : 2);
   };
-  std::vector<EdgeUse> uses = sorted_edge_uses(tris);
+  w.uses = sorted_edge_uses(tris);
+  const std::vector<EdgeUse>& uses = w.uses;
   std::vector<char> on_bad_edge(x.size(), 0);
   {
     ProblemBuilder nm_edge("non_manifold_edge", "edge", ProblemAction::rejected);
@@ -276,7 +295,8 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
         if (nm_edge.add({static_cast<std::int64_t>(a), static_cast<std::int64_t>(b)})) {
           nm_edge.first << "edge (" << a << ", " << b << ") from " << format_point(x[a]) << " to "
                         << format_point(x[b]) << " is shared by " << (j - i) << " faces (";
-          for (std::size_t u = i; u < j; ++u) nm_edge.first << (u > i ? ", " : "") << source[uses[u].tri];
+          for (std::size_t u = i; u < j; ++u)
+            nm_edge.first << (u > i ? ", " : "") << source[uses[u].tri];
           nm_edge.first << "); a surface edge has at most 2";
         }
       } else if (j - i == 2) {
@@ -300,16 +320,24 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     }
     nm_vertex.finish(report, "non-manifold vertices");
   }
-  if (report.has_rejections()) return result;
+}
 
-  // 6. Orientation: neighbours must traverse their common edge in opposite directions.
+/// 6. Orientation: neighbours must traverse their common edge in opposite directions.
+/// False if the surface is not orientable.
+bool orient_consistently(Work& w, MeshReport& report) {
+  const std::vector<Eigen::Vector3d>& x = w.x;
+  std::vector<Tri>& tris = w.tris;
+  const std::vector<std::size_t>& source = w.source;
+  std::vector<EdgeUse>& uses = w.uses;
+  const std::vector<Point3>& cgal_points = w.cgal_points;
   {
     ProblemBuilder inconsistent("inconsistent_orientation", "edge", ProblemAction::repaired);
     for_each_edge(uses, [&](std::size_t i, std::size_t j) {
       if (j - i == 2 && uses[i].forward == uses[i + 1].forward) {
         const std::size_t a = key_lo(uses[i].key), b = key_hi(uses[i].key);
         if (inconsistent.add({static_cast<std::int64_t>(a), static_cast<std::int64_t>(b)}))
-          inconsistent.first << "faces " << source[uses[i].tri] << " and " << source[uses[i + 1].tri]
+          inconsistent.first << "faces " << source[uses[i].tri] << " and "
+                             << source[uses[i + 1].tri]
                              << " have opposite orientations across edge (" << a << ", " << b
                              << ") at " << format_point(x[a]) << "; faces re-oriented";
       }
@@ -325,19 +353,27 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
         p.element_type = "edge";
         p.elements = inconsistent.p.elements;
         p.count = inconsistent.p.count;
-        p.message = "the surface is not orientable (e.g. a Moebius strip): " + inconsistent.first.str();
+        p.message =
+            "the surface is not orientable (e.g. a Moebius strip): " + inconsistent.first.str();
         p.message = p.message.substr(0, p.message.rfind("; faces re-oriented"));
         p.action = ProblemAction::rejected;
         report.problems.push_back(std::move(p));
-        return result;
+        return false;
       }
       for (std::size_t t = 0; t < tris.size(); ++t) tris[t] = {tp[t][0], tp[t][1], tp[t][2]};
       inconsistent.finish(report, "edges with inconsistently oriented neighbours");
       uses = sorted_edge_uses(tris);
     }
   }
+  return true;
+}
 
-  // Components (faces joined across edges) and which of them are closed.
+/// Components (faces joined across edges), closed ones turned outward, several reported.
+void orient_components(Work& w, MeshReport& report) {
+  const Geometry geo{w.x};
+  std::vector<Tri>& tris = w.tris;
+  const std::vector<std::size_t>& source = w.source;
+  const std::vector<EdgeUse>& uses = w.uses;
   DisjointSets comp(tris.size());
   std::vector<char> tri_on_boundary(tris.size(), 0);
   for_each_edge(uses, [&](std::size_t i, std::size_t j) {
@@ -384,13 +420,19 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
       several.add({static_cast<std::int64_t>(source[comp_first[c]])});
       sizes << (c ? ", " : "") << comp_faces[c];
     }
-    several.first << "the mesh has " << n_comp << " connected components (faces per component: "
-                  << sizes.str() << "; first face of each listed)";
+    several.first << "the mesh has " << n_comp
+                  << " connected components (faces per component: " << sizes.str()
+                  << "; first face of each listed)";
     several.p.count = 1;  // one observation, not n_comp problems
     several.finish(report, "");
   }
+}
 
-  // 7. Isolated vertices (in no remaining face) are dropped; the rest keep their order.
+/// 7. Isolated vertices (in no remaining face) are dropped; the rest keep their order.
+void build_mesh(const PolygonSoup& soup, const Work& w, MeshReport& report, TriangleMesh& m) {
+  const std::vector<Eigen::Vector3d>& x = w.x;
+  const std::vector<Tri>& tris = w.tris;
+  const std::vector<std::size_t>& source = w.source;
   std::vector<std::int64_t> new_index(x.size(), -1);
   for (const Tri& t : tris)
     for (std::size_t v : t) new_index[v] = 0;
@@ -400,15 +442,16 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     for (std::size_t v = 0; v < x.size(); ++v) {
       if (new_index[v] < 0) {
         if (isolated.add({static_cast<std::int64_t>(v)}))
-          isolated.first << "vertex " << v << " at " << format_point(x[v]) << " is in no face; removed";
+          isolated.first << "vertex " << v << " at " << format_point(x[v])
+                         << " is in no face; removed";
         continue;
       }
       new_index[v] = next++;
     }
     isolated.finish(report, "isolated vertices removed");
-    TriangleMesh& m = result.mesh;
     m.source = soup.source;
-    m.positions = VertexData<Eigen::Vector3d>(static_cast<std::size_t>(next), Eigen::Vector3d::Zero());
+    m.positions =
+        VertexData<Eigen::Vector3d>(static_cast<std::size_t>(next), Eigen::Vector3d::Zero());
     for (std::size_t v = 0; v < x.size(); ++v)
       if (new_index[v] >= 0) m.positions.raw()[new_index[v]] = x[v];
     m.faces = FaceData<Face>(tris.size());
@@ -418,27 +461,23 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
     if (!soup.polygon_group.empty() && soup.polygon_group.size() == soup.polygons.size()) {
       m.group_names = soup.group_names;
       m.face_group = FaceData<int>(tris.size());
-      for (std::size_t t = 0; t < tris.size(); ++t) m.face_group.raw()[t] = soup.polygon_group[source[t]];
+      for (std::size_t t = 0; t < tris.size(); ++t)
+        m.face_group.raw()[t] = soup.polygon_group[source[t]];
     }
   }
+}
 
-  if (tris.empty()) {
-    MeshProblem p;
-    p.kind = "no_faces";
-    p.element_type = "face";
-    p.message = "the mesh has no usable faces";
-    p.action = ProblemAction::rejected;
-    report.problems.push_back(std::move(p));
-    return result;
-  }
-
-  // 8. Self-intersections (optional: slow on large meshes).
-  if (options.check_self_intersections && !tris.empty()) {
+/// 8. Self-intersections (optional: slow on large meshes).
+void check_self_intersections(const Work& w, CleanResult& result) {
+  MeshReport& report = result.report;
+  const std::vector<std::size_t>& source = w.source;
+  {
     using SurfaceMesh = CGAL::Surface_mesh<Point3>;
     std::vector<Point3> pts;
     for (const auto& p : result.mesh.positions) pts.emplace_back(p.x(), p.y(), p.z());
     std::vector<std::array<std::size_t, 3>> tp;
-    for (const auto& f : result.mesh.faces) tp.push_back({f[0].index(), f[1].index(), f[2].index()});
+    for (const auto& f : result.mesh.faces)
+      tp.push_back({f[0].index(), f[1].index(), f[2].index()});
     SurfaceMesh sm;
     PMP::polygon_soup_to_polygon_mesh(pts, tp, sm);
     std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
@@ -449,12 +488,62 @@ CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& opti
       const std::int64_t b = static_cast<std::int64_t>(source[g.idx()]);
       if (si.add({std::min(a, b), std::max(a, b)})) {
         const Face& fa = result.mesh.faces.raw()[f.idx()];
-        si.first << "faces " << std::min(a, b) << " and " << std::max(a, b)
-                 << " intersect (near " << format_point(result.mesh.positions[fa[0]]) << ")";
+        si.first << "faces " << std::min(a, b) << " and " << std::max(a, b) << " intersect (near "
+                 << format_point(result.mesh.positions[fa[0]]) << ")";
       }
     }
     si.finish(report, "intersecting face pairs");
   }
+}
+
+}  // namespace
+
+CleanResult clean_polygon_soup(const PolygonSoup& soup, const CleanOptions& options) {
+  CleanResult result;
+  MeshReport& report = result.report;
+  const std::size_t n_in = soup.points.size();
+  if (!check_indices(soup, report)) return result;
+
+  if (soup.ignored_primitives > 0) {
+    MeshProblem p;
+    p.kind = "ignored_primitives";
+    p.element_type = "face";
+    p.count = soup.ignored_primitives;
+    p.message = std::to_string(soup.ignored_primitives) + " line/point elements were ignored";
+    p.action = ProblemAction::repaired;
+    report.problems.push_back(std::move(p));
+  }
+
+  // 2. Weld coincident points (exact equality, first occurrence keeps its place).
+  Work w;
+  w.cgal_points.reserve(n_in);
+  for (const auto& p : soup.points) w.cgal_points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::vector<std::size_t>> polys(soup.polygons.size());
+  for (std::size_t f = 0; f < polys.size(); ++f)
+    polys[f].assign(soup.polygons[f].begin(), soup.polygons[f].end());
+  result.welded_points = PMP::merge_duplicate_points_in_polygon_soup(w.cgal_points, polys);
+  w.x.resize(w.cgal_points.size());
+  for (std::size_t v = 0; v < w.x.size(); ++v)
+    w.x[v] = Eigen::Vector3d(w.cgal_points[v].x(), w.cgal_points[v].y(), w.cgal_points[v].z());
+
+  triangulate(polys, options, w, report);
+  remove_duplicate_faces(w, report);
+  check_manifold(w, report);
+  if (report.has_rejections()) return result;
+  if (!orient_consistently(w, report)) return result;
+  orient_components(w, report);
+  build_mesh(soup, w, report, result.mesh);
+
+  if (w.tris.empty()) {
+    MeshProblem p;
+    p.kind = "no_faces";
+    p.element_type = "face";
+    p.message = "the mesh has no usable faces";
+    p.action = ProblemAction::rejected;
+    report.problems.push_back(std::move(p));
+    return result;
+  }
+  if (options.check_self_intersections) check_self_intersections(w, result);
   return result;
 }
 
