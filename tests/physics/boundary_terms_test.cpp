@@ -1,12 +1,11 @@
-// FD and value checks of the rim terms: line tension, traction, position and slope penalty.
+// FD and value checks of the rim terms: position and slope penalty.
 #include <gtest/gtest.h>
 
 #include <memory>
 
-#include "memshell/physics/line_tension.h"
 #include "memshell/physics/position_penalty.h"
 #include "memshell/physics/slope_penalty.h"
-#include "memshell/physics/traction.h"
+#include "rim_length.h"
 #include "synthetic_element.h"
 
 namespace memshell::physics {
@@ -22,32 +21,6 @@ Eigen::Matrix<double, 12, 3> plane(const Eigen::Vector3d& a1, const Eigen::Vecto
   C.row(1) = a1.transpose();
   C.row(2) = a2.transpose();
   return C;
-}
-
-TEST(LineTensionTerm, DerivativesAndLength) {
-  const auto err = worst_fd("line_tension", [] { return std::make_unique<LineTensionTerm>(2.5); }, true, 41);
-  MEMSHELL_EXPECT_FD_OK(err);
-  std::mt19937 rng(42);
-  const auto el = testing::make_element(rng, true);
-  const Eigen::MatrixX3d x = el.points(plane({3, 4, 0}, {0, 1, 0}));  // edge of length 5
-  EXPECT_NEAR(LineTensionTerm(2.0).energy(ElementState{el.basis, x, x, 0}), 10.0, 1e-12);
-  EXPECT_EQ(LineTensionTerm(2.0).domain(), Domain::boundary);
-}
-
-TEST(TractionTerm, DerivativesAndWork) {
-  const auto err = worst_fd("traction",
-                            [] { return std::make_unique<TractionTerm>(Eigen::Vector3d(0.1, -0.2, 0.3)); },
-                            true, 43);
-  MEMSHELL_EXPECT_FD_OK(err);
-  // translating the rim by u changes the energy by -f . u * (reference length)
-  std::mt19937 rng(44);
-  const auto el = testing::make_element(rng, true);
-  const Eigen::MatrixX3d X = el.points(plane({2, 0, 0}, {0, 1, 0}));
-  const Eigen::RowVector3d u(0.5, 1.0, -1.0);
-  const Eigen::MatrixX3d x = X.rowwise() + u;
-  const TractionTerm t(Eigen::Vector3d(0.1, -0.2, 0.3));
-  EXPECT_NEAR(t.energy(ElementState{el.basis, x, X, 0}) - t.energy(ElementState{el.basis, X, X, 0}),
-              -(0.05 - 0.2 - 0.3) * 2.0, 1e-12);
 }
 
 TEST(PositionPenaltyTerm, DerivativesOnRimAndSurface) {
@@ -79,7 +52,7 @@ TEST(PositionPenaltyTerm, ZeroAtTargetAndMaskedComponentsFree) {
   // sliding in x, y costs nothing; lifting by dz costs k/2 dz^2 * length
   const Eigen::MatrixX3d slid = X.rowwise() + Eigen::RowVector3d(0.3, -0.2, 0.0);
   EXPECT_NEAR(pin.energy(ElementState{el.basis, slid, X, 0}), 0.0, 1e-20);
-  const double length = LineTensionTerm(1.0).energy(ElementState{el.basis, X, X, 0});
+  const double length = testing::RimLength().energy(ElementState{el.basis, X, X, 0});
   const Eigen::MatrixX3d lifted = X.rowwise() + Eigen::RowVector3d(0, 0, 0.1);
   EXPECT_NEAR(pin.energy(ElementState{el.basis, lifted, X, 0}), 0.5 * 50 * 0.01 * length, 1e-12);
   pin.set_offset(Eigen::Vector3d(0, 0, 0.1));  // displacement control
@@ -174,7 +147,7 @@ TEST(SlopePenaltyTerm, UzawaUpdateAddsPenaltyTimesEdgeMismatch) {
   const double phi = 0.3, k = 7.0;
   const Eigen::MatrixX3d x = el.points(plane({1, 0, 0}, {0, 1, -std::tan(phi)}));
   const ElementState s{el.basis, x, x, 1};
-  const double length = LineTensionTerm(1.0).energy(s);
+  const double length = testing::RimLength().energy(s);
   SlopePenaltyTerm t(k, SlopeTarget::angle, Eigen::Vector3d::UnitZ(), 0.0);
   EXPECT_THROW(t.update_multipliers(s), Error);
   const double plain = t.energy(s);

@@ -11,10 +11,10 @@
 #include "memshell/physics/area.h"
 #include "memshell/physics/bending.h"
 #include "memshell/physics/gaussian.h"
-#include "memshell/physics/line_tension.h"
 #include "memshell/physics/position_penalty.h"
 #include "memshell/physics/slope_penalty.h"
 #include "memshell/physics/volume.h"
+#include "rim_length.h"
 #include "synthetic_element.h"
 
 namespace memshell::physics {
@@ -120,7 +120,7 @@ TEST(LoopSurfaceTerms, DiskRimTerms) {
   ASSERT_FALSE(s.closed());
   const auto& rim = s.boundary_edges();
   ASSERT_FALSE(rim.empty());
-  const double L = total(LineTensionTerm(1.0), s, rim);
+  const double L = total(testing::RimLength(), s, rim);
   std::printf("disk R = %g: rim length / 2piR = %.6f over %zu edges\n", R, L / (2 * pi * R), rim.size());
   EXPECT_NEAR(L / (2 * pi * R), 1.0, 0.02);
   // a flat disk with n = e satisfies the phi = 0 slope condition exactly
@@ -128,7 +128,7 @@ TEST(LoopSurfaceTerms, DiskRimTerms) {
               0.0, 1e-20);
   std::mt19937 rng(82);
   std::uniform_real_distribution<double> u(-1, 1);
-  const LineTensionTerm lt(0.7);
+  const testing::RimLength lt;
   const SlopePenaltyTerm sp(10.0, SlopeTarget::angle, Eigen::Vector3d::UnitZ(), 0.3);
   const SlopePenaltyTerm clamp(10.0, SlopeTarget::reference_normal);
   const PositionPenaltyTerm pin(QuadratureField(100.0), Domain::boundary);
