@@ -69,25 +69,33 @@ std::optional<scene::Checkpoint> Checkpointer::read(const fs::path& resume_dir) 
   return resume;
 }
 
+namespace {
+/// A multiplier field's values for the checkpoint (empty where the scene has none).
+std::vector<double> values_of(const scene::AugmentedField* field) {
+  return field ? field->values() : std::vector<double>{};
+}
+}  // namespace
+
 void Checkpointer::restore(scene::Scene& scene, const scene::Checkpoint& checkpoint,
                            const fs::path& file) {
   const auto controls = static_cast<Eigen::Index>(scene.surface().control_count());
-  const std::size_t local_area_points = scene.local_multiplier_values().size();
+  const std::size_t local_area_points = values_of(scene.local_area_field()).size();
   if (checkpoint.state.x.rows() != controls ||
       checkpoint.state.multipliers.size() != scene.assembler().constraint_count() ||
       checkpoint.local_area_multipliers.size() != local_area_points ||
-      checkpoint.rim_multipliers.size() != scene.rim_multiplier_values().size())
+      checkpoint.rim_multipliers.size() != values_of(scene.rim_field()).size())
     throw InputError("checkpoint state does not fit the scene of this case", file.string(),
                      "--resume");
   // Local area and augmented rims: continue with the converged multiplier fields.
-  if (local_area_points > 0) scene.set_local_multiplier_values(checkpoint.local_area_multipliers);
-  if (scene.has_rim_multipliers()) scene.set_rim_multiplier_values(checkpoint.rim_multipliers);
+  if (local_area_points > 0)
+    scene.local_area_field()->set_values(checkpoint.local_area_multipliers);
+  if (scene.has_rim_multipliers()) scene.rim_field()->set_values(checkpoint.rim_multipliers);
 }
 
 void Checkpointer::write(std::size_t next_step, const assembly::State& state,
                          const output::RunSummary& summary, const scene::Scene& scene) const {
   write(scene::Checkpoint{case_text_, next_step, state, summary.steps, summary.critical_points,
-                          scene.local_multiplier_values(), scene.rim_multiplier_values()});
+                          values_of(scene.local_area_field()), values_of(scene.rim_field())});
 }
 
 void Checkpointer::write(const scene::Checkpoint& checkpoint) const {

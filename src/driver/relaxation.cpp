@@ -89,18 +89,19 @@ void Relaxation::apply(const Pass& now, StepState& st, RelaxationReport& r,
     return lambda;
   };
   if (now.area) {
-    st.area_before = scene_.local_multiplier_values();
-    scene_.update_local_area(s);
+    st.area_before = scene_.local_area_field()->values();
+    scene_.local_area_field()->update(s);
     if (st.damping < 1.0)
-      scene_.set_local_multiplier_values(damp(st.area_before, scene_.local_multiplier_values()));
+      scene_.local_area_field()->set_values(
+          damp(st.area_before, scene_.local_area_field()->values()));
     ++r.area_updates;
   }
   if (now.rims) {
-    st.rims_before = scene_.rim_multipliers();
-    const std::vector<double> before = scene_.rim_multiplier_values();
-    scene_.update_rim_multipliers(s);
+    st.rims_before = scene_.rim_field()->fields();
+    const std::vector<double> before = scene_.rim_field()->values();
+    scene_.rim_field()->update(s);
     if (st.damping < 1.0)
-      scene_.set_rim_multiplier_values(damp(before, scene_.rim_multiplier_values()));
+      scene_.rim_field()->set_values(damp(before, scene_.rim_field()->values()));
     ++r.rim_updates;
   }
   st.just_failed = false;
@@ -117,11 +118,11 @@ void Relaxation::undo(const Pass& now, StepState& st, RelaxationReport& r, assem
     st.stabilisation_blocked = true;
   }
   if (now.area) {
-    scene_.set_local_multiplier_values(st.area_before);
+    scene_.local_area_field()->set_values(st.area_before);
     --r.area_updates;
   }
   if (now.rims) {
-    scene_.set_rim_multipliers(st.rims_before);
+    scene_.rim_field()->set_fields(st.rims_before);
     --r.rim_updates;
   }
   if (now.area || now.rims) st.damping *= 0.5;
@@ -131,17 +132,17 @@ void Relaxation::undo(const Pass& now, StepState& st, RelaxationReport& r, assem
 void Relaxation::measure(std::size_t step, RelaxationReport& r, const assembly::State& s) const {
   const double i = static_cast<double>(step);
   if (scene_.has_local_area()) {
-    r.area_error = scene_.local_area_error(s);
+    r.area_error = scene_.local_area_field()->error(s);
     log_.debug(fmt("step %.0f: Uzawa update %.0f, max |J - 1| = %.3e, ", i, r.area_updates,
                    r.area_error) +
-               fmt("mean multiplier %.6g pN/nm", scene_.mean_local_multiplier()));
+               fmt("mean multiplier %.6g pN/nm", scene_.local_area_field()->mean()));
   }
   if (scene_.has_rim_multipliers()) {
-    r.rim_error = scene_.rim_condition_error(s);
+    r.rim_error = scene_.rim_field()->condition_error(s);
     log_.debug(fmt("step %.0f: rim multiplier update %.0f, max |<s>| = %.3e, ", i,
                    r.rim_updates, r.rim_error.slope) +
                fmt("max |<x - x*>| = %.3e nm, max |l_slope| = %.4g pN", r.rim_error.position,
-                   scene_.max_slope_multiplier()));
+                   scene_.rim_field()->max_slope_multiplier()));
   }
 }
 
@@ -155,7 +156,7 @@ void Relaxation::finish(std::size_t step, const StepState& st, RelaxationReport&
                       " passes (raise material.stabilisation.passes)");
   }
   if (scene_.has_local_area()) {
-    r.area_error = scene_.local_area_error(s);
+    r.area_error = scene_.local_area_field()->error(s);
     if (r.area_error > limits_.area_tolerance) {
       r.relaxed = false;
       r.notes.push_back(at + "local area J = 1 not reached after " +
@@ -167,7 +168,7 @@ void Relaxation::finish(std::size_t step, const StepState& st, RelaxationReport&
     }
   }
   if (scene_.has_rim_multipliers()) {
-    r.rim_error = scene_.rim_condition_error(s);
+    r.rim_error = scene_.rim_field()->condition_error(s);
     if (!r.rim_error.met) {
       r.relaxed = false;
       r.notes.push_back(
@@ -184,8 +185,8 @@ RelaxationReport Relaxation::relax(std::size_t step, assembly::State& state,
                                    const solver::RelaxationPasses& passes) {
   RelaxationReport r;
   StepState st;
-  if (scene_.has_local_area()) r.area_error = scene_.local_area_error(state);
-  if (scene_.has_rim_multipliers()) r.rim_error = scene_.rim_condition_error(state);
+  if (scene_.has_local_area()) r.area_error = scene_.local_area_field()->error(state);
+  if (scene_.has_rim_multipliers()) r.rim_error = scene_.rim_field()->condition_error(state);
   const int cap = max_passes();
   if (cap <= 0) return r;
   for (int pass = 0;; ++pass) {

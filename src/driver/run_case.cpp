@@ -130,7 +130,7 @@ void log_step(const Log& log, const scene::Scene& scene, const output::StepRecor
                                : std::string()) +
            (scene.has_local_area()
                 ? fmt("  (%.0f Uzawa updates, max |J - 1| %.2e, tension %.4g pN/nm)",
-                      r.area_updates, r.area_error, scene.mean_local_multiplier())
+                      r.area_updates, r.area_error, scene.local_area_field()->mean())
                 : std::string()) +
            (rec.min_eigenvalue
                 ? fmt("  min eigenvalue %.3e (%.2f s)", *rec.min_eigenvalue, eigen_seconds)

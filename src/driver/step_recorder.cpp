@@ -46,16 +46,17 @@ output::StepRecord record_step(scene::Scene& scene, const model::Case& c,
   const RelaxationReport& r = step.relaxation;
   if (scene.has_local_area()) {
     rec.measures.emplace_back("local_area_error", r.area_error);
-    rec.measures.emplace_back("local_area_tension", scene.mean_local_multiplier());
-    rec.measures.emplace_back("local_area_tension_spread", scene.local_multiplier_spread());
-    rec.measures.emplace_back("local_area_tension_rms", scene.local_multiplier_rms_deviation());
+    rec.measures.emplace_back("local_area_tension", scene.local_area_field()->mean());
+    rec.measures.emplace_back("local_area_tension_spread", scene.local_area_field()->spread());
+    rec.measures.emplace_back("local_area_tension_rms", scene.local_area_field()->rms_deviation());
     rec.measures.emplace_back("local_area_updates", static_cast<double>(r.area_updates));
   }
   if (scene.has_rim_multipliers()) {
     rec.measures.emplace_back("rim_slope_error", r.rim_error.slope);
     rec.measures.emplace_back("rim_position_error", r.rim_error.position);
     rec.measures.emplace_back("rim_slope_error_pointwise", r.rim_error.slope_pointwise);
-    rec.measures.emplace_back("rim_slope_multiplier_max", scene.max_slope_multiplier());
+    rec.measures.emplace_back("rim_slope_multiplier_max",
+                              scene.rim_field()->max_slope_multiplier());
     rec.measures.emplace_back("rim_multiplier_updates", static_cast<double>(r.rim_updates));
   }
   return rec;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "memshell/assembly/gather_controls.h"
 #include "memshell/core/error.h"
 #include "memshell/discretisation/surface_integrals.h"
 #include "memshell/mesh/connectivity.h"
@@ -98,8 +97,19 @@ Scene::Scene(const Case& c, const mesh::TriangleMesh& input, const std::vector<C
       terms_.bindings(), fixed_, constraints_,
       local_area_.patches ? local_area_.patches->assembly_items()
                           : std::vector<discretisation::ElementBasis>{});
+  if (local_area_.pointwise || local_area_.weak)
+    local_area_field_ = std::make_unique<LocalAreaField>(local_area_, qp_, *assembler_);
+  if (!rim_terms_.augmented.empty())
+    rim_field_ = std::make_unique<RimField>(rim_terms_.augmented, h_, *assembler_);
   current_case_ = c;
   apply_case(c);
+}
+
+std::vector<AugmentedField*> Scene::augmented_fields() {
+  std::vector<AugmentedField*> f;
+  if (local_area_field_) f.push_back(local_area_field_.get());
+  if (rim_field_) f.push_back(rim_field_.get());
+  return f;
 }
 
 void Scene::build_surface(const Case& c, const Log& log) {
@@ -261,269 +271,6 @@ void Scene::set_reference_configuration(const Eigen::MatrixX3d& x) {
     stabilisation_.shear->set_previous_configuration(x);
   if (stabilisation_.projection)
     stabilisation_.projection->set_base(x, control_mesh_normals(surface_->control_mesh(), x));
-}
-
-namespace {
-// Calls f(element index, ElementState) for every surface element at state s.
-template <class F>
-void for_each_surface_element(const assembly::Assembler& A, const assembly::State& s, F&& f) {
-  const auto& elems = A.surface_elements();
-  Eigen::MatrixX3d x, X;
-  for (std::size_t ei = 0; ei < elems.size(); ++ei) {
-    const auto& e = elems[ei];
-    assembly::gather_controls(e, s, x, X);
-    f(static_cast<int>(ei), physics::ElementState{e, x, X, static_cast<int>(ei)});
-  }
-}
-}  // namespace
-
-double Scene::local_area_modulus() const {
-  return local_area_.pointwise ? local_area_.pointwise->modulus()
-         : local_area_.weak    ? local_area_.weak->modulus()
-                               : 0.0;
-}
-
-namespace {
-// Calls f(patch index, ElementState) for every node patch of the weak local area term.
-template <class F>
-void for_each_node_patch(const assembly::Assembler& A, const assembly::State& s, F&& f) {
-  const auto& items = A.node_patches();
-  Eigen::MatrixX3d x, X;
-  for (std::size_t a = 0; a < items.size(); ++a) {
-    assembly::gather_controls(items[a], s, x, X);
-    f(static_cast<int>(a), physics::ElementState{items[a], x, X, static_cast<int>(a)});
-  }
-}
-}  // namespace
-
-namespace {
-// Calls f(edge index, ElementState) for the given boundary edges at state s.
-template <class F>
-void for_each_boundary_edge(const assembly::Assembler& A, const assembly::State& s,
-                            const std::vector<int>& edges, F&& f) {
-  const auto& elems = A.boundary_elements();
-  Eigen::MatrixX3d x, X;
-  for (int ei : edges) {
-    const auto& e = elems[static_cast<std::size_t>(ei)];
-    assembly::gather_controls(e, s, x, X);
-    f(ei, physics::ElementState{e, x, X, ei});
-  }
-}
-}  // namespace
-
-Scene::RimConditionError Scene::rim_condition_error(const assembly::State& s) const {
-  RimConditionError r;
-  for (const auto& a : rim_terms_.augmented) {
-    double slope = 0.0, position = 0.0;
-    for_each_boundary_edge(*assembler_, s, a.edges, [&](int, const physics::ElementState& es) {
-      if (a.slope) {
-        slope = std::max(slope, std::abs(a.slope->edge_mismatch(es)));
-        r.slope_pointwise = std::max(r.slope_pointwise, a.slope->point_mismatch(es));
-      }
-      if (a.position) position = std::max(position, a.position->condition_error(es));
-    });
-    r.slope = std::max(r.slope, slope);
-    r.position = std::max(r.position, position);
-    r.met = r.met && slope <= a.tolerance && position <= a.tolerance * h_;
-  }
-  return r;
-}
-
-void Scene::update_rim_multipliers(const assembly::State& s) {
-  for (auto& a : rim_terms_.augmented)
-    for_each_boundary_edge(*assembler_, s, a.edges, [&](int, const physics::ElementState& es) {
-      if (a.slope) a.slope->update_multipliers(es);
-      if (a.position) a.position->update_multipliers(es);
-    });
-}
-
-std::vector<physics::QuadratureField> Scene::rim_multipliers() const {
-  std::vector<physics::QuadratureField> l;
-  for (const auto& a : rim_terms_.augmented) {
-    l.push_back(a.position ? a.position->multipliers() : physics::QuadratureField(0.0));
-    l.push_back(a.slope ? a.slope->multipliers() : physics::QuadratureField(0.0));
-  }
-  return l;
-}
-
-void Scene::set_rim_multipliers(const std::vector<physics::QuadratureField>& l) {
-  if (l.size() != 2 * rim_terms_.augmented.size())
-    throw Error("rim multipliers: " + std::to_string(l.size()) + " fields for " +
-                std::to_string(rim_terms_.augmented.size()) + " augmented rims");
-  for (std::size_t i = 0; i < rim_terms_.augmented.size(); ++i) {
-    if (rim_terms_.augmented[i].position)
-      rim_terms_.augmented[i].position->set_multipliers(l[2 * i]);
-    if (rim_terms_.augmented[i].slope) rim_terms_.augmented[i].slope->set_multipliers(l[2 * i + 1]);
-  }
-}
-
-std::vector<double> Scene::rim_multiplier_values() const {
-  std::vector<double> v;
-  for (const auto& f : rim_multipliers())
-    for (int e = 0; e < f.element_count(); ++e)
-      for (int q = 0; q < f.point_count(e); ++q) v.push_back(f(e, q));
-  return v;
-}
-
-void Scene::set_rim_multiplier_values(const std::vector<double>& values) {
-  std::vector<physics::QuadratureField> l = rim_multipliers();
-  std::size_t k = 0;
-  for (auto& f : l)
-    for (int e = 0; e < f.element_count(); ++e)
-      for (int q = 0; q < f.point_count(e); ++q) {
-        if (k >= values.size()) break;
-        f.at(e, q) = values[k++];
-      }
-  const std::size_t expected = rim_multiplier_values().size();
-  if (values.size() != expected)
-    throw Error("rim multipliers: " + std::to_string(values.size()) + " values for " +
-                std::to_string(expected) + " rim quadrature values");
-  set_rim_multipliers(l);
-}
-
-double Scene::max_slope_multiplier() const {
-  double m = 0.0;
-  for (const auto& a : rim_terms_.augmented) {
-    if (!a.slope) continue;
-    const auto& l = a.slope->multipliers();
-    for (int e : a.edges)
-      for (int q = 0; q < l.point_count(e); ++q) m = std::max(m, std::abs(l(e, q)));
-  }
-  return m;
-}
-
-double Scene::local_area_error(const assembly::State& s) const {
-  double worst = 0.0;
-  if (local_area_.weak) {
-    for_each_node_patch(*assembler_, s, [&](int, const physics::ElementState& es) {
-      double g = 0.0, m = 0.0;
-      local_area_.weak->constraint(es, g, m, nullptr, nullptr);
-      worst = std::max(worst, std::abs(g) / m);
-    });
-    return worst;
-  }
-  if (!local_area_.pointwise) return 0.0;
-  Eigen::VectorXd J;
-  for_each_surface_element(*assembler_, s, [&](int, const physics::ElementState& es) {
-    physics::LocalAreaTerm::area_ratios(es, J);
-    worst = std::max(worst, (J.array() - 1.0).abs().maxCoeff());
-  });
-  return worst;
-}
-
-double Scene::update_local_area(const assembly::State& s) {
-  double worst = 0.0;
-  if (local_area_.weak) {
-    for_each_node_patch(*assembler_, s, [&](int, const physics::ElementState& es) {
-      worst = std::max(worst, local_area_.weak->update_multiplier(es));
-    });
-    return worst;
-  }
-  if (!local_area_.pointwise) return 0.0;
-  for_each_surface_element(*assembler_, s, [&](int, const physics::ElementState& es) {
-    worst = std::max(worst, local_area_.pointwise->update_multipliers(es));
-  });
-  return worst;
-}
-
-namespace {
-// The multiplier values and their reference-area weights (quadrature points w dA, or the
-// lumped node masses m_a of the weak form).
-void multiplier_samples(const physics::LocalAreaTerm* pointwise,
-                        const physics::WeakLocalAreaTerm* weak, const std::vector<int>& qp_counts,
-                        const std::vector<double>& qp_area, const std::vector<double>& node_mass,
-                        std::vector<double>& value, std::vector<double>& weight) {
-  value.clear();
-  weight.clear();
-  if (weak) {
-    value.assign(weak->multipliers().data(),
-                 weak->multipliers().data() + weak->multipliers().size());
-    weight = node_mass;
-    return;
-  }
-  if (!pointwise) return;
-  std::size_t k = 0;
-  for (std::size_t e = 0; e < qp_counts.size(); ++e)
-    for (int q = 0; q < qp_counts[e]; ++q, ++k) {
-      value.push_back(pointwise->multipliers()(static_cast<int>(e), q));
-      weight.push_back(qp_area[k]);
-    }
-}
-}  // namespace
-
-double Scene::mean_local_multiplier() const {
-  std::vector<double> v, w;
-  multiplier_samples(local_area_.pointwise, local_area_.weak, qp_.counts, qp_.area,
-                     local_area_.node_mass, v, w);
-  double sum = 0.0, area = 0.0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    sum += w[k] * v[k];
-    area += w[k];
-  }
-  return area > 0.0 ? sum / area : 0.0;
-}
-
-double Scene::local_multiplier_spread() const {
-  std::vector<double> v, w;
-  multiplier_samples(local_area_.pointwise, local_area_.weak, qp_.counts, qp_.area,
-                     local_area_.node_mass, v, w);
-  if (v.empty()) return 0.0;
-  return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
-}
-
-double Scene::local_multiplier_rms_deviation() const {
-  std::vector<double> v, w;
-  multiplier_samples(local_area_.pointwise, local_area_.weak, qp_.counts, qp_.area,
-                     local_area_.node_mass, v, w);
-  const double mean = mean_local_multiplier();
-  double sum = 0.0, area = 0.0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    sum += w[k] * (v[k] - mean) * (v[k] - mean);
-    area += w[k];
-  }
-  return area > 0.0 ? std::sqrt(sum / area) : 0.0;
-}
-
-const physics::QuadratureField& Scene::local_multipliers() const {
-  if (!local_area_.pointwise) throw Error("the scene has no pointwise local area term");
-  return local_area_.pointwise->multipliers();
-}
-
-void Scene::set_local_multipliers(const physics::QuadratureField& lambda) {
-  if (!local_area_.pointwise) throw Error("the scene has no pointwise local area term");
-  bool fits = lambda.element_count() == static_cast<int>(qp_.counts.size());
-  for (std::size_t e = 0; fits && e < qp_.counts.size(); ++e)
-    fits = lambda.point_count(static_cast<int>(e)) == qp_.counts[e];
-  if (!fits)
-    throw Error("local area multipliers: the field does not fit the surface's " +
-                std::to_string(qp_.counts.size()) + " elements and their quadrature points");
-  local_area_.pointwise->multipliers() = lambda;
-}
-
-std::vector<double> Scene::local_multiplier_values() const {
-  std::vector<double> v, w;
-  multiplier_samples(local_area_.pointwise, local_area_.weak, qp_.counts, qp_.area,
-                     local_area_.node_mass, v, w);
-  return v;
-}
-
-void Scene::set_local_multiplier_values(const std::vector<double>& values) {
-  if (!has_local_area()) throw Error("the scene has no local area term");
-  if (local_area_.weak) {
-    if (values.size() != static_cast<std::size_t>(local_area_.weak->multipliers().size()))
-      throw Error("local area multipliers: " + std::to_string(values.size()) + " values for " +
-                  std::to_string(local_area_.weak->multipliers().size()) + " nodes");
-    for (std::size_t a = 0; a < values.size(); ++a)
-      local_area_.weak->multipliers()[static_cast<Eigen::Index>(a)] = values[a];
-    return;
-  }
-  if (values.size() != qp_.area.size())
-    throw Error("local area multipliers: " + std::to_string(values.size()) + " values for " +
-                std::to_string(qp_.area.size()) + " quadrature points");
-  std::size_t k = 0;
-  for (std::size_t e = 0; e < qp_.counts.size(); ++e)
-    for (int q = 0; q < qp_.counts[e]; ++q)
-      local_area_.pointwise->multipliers().at(static_cast<int>(e), q) = values[k++];
 }
 
 }  // namespace memshell::scene

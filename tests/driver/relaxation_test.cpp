@@ -45,7 +45,7 @@ struct Vesicle {
 
 TEST(Relaxation, UzawaPassesMeetTheAreaTolerance) {
   Vesicle v;
-  const double before = v.scene.local_area_error(v.state);
+  const double before = v.scene.local_area_field()->error(v.state);
   ASSERT_GT(before, v.limits.area_tolerance) << "nothing to relax: the test needs a pass";
   v.limits.stabilisation_passes = 0;  // the multiplier passes alone
   Relaxation relaxation(v.scene, v.limits, Log(), StopToken());
@@ -53,21 +53,21 @@ TEST(Relaxation, UzawaPassesMeetTheAreaTolerance) {
   const RelaxationReport r = relaxation.relax(0, v.state, Relaxation::fixed_parameter(v.newton));
   EXPECT_TRUE(r.relaxed) << (r.notes.empty() ? "" : r.notes.front());
   EXPECT_LE(r.area_error, v.limits.area_tolerance);
-  EXPECT_EQ(r.area_error, v.scene.local_area_error(v.state));
+  EXPECT_EQ(r.area_error, v.scene.local_area_field()->error(v.state));
   EXPECT_GT(r.area_updates, 0);
   EXPECT_LE(r.area_updates, v.limits.multiplier_updates);
   EXPECT_EQ(r.rereferences, 0);
   EXPECT_EQ(r.passes, r.area_updates) << "one update per pass";
   ASSERT_TRUE(r.last.has_value());
   EXPECT_TRUE(r.last->converged());
-  EXPECT_GT(std::abs(v.scene.mean_local_multiplier()), 0.0);
+  EXPECT_GT(std::abs(v.scene.local_area_field()->mean()), 0.0);
 }
 
 TEST(Relaxation, AFailedPassIsUndoneAndRetriedWithHalfTheMultiplierStep) {
   Vesicle v;
-  ASSERT_GT(v.scene.local_area_error(v.state), v.limits.area_tolerance);
+  ASSERT_GT(v.scene.local_area_field()->error(v.state), v.limits.area_tolerance);
   const assembly::State start = v.state;
-  const std::vector<double> lambda0 = v.scene.local_multiplier_values();
+  const std::vector<double> lambda0 = v.scene.local_area_field()->values();
   Relaxation relaxation(v.scene, v.limits, Log(), StopToken());
   // The first pass re-references and updates; every re-solve fails (after moving the state,
   // as a diverging Newton would), the retries update only: record the
@@ -76,7 +76,7 @@ TEST(Relaxation, AFailedPassIsUndoneAndRetriedWithHalfTheMultiplierStep) {
   int restores = 0;
   solver::RelaxationPasses failing;
   failing.solve = [&](assembly::State& s) {
-    tried.push_back(v.scene.local_multiplier_values());
+    tried.push_back(v.scene.local_area_field()->values());
     s.x.array() += 1.0;
     solver::PassSolve out;
     out.result.message = "diverged";
@@ -97,7 +97,7 @@ TEST(Relaxation, AFailedPassIsUndoneAndRetriedWithHalfTheMultiplierStep) {
   // The point, its reference configuration and the multipliers are those before the passes.
   EXPECT_EQ((v.state.x - start.x).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ((v.state.X - start.X).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(v.scene.local_multiplier_values(), lambda0);
+  EXPECT_EQ(v.scene.local_area_field()->values(), lambda0);
   // Each retry takes half the step of the one before: lambda_k - lambda_0 = 2^-k (full step).
   double full = 0.0;
   std::size_t q_max = 0;

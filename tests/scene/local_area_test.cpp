@@ -63,10 +63,10 @@ TEST(LocalArea, SceneBuildsTheTermAndKeepsTheReference) {
                                       "volume_constraint"}));
   // Default K_a = 1e4 kB / h^2.
   const double h = scene.edge_length();
-  EXPECT_NEAR(scene.local_area_modulus(), 1e4 * 20.0 / (h * h), 1e-8);
+  EXPECT_NEAR(scene.local_area_field()->modulus(), 1e4 * 20.0 / (h * h), 1e-8);
   const auto s = scene.initial_state();
-  EXPECT_LT(scene.local_area_error(s), 1e-12);
-  EXPECT_EQ(scene.mean_local_multiplier(), 0.0);
+  EXPECT_LT(scene.local_area_field()->error(s), 1e-12);
+  EXPECT_EQ(scene.local_area_field()->mean(), 0.0);
 }
 
 TEST(LocalArea, EllipsoidRelaxesAtFixedLocalAreaAndVolume) {
@@ -264,8 +264,8 @@ TEST(LocalArea, ResumedRunContinuesWithTheConvergedMultipliers) {
   ASSERT_FALSE(cp.local_area_multipliers.empty());
   {
     Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
-    scene.set_local_multiplier_values(cp.local_area_multipliers);
-    EXPECT_NEAR(scene.mean_local_multiplier(),
+    scene.local_area_field()->set_values(cp.local_area_multipliers);
+    EXPECT_NEAR(scene.local_area_field()->mean(),
                 measure(ref.summary.steps[0], "local_area_tension"), 1e-12);
   }
 
@@ -324,17 +324,17 @@ TEST(LocalArea, WeakSceneHasOneMultiplierPerNode) {
   const LoadedCase lc = load_case_from_string(text, "weak.toml");
   Scene scene(lc.model, build_case_mesh(lc.model, Log()), {lc.model}, Log());
   ASSERT_TRUE(scene.has_weak_local_area());
-  EXPECT_EQ(scene.local_multiplier_values().size(), 162u);  // control points of level 2
+  EXPECT_EQ(scene.local_area_field()->values().size(), 162u);  // control points of level 2
   EXPECT_EQ(scene.assembler().node_patches().size(), 162u);
   double M = 0.0;
-  for (double m : scene.local_area_masses()) M += m;
+  for (double m : scene.local_area_field()->masses()) M += m;
   EXPECT_NEAR(M / scene.initial_area(), 1.0, 1e-12);
-  EXPECT_LT(scene.local_area_error(scene.initial_state()), 1e-14);
+  EXPECT_LT(scene.local_area_field()->error(scene.initial_state()), 1e-14);
   std::vector<double> lambda(162, 0.0);
   lambda[3] = 1.0;
-  scene.set_local_multiplier_values(lambda);
-  EXPECT_NEAR(scene.mean_local_multiplier(), scene.local_area_masses()[3] / M, 1e-15);
-  EXPECT_THROW(scene.set_local_multiplier_values(std::vector<double>(5, 0.0)), Error);
+  scene.local_area_field()->set_values(lambda);
+  EXPECT_NEAR(scene.local_area_field()->mean(), scene.local_area_field()->masses()[3] / M, 1e-15);
+  EXPECT_THROW(scene.local_area_field()->set_values(std::vector<double>(5, 0.0)), Error);
 }
 
 }  // namespace

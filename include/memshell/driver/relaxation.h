@@ -11,7 +11,7 @@
 //    area field, lambda <- lambda + K_a (J - 1), until max |J - 1| <= area_tolerance (the weak
 //    form takes at least one update per step: its penalty alone can meet the tolerance while
 //    lambda_a, the reported local tension, is still 0), and the augmented rims'
-//    multipliers until their conditions are met (Scene::update_rim_multipliers); at most
+//    multipliers until their conditions are met (RimField::update); at most
 //    `multiplier_updates` each.
 // All pending changes go into the same pass; at most max(stabilisation_passes,
 // multiplier_updates) passes per step, failed ones included.

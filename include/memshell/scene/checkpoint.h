@@ -22,7 +22,7 @@
 //   vector local_area_multipliers (u64 n, n doubles: the local-area multiplier field at the
 //                               surface quadrature points, flat; n = 0 without local area),
 //   vector rim_multipliers      (u64 n, n doubles: the augmented rims' multiplier fields,
-//                               Scene::rim_multiplier_values; n = 0 without them),
+//                               RimField::values; n = 0 without them),
 // and last a u32 CRC-32 (IEEE 802.3, as zlib's crc32) of every byte before it.
 // Only version 5 is read (earlier versions had no checksum). A file whose size differs from
 // the header's (checked before the body is read), whose checksum does not match, which is
@@ -49,10 +49,10 @@ struct Checkpoint {
   std::vector<output::StepRecord> records; ///< the steps written so far (summary.json)
   std::vector<output::CriticalPointRecord> critical_points;  ///< found so far
   /// constraints.area = "local": the multiplier field (pN/nm) at the surface quadrature
-  /// points, flat (Scene::local_multiplier_values); empty otherwise.
+  /// points, flat (LocalAreaField::values); empty otherwise.
   std::vector<double> local_area_multipliers;
   /// boundary.N.enforcement = "augmented": the rim multipliers, flat
-  /// (Scene::rim_multiplier_values); empty otherwise.
+  /// (RimField::values); empty otherwise.
   std::vector<double> rim_multipliers;
 };
 

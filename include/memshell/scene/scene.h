@@ -47,7 +47,7 @@
 //  * Local area incompressibility (constraints.area = "local"): LocalAreaTerm on every
 //    surface element, int [lambda (J - 1) + K_a/2 (J - 1)^2] dA with a per-quadrature-point
 //    multiplier field lambda (pN/nm, the local tension) that a run's relaxation passes
-//    update between Newton solves (Uzawa, update_local_area) until
+//    update between Newton solves (Uzawa, LocalAreaField::update) until
 //    max |J - 1| <= constraints.area_tolerance.
 //    J is measured against the initial configuration: the dilational part above is then not
 //    added and the state is never re-referenced (the shear stabilisation keeps its own
@@ -81,8 +81,10 @@
 #include "memshell/physics/term.h"
 #include "memshell/scene/case.h"
 #include "memshell/scene/load_terms.h"
+#include "memshell/scene/local_area_field.h"
 #include "memshell/scene/local_area_terms.h"
 #include "memshell/scene/membrane_terms.h"
+#include "memshell/scene/rim_field.h"
 #include "memshell/scene/rim_terms.h"
 #include "memshell/scene/scene_context.h"
 #include "memshell/scene/scene_parameters.h"
@@ -168,77 +170,24 @@ class Scene {
   /// True if State::X must be set to the converged x after each step (dilational part).
   bool rereferences_state() const { return rereference_state_; }
 
-  /// Local area incompressibility (constraints.area = "local"): the LocalAreaTerm on all
-  /// surface elements (local_area_form = "pointwise") or the WeakLocalAreaTerm on the node
-  /// patches ("weak": one multiplier per node, the fields below are per node and weighted
-  /// by the lumped masses m_a; the error is max |g_a| / m_a), J against the state's
-  /// reference X (the initial configuration; the state is then never re-referenced).
-  bool has_local_area() const { return local_area_.pointwise || local_area_.weak; }
+  /// The multiplier fields (augmented_field.h) that a run's relaxation passes update: the
+  /// local area's (constraints.area = "local", local_area_field.h) and the augmented rims'
+  /// (boundary.N.enforcement = "augmented", rim_field.h); nullptr / empty without them.
+  bool has_local_area() const { return local_area_field_ != nullptr; }
   /// The in-plane scheme: solver.update as given, or for "auto" the mesh gauge on a closed
   /// surface without local area under load stepping (the cases it is built and measured
   /// for: docs/solver.md "The mesh gauge") and the shear stabilisation elsewhere.
   model::SolverSettings::Update update() const { return update_; }
-  /// True for the weak form.
-  bool has_weak_local_area() const { return local_area_.weak != nullptr; }
-  /// Weak form: the node patches (nullptr otherwise).
-  const discretisation::NodePatches* local_area_patches() const {
-    return local_area_.patches.get();
-  }
-  /// Weak form: the lumped masses m_a = int N_a dA_ref (nm^2), per node.
-  const std::vector<double>& local_area_masses() const { return local_area_.node_mass; }
-  /// K_a of the local area term (pN/nm; 0 without one).
-  double local_area_modulus() const;
-  /// max |J - 1| over all surface quadrature points at state s (0 without local area).
-  double local_area_error(const assembly::State& s) const;
-  /// One Uzawa update lambda <- lambda + K_a (J - 1) at every surface quadrature point of
-  /// state s; returns max |J - 1| before the update (0 without local area).
-  double update_local_area(const assembly::State& s);
-  /// Reference-area-weighted mean of the multiplier field (pN/nm): the tension of the
-  /// incompressible membrane (sum over the surface of w dA lambda / A0).
-  double mean_local_multiplier() const;
-  /// Spread max - min of the multiplier field (pN/nm).
-  double local_multiplier_spread() const;
-  /// Root-mean-square deviation of the multiplier field from its mean (pN/nm),
-  /// sqrt(sum w dA (lambda - mean)^2 / A0) (0 without local area): unlike the spread, not
-  /// set by a single point.
-  double local_multiplier_rms_deviation() const;
-  /// The multiplier field (for rollback of a failed re-solve, checkpoints and tests);
-  /// set_local_multipliers throws memshell::Error if the field does not fit the surface's
-  /// quadrature points.
-  const physics::QuadratureField& local_multipliers() const;
-  void set_local_multipliers(const physics::QuadratureField& lambda);
-  /// The same as flat values, element after element (checkpoint.h); empty without local
-  /// area. set_local_multiplier_values throws memshell::Error on a size mismatch.
-  std::vector<double> local_multiplier_values() const;
-  void set_local_multiplier_values(const std::vector<double>& values);
-
-  /// Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): multipliers per rim
-  /// quadrature point on the position and slope penalties, fixed during a Newton solve.
-  bool has_rim_multipliers() const { return !rim_terms_.augmented.empty(); }
-  /// The rim conditions' mismatch at state s over the augmented rims' edges: max |<s>|
-  /// (slope, the edge mean of n . unit(tau x n*), ~ rad), max |<x_c - x*_c>| (position, nm),
-  /// both what the multipliers per edge drive to zero, and whether every augmented rim meets
-  /// its tolerance (position relative to h); slope_pointwise = max |n - n*| over the
-  /// quadrature points (information: it keeps the limit surface's interpolation error).
-  struct RimConditionError {
-    double slope = 0.0, position = 0.0, slope_pointwise = 0.0;
-    bool met = true;
-  };
-  RimConditionError rim_condition_error(const assembly::State& s) const;
-  /// One Uzawa update l <- l + k <mismatch> on every edge of the augmented rims.
-  void update_rim_multipliers(const assembly::State& s);
-  /// The multiplier fields of the augmented rims (position, slope per rim; for rollback of
-  /// a failed re-solve), and their restore (same scene).
-  std::vector<physics::QuadratureField> rim_multipliers() const;
-  void set_rim_multipliers(const std::vector<physics::QuadratureField>& l);
-  /// The same values, flat (fields in rim_multipliers() order, per element and point: the
-  /// checkpoint's record); empty without augmented rims. The set throws memshell::Error on a
-  /// size mismatch.
-  std::vector<double> rim_multiplier_values() const;
-  void set_rim_multiplier_values(const std::vector<double>& values);
-  /// Largest |l| of the slope multipliers (pN: the edge-mean part of the reaction moment per
-  /// unit rim length; the penalty carries the rest, so it depends on k).
-  double max_slope_multiplier() const;
+  /// The weak (per node) form of the local area constraint.
+  bool has_weak_local_area() const { return local_area_field_ && local_area_field_->weak(); }
+  LocalAreaField* local_area_field() { return local_area_field_.get(); }
+  const LocalAreaField* local_area_field() const { return local_area_field_.get(); }
+  bool has_rim_multipliers() const { return rim_field_ != nullptr; }
+  RimField* rim_field() { return rim_field_.get(); }
+  const RimField* rim_field() const { return rim_field_.get(); }
+  using RimConditionError = scene::RimConditionError;
+  /// Both, in that order (the ones the case has).
+  std::vector<AugmentedField*> augmented_fields();
 
   /// H0 (1/nm) of the last applied case's field (or constant) at reference points (output:
   /// display vertices), with the field's coordinate (coat_coordinate.h).
@@ -271,6 +220,8 @@ class Scene {
   LoadTerms load_terms_;
   FrameTension frame_tension_;
   LocalAreaTerms local_area_;
+  std::unique_ptr<LocalAreaField> local_area_field_;
+  std::unique_ptr<RimField> rim_field_;
   std::unique_ptr<physics::Term> area_quantity_, volume_quantity_;
 
   Eigen::MatrixX3d X0_;                   // initial control points
