@@ -99,6 +99,16 @@ memshell_stage_tests(driver driver memshell_driver unit)
 memshell_stage_tests(cli cli memshell_driver integration NEEDS_EXE
   VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp)
 
+# Functions under 120 lines and files under 600 in src/ (declarative key tables excepted:
+# the allow-list in the script); the scanner's own samples first, so the check can fail.
+find_program(MEMSHELL_PYTHON3_LENGTHS python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME function_lengths_scanner
+  COMMAND ${MEMSHELL_PYTHON3_LENGTHS} ${PROJECT_SOURCE_DIR}/tools/function-lengths --self-test)
+add_test(NAME function_lengths
+  COMMAND ${MEMSHELL_PYTHON3_LENGTHS} ${PROJECT_SOURCE_DIR}/tools/function-lengths
+          --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(function_lengths_scanner function_lengths PROPERTIES LABELS unit)
+
 # The one-way flow at compile time: probes built by ctest through the build tool, with the
 # include path of the stage they pretend to be part of. The downward include must compile
 # (so the probe itself is sound); the upward ones must fail for the missing header.
