@@ -47,7 +47,7 @@
 //  * Local area incompressibility (constraints.area = "local"): LocalAreaTerm on every
 //    surface element, int [lambda (J - 1) + K_a/2 (J - 1)^2] dA with a per-quadrature-point
 //    multiplier field lambda (pN/nm, the local tension) that a run's relaxation passes
-//    update between Newton solves (Uzawa, update_local_area) until
+//    update between Newton solves (Uzawa, LocalAreaField::update) until
 //    max |J - 1| <= constraints.area_tolerance.
 //    J is measured against the initial configuration: the dilational part above is then not
 //    added and the state is never re-referenced (the shear stabilisation keeps its own
@@ -77,10 +77,19 @@
 #include "memshell/discretisation/loop_surface.h"
 #include "memshell/discretisation/node_patches.h"
 #include "memshell/mesh/triangle_mesh.h"
-#include "memshell/physics/term.h"
 #include "memshell/physics/quadrature_field.h"
+#include "memshell/physics/term.h"
 #include "memshell/scene/case.h"
+#include "memshell/scene/load_terms.h"
+#include "memshell/scene/local_area_field.h"
+#include "memshell/scene/local_area_terms.h"
+#include "memshell/scene/membrane_terms.h"
+#include "memshell/scene/rim_field.h"
+#include "memshell/scene/rim_terms.h"
+#include "memshell/scene/scene_context.h"
 #include "memshell/scene/scene_parameters.h"
+#include "memshell/scene/stabilisation_terms.h"
+#include "memshell/scene/term_set.h"
 
 namespace memshell::physics {
 class BendingTerm;
@@ -101,14 +110,6 @@ class QuadratureField;
 namespace memshell::scene {
 
 class CoatCoordinate;
-
-/// Where a boundary entry or load acts, resolved on the mesh (for measures and output).
-struct RimBinding {
-  int boundary = -1;                        ///< index into Case::boundaries
-  int loop = -1;                            ///< index into Scene::loops()
-  std::vector<int> edges;                   ///< indices into LoopSurface::boundary_edges()
-  std::vector<const physics::Term*> terms;  ///< the penalty terms of this entry
-};
 
 class Scene {
  public:
@@ -133,10 +134,10 @@ class Scene {
   const assembly::Assembler& assembler() const { return *assembler_; }
   /// Names of the physics terms built (summary.json active_terms), in assembly order.
   const std::vector<std::string>& active_terms() const { return active_terms_; }
-  const std::vector<RimBinding>& rims() const { return rims_; }
+  const std::vector<RimBinding>& rims() const { return rim_terms_.rims; }
   /// Mean edge length of the case mesh (nm): the length scale of the defaults.
   double edge_length() const { return h_; }
-  double stabilisation_modulus() const { return mu_; }
+  double stabilisation_modulus() const { return stabilisation_.mu; }
   /// The fixed dofs (3-2-1 choice and displacement loads), in assembler order.
   const std::vector<assembly::FixedDof>& fixed_dofs() const { return fixed_; }
   /// Index of the area / volume constraint in the assembler (-1 if none).
@@ -165,150 +166,72 @@ class Scene {
   /// from now on (not the "initial" reference), and the tangential projection of the
   /// stabilisation takes x and its control-mesh normals as its base.
   void set_reference_configuration(const Eigen::MatrixX3d& x);
-  bool stabilisation_follows_steps() const { return stab_follows_; }
+  bool stabilisation_follows_steps() const { return stabilisation_.follows; }
   /// True if State::X must be set to the converged x after each step (dilational part).
   bool rereferences_state() const { return rereference_state_; }
 
-  /// Local area incompressibility (constraints.area = "local"): the LocalAreaTerm on all
-  /// surface elements (local_area_form = "pointwise") or the WeakLocalAreaTerm on the node
-  /// patches ("weak": one multiplier per node, the fields below are per node and weighted
-  /// by the lumped masses m_a; the error is max |g_a| / m_a), J against the state's
-  /// reference X (the initial configuration; the state is then never re-referenced).
-  bool has_local_area() const { return local_area_ != nullptr || weak_area_ != nullptr; }
+  /// The multiplier fields (augmented_field.h) that a run's relaxation passes update: the
+  /// local area's (constraints.area = "local", local_area_field.h) and the augmented rims'
+  /// (boundary.N.enforcement = "augmented", rim_field.h); nullptr / empty without them.
+  bool has_local_area() const { return local_area_field_ != nullptr; }
   /// The in-plane scheme: solver.update as given, or for "auto" the mesh gauge on a closed
   /// surface without local area under load stepping (the cases it is built and measured
   /// for: docs/solver.md "The mesh gauge") and the shear stabilisation elsewhere.
   model::SolverSettings::Update update() const { return update_; }
-  /// True for the weak form.
-  bool has_weak_local_area() const { return weak_area_ != nullptr; }
-  /// Weak form: the node patches (nullptr otherwise).
-  const discretisation::NodePatches* local_area_patches() const { return node_patches_.get(); }
-  /// Weak form: the lumped masses m_a = int N_a dA_ref (nm^2), per node.
-  const std::vector<double>& local_area_masses() const { return node_mass_; }
-  /// K_a of the local area term (pN/nm; 0 without one).
-  double local_area_modulus() const;
-  /// max |J - 1| over all surface quadrature points at state s (0 without local area).
-  double local_area_error(const assembly::State& s) const;
-  /// One Uzawa update lambda <- lambda + K_a (J - 1) at every surface quadrature point of
-  /// state s; returns max |J - 1| before the update (0 without local area).
-  double update_local_area(const assembly::State& s);
-  /// Reference-area-weighted mean of the multiplier field (pN/nm): the tension of the
-  /// incompressible membrane (sum over the surface of w dA lambda / A0).
-  double mean_local_multiplier() const;
-  /// Spread max - min of the multiplier field (pN/nm).
-  double local_multiplier_spread() const;
-  /// Root-mean-square deviation of the multiplier field from its mean (pN/nm),
-  /// sqrt(sum w dA (lambda - mean)^2 / A0) (0 without local area): unlike the spread, not
-  /// set by a single point.
-  double local_multiplier_rms_deviation() const;
-  /// The multiplier field (for rollback of a failed re-solve, checkpoints and tests);
-  /// set_local_multipliers throws memshell::Error if the field does not fit the surface's
-  /// quadrature points.
-  const physics::QuadratureField& local_multipliers() const;
-  void set_local_multipliers(const physics::QuadratureField& lambda);
-  /// The same as flat values, element after element (checkpoint.h); empty without local
-  /// area. set_local_multiplier_values throws memshell::Error on a size mismatch.
-  std::vector<double> local_multiplier_values() const;
-  void set_local_multiplier_values(const std::vector<double>& values);
-
-  /// Augmented-Lagrangian rims (boundary.N.enforcement = "augmented"): multipliers per rim
-  /// quadrature point on the position and slope penalties, fixed during a Newton solve.
-  bool has_rim_multipliers() const { return !augmented_.empty(); }
-  /// The rim conditions' mismatch at state s over the augmented rims' edges: max |<s>|
-  /// (slope, the edge mean of n . unit(tau x n*), ~ rad), max |<x_c - x*_c>| (position, nm),
-  /// both what the multipliers per edge drive to zero, and whether every augmented rim meets
-  /// its tolerance (position relative to h); slope_pointwise = max |n - n*| over the
-  /// quadrature points (information: it keeps the limit surface's interpolation error).
-  struct RimConditionError {
-    double slope = 0.0, position = 0.0, slope_pointwise = 0.0;
-    bool met = true;
-  };
-  RimConditionError rim_condition_error(const assembly::State& s) const;
-  /// One Uzawa update l <- l + k <mismatch> on every edge of the augmented rims.
-  void update_rim_multipliers(const assembly::State& s);
-  /// The multiplier fields of the augmented rims (position, slope per rim; for rollback of
-  /// a failed re-solve), and their restore (same scene).
-  std::vector<physics::QuadratureField> rim_multipliers() const;
-  void set_rim_multipliers(const std::vector<physics::QuadratureField>& l);
-  /// The same values, flat (fields in rim_multipliers() order, per element and point: the
-  /// checkpoint's record); empty without augmented rims. The set throws memshell::Error on a
-  /// size mismatch.
-  std::vector<double> rim_multiplier_values() const;
-  void set_rim_multiplier_values(const std::vector<double>& values);
-  /// Largest |l| of the slope multipliers (pN: the edge-mean part of the reaction moment per
-  /// unit rim length; the penalty carries the rest, so it depends on k).
-  double max_slope_multiplier() const;
+  /// The weak (per node) form of the local area constraint.
+  bool has_weak_local_area() const { return local_area_field_ && local_area_field_->weak(); }
+  LocalAreaField* local_area_field() { return local_area_field_.get(); }
+  const LocalAreaField* local_area_field() const { return local_area_field_.get(); }
+  bool has_rim_multipliers() const { return rim_field_ != nullptr; }
+  RimField* rim_field() { return rim_field_.get(); }
+  const RimField* rim_field() const { return rim_field_.get(); }
+  using RimConditionError = scene::RimConditionError;
+  /// Both, in that order (the ones the case has).
+  std::vector<AugmentedField*> augmented_fields();
 
   /// H0 (1/nm) of the last applied case's field (or constant) at reference points (output:
   /// display vertices), with the field's coordinate (coat_coordinate.h).
   std::vector<double> H0_at(const std::vector<Eigen::Vector3d>& reference_points) const;
-  bool has_H0() const { return has_H0_; }
+  bool has_H0() const { return membrane_.has_H0; }
 
  private:
   std::vector<double> H0_values(const Case& c) const;
-  void choose_rigid_body_dofs(const Log& log);
-  void choose_in_plane_rigid_dofs(int axis, const Log& log);
-  /// The boundary entry that carries the reservoir's tension in any step (-1: none); throws
-  /// if there are several, or if another rim is not held (the frame tension pulls every rim).
-  int frame_tension_rim(const Case& c, const std::vector<Case>& steps) const;
+  /// The Loop surface of the case mesh, its reference geometry and quadrature points, and
+  /// the coat's coordinate.
+  void build_surface(const Case& c, const Log& log);
+  /// The global area and volume constraints (constraints.area = "global", volume).
+  void add_global_constraints(const Case& c);
 
   Case case_;
   Case current_case_;  // last case given to apply_case (for H0_at)
   mesh::TriangleMesh mesh_;
   std::vector<std::vector<mesh::VertexId>> loops_;
   std::unique_ptr<discretisation::LoopSurface> surface_;
-  std::vector<std::unique_ptr<physics::Term>> terms_;
-  std::vector<assembly::TermBinding> bindings_;
+  TermSet terms_;
   std::vector<assembly::FixedDof> fixed_;
   std::vector<assembly::GlobalConstraint> constraints_;
   std::unique_ptr<assembly::Assembler> assembler_;
   std::vector<std::string> active_terms_;
-  std::vector<RimBinding> rims_;
 
-  // Typed handles to the owned terms whose parameters change along a continuation.
-  physics::BendingTerm* bending_ = nullptr;
-  physics::TensionTerm* tension_ = nullptr;
-  physics::FrameTensionTerm* frame_tension_ = nullptr;
-  int frame_tension_boundary_ = -1;  ///< the [[boundary]] entry whose tension it carries
-  physics::PressureTerm* pressure_ = nullptr;
-  physics::ShearStabilisationTerm* stabilisation_ = nullptr;
-  physics::TangentialProjection* projection_ = nullptr;  // material.stabilisation.projection
-  physics::LocalAreaTerm* local_area_ = nullptr;  // constraints.area = "local" (pointwise)
-  physics::WeakLocalAreaTerm* weak_area_ = nullptr;  // constraints.area = "local" (weak)
-  std::shared_ptr<const discretisation::NodePatches> node_patches_;
-  std::vector<double> node_mass_;  // weak form: m_a of the initial configuration
-  struct LoadHandle {
-    int load = -1;
-    physics::SurfaceForceTerm* force = nullptr;
-    physics::BandPressureTerm* band = nullptr;
-    std::vector<int> band_elements;  // surface elements with the band pressure
-    std::vector<std::vector<double>> band_profile;  // axis band: profile per element, qp (empty: 1)
-    std::vector<int> fixed;          // indices into fixed_ (displacement)
-  };
-  std::vector<LoadHandle> loads_;
-  std::vector<std::pair<int, physics::SlopePenaltyTerm*>> slopes_;  // boundary index, term
-  struct AugmentedRim {
-    std::vector<int> edges;                          // boundary edge indices
-    physics::PositionPenaltyTerm* position = nullptr;
-    physics::SlopePenaltyTerm* slope = nullptr;      // null for pinned / roller rims
-    double tolerance = 1e-6;
-  };
-  std::vector<AugmentedRim> augmented_;
+  // The sections' terms, with typed handles to those whose numbers a continuation changes.
+  MembraneTerms membrane_;
+  StabilisationTerms stabilisation_;
+  RimTerms rim_terms_;
+  LoadTerms load_terms_;
+  FrameTension frame_tension_;
+  LocalAreaTerms local_area_;
+  std::unique_ptr<LocalAreaField> local_area_field_;
+  std::unique_ptr<RimField> rim_field_;
   std::unique_ptr<physics::Term> area_quantity_, volume_quantity_;
 
-  Eigen::MatrixX3d X0_;                  // initial control points
-  std::vector<Eigen::Vector3d> qp_ref_;  // reference quadrature points, flat
-  std::vector<int> qp_counts_;           // per surface element
-  std::vector<double> qp_area_;          // w dA of the reference, flat
+  Eigen::MatrixX3d X0_;                   // initial control points
+  ReferenceQuadrature qp_;                // of the reference limit surface
   std::unique_ptr<CoatCoordinate> coat_;  // s of the H0 field at the qps (if it has a field)
   Eigen::MatrixX3d ref_limit_, ref_normals_;
   double h_ = 1.0;
-  double mu_ = 0.0;
   model::SolverSettings::Update update_ = model::SolverSettings::Update::full;
   double area0_ = 0.0, volume0_ = 0.0;
-  bool stab_follows_ = true;
   bool rereference_state_ = false;
-  bool has_H0_ = false;
   int area_constraint_ = -1, volume_constraint_ = -1;
   SceneParameters current_;
 };
