@@ -29,6 +29,15 @@ double mean_radius(const Solution& s, double z_lo, double z_hi) {
   return den > 0.0 ? num / den : std::nan("");
 }
 
+double neck_radius(const Solution& s) {
+  int k = 1;
+  while (k + 1 < s.nodes && s.r[k + 1] >= s.r[k]) ++k;
+  double neck = INFINITY;
+  if (k + 1 >= s.nodes) return neck;
+  for (int j = k; j < s.nodes; ++j) neck = std::min(neck, s.r[j]);
+  return neck;
+}
+
 namespace {
 
 /// Cubic Hermite in s of a meridian coordinate on segment i, with slopes d/ds from psi

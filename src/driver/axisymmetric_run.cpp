@@ -1,32 +1,35 @@
 #include "memshell/driver/axisymmetric_run.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
-#include "memshell/axisymmetric/measures.h"
+#include "memshell/axisymmetric/continuation.h"
 #include "memshell/axisymmetric/shape_equations.h"
 #include "memshell/axisymmetric/solve.h"
 #include "memshell/core/error.h"
+#include "memshell/driver/axisymmetric_run_output.h"
 #include "memshell/output/vtk_writer.h"
 
 namespace memshell::driver {
 
 using scene::AxisymmetricCase;
-using scene::AxisymmetricMeasure;
 
 namespace {
 
 namespace ax = axisymmetric;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kSegments = 48;         // around the axis in the written surface
-constexpr int kMeridianPoints = 161;  // at most, sampled from the collocation mesh
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", x);
+  return buf;
+}
 
 // A step that fails from the previous solution is reached in halves (the flat state at load 0
 // is the start of the first step): the built-in guess is flat, and a 25 degree slope or a
@@ -44,187 +47,259 @@ ax::Solution advance(const ax::Problem& problem, ax::Load load, const ax::Soluti
   return advance(problem, load, &half, mid, to_value, options, depth - 1);
 }
 
-double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
-
-// The 3D coat_area measure, int (H0 - H0_out)/(H0_in - H0_out) dA over the current surface:
-// the coat moves with the area coordinate, so this is the same integral over a in [0, A]
-// (Simpson's rule on 4096 intervals: the tanh edge is resolved to well below 1e-8).
-double coat_area(const ax::SpontaneousCurvature& h, double area) {
-  if (h.coat_H0 == h.H0 || h.coat_area <= 0.0) return 0.0;
-  constexpr int n = 4096;
-  double sum = 0.0, H0, dH0;
-  for (int i = 0; i <= n; ++i) {
-    ax::spontaneous_curvature(h, area * i / n, H0, dH0);
-    sum += (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0)) * (H0 - h.H0) / (h.coat_H0 - h.H0);
+/// The run directory's files: summary.json and history.csv after every converged step,
+/// steps/step_NNNN.vtp every `every` steps and result.pvd listing them.
+class Writer {
+ public:
+  Writer(const AxisymmetricCase& a, const RunSettings& settings, Clock::time_point t0)
+      : a_(a), dir_(settings.out_dir), t0_(t0) {
+    summary.status = "failed";
+    summary.case_name = a.name;
+    summary.case_file = a.file;
+    summary.description = a.description;
+    summary.overrides = a.overrides;
+    summary.active_terms = {"axisymmetric"};
+    std::filesystem::create_directories(dir_ / "steps");
   }
-  return sum * area / (3.0 * n);
+
+  void save() {
+    summary.wall_time_s = std::chrono::duration<double>(Clock::now() - t0_).count();
+    output::write_summary(dir_ / "summary.json", summary);
+    output::write_history(dir_ / "history.csv", summary.steps);
+  }
+
+  /// Records a converged step; `surface`: write its .vtp whatever `every` says.
+  void step(double parameter, double load, const ax::Solution& s, bool surface) {
+    const int k = static_cast<int>(summary.steps.size());
+    summary.steps.push_back(axisymmetric_step_record(a_, k, parameter, load, s));
+    if (surface || k % a_.every == 0) write_surface(k, s);
+    save();
+  }
+
+  /// The last step's surface, if `every` skipped it.
+  void finish(const ax::Solution& s) {
+    const int k = static_cast<int>(summary.steps.size()) - 1;
+    if (k >= 0 && (pvd_.empty() || pvd_.back().first != k))
+      write_surface(k, s);
+  }
+
+  output::RunSummary summary;
+
+ private:
+  void write_surface(int k, const ax::Solution& s) {
+    char name[32];
+    std::snprintf(name, sizeof name, "steps/step_%04d.vtp", k);
+    write_axisymmetric_surface(dir_ / name, s, a_.cap_radius > 0.0);
+    pvd_.emplace_back(k, name);
+    std::vector<std::pair<double, std::string>> entries;
+    for (const auto& [i, file] : pvd_) entries.emplace_back(summary.steps[i].parameter, file);
+    output::write_pvd(dir_ / "result.pvd", entries);
+  }
+
+  const AxisymmetricCase& a_;
+  std::filesystem::path dir_;
+  Clock::time_point t0_;
+  std::vector<std::pair<int, std::string>> pvd_;
+};
+
+/// Why a load step that Newton could not reach fails, found by following the branch from the
+/// last converged solution towards the target by arc length: the step's solution (the path
+/// got there), or a sentence for the error: the neck closes on the way (the symmetric branch
+/// ends: a pinch-off), or the load turns back (a fold that load stepping cannot pass).
+std::string pinch_sentence(const AxisymmetricCase& a, const ax::Curve& c, double to_load) {
+  const ax::CurvePoint& p = c.points.back();
+  return "the symmetric branch ends before " + a.parameter_key + " = " +
+         num(a.parameter_of(to_load)) + ": the neck closes (" + num(p.neck_radius) + " nm at " +
+         num(a.parameter_of(p.load)) + ", zero at " + num(a.parameter_of(c.pinch_load)) +
+         " by extrapolation), a pinch-off beyond which no axisymmetric shape exists";
 }
 
-// The 1D mean curvature has the meridian's normal, -z on a flat disk; the cases' normal is +z.
-double case_H(const ax::Solution& s, Eigen::Index i) { return -s.H[i]; }
+struct StepDiagnosis {
+  std::optional<ax::Solution> solution;
+  std::string why;
+};
 
-double measure_value(const AxisymmetricMeasure& m, const ax::Problem& p, const ax::Solution& s) {
-  using K = AxisymmetricMeasure::Kind;
-  const Eigen::Index last = s.z.size() - 1;
-  switch (m.kind) {
-    case K::inner_height:
-      return s.z[0];
-    case K::outer_height:
-      return s.z[last];
-    case K::inner_force:
-      return s.axial_force + 0.0;  // (+ 0.0: no "-0" in the files)
-    case K::outer_force:
-      return 0.0 - s.axial_force;
-    case K::tube_radius: {
-      // The band of the 3D measure: from above_base over the base plane z = 0 to below_tip
-      // under the highest point; an empty band gives 0, as there.
-      const double lo = m.above_base, hi = s.z.maxCoeff() - m.below_tip;
-      return hi > lo ? finite_or_zero(ax::mean_radius(s, lo, hi)) : 0.0;
-    }
-    case K::footprint:
-      return finite_or_zero(ax::footprint_radius(s, m.fraction));
-    case K::zero:
-      return 0.0;
-    case K::area:
-      return s.area + std::numbers::pi * m.cap_radius * m.cap_radius;
-    case K::coat_area:
-      return coat_area(p.H0, s.area);
-    case K::max_H:
-      return 0.0 - s.H.minCoeff();  // (0.0 -: no "-0" in the files)
-    case K::min_H:
-      return 0.0 - s.H.maxCoeff();
+StepDiagnosis diagnose_step(const AxisymmetricCase& a, const ax::Solution* from,
+                            double from_load, double to_load, const ax::SolveOptions& options) {
+  ax::ContinuationOptions o;
+  o.start = from_load;
+  o.stop = to_load;
+  o.solve = options;
+  o.pinch_radius = a.pinch_radius;
+  o.max_points = 400;
+  StepDiagnosis d;
+  ax::Curve c;
+  try {
+    c = from ? ax::trace_load(a.problem, a.load, *from, o) : ax::trace_load(a.problem, a.load, o);
+  } catch (const ConvergenceError&) {
+    return d;
   }
-  return 0.0;
+  if (c.reached_stop) {
+    d.solution = c.last;
+  } else if (c.pinched) {
+    d.why = pinch_sentence(a, c, to_load);
+  } else if (!c.limit_points.empty()) {
+    const double turn = c.points[static_cast<std::size_t>(c.limit_points.front())].load;
+    d.why = "the symmetric branch folds at " + a.parameter_key + " = " +
+            num(a.parameter_of(turn)) +
+            " (the parameter turns back there), which load stepping cannot pass; "
+            "continuation.method = \"arc_length\" follows it";
+  }
+  return d;
 }
 
-output::StepRecord step_record(const AxisymmetricCase& a, std::size_t k, const ax::Solution& s) {
-  output::StepRecord r;
-  r.step = static_cast<int>(k);
-  r.parameter = a.parameters[k];
-  // The displaced patch is part of the membrane in the 3D case: flat, so it adds its area,
-  // its tension energy and kB H0^2 per area to the meridian's.
-  const double cap = std::numbers::pi * a.cap_radius * a.cap_radius;
-  const double cap_bending = a.problem.kB * a.problem.H0.H0 * a.problem.H0.H0 * cap;
-  r.energy.bending = s.bending_energy + cap_bending;
-  r.energy.gaussian = s.gaussian_energy;
-  // A sliding rim's frame tension does the work -gamma pi r^2 (the 3D frame_tension term).
-  r.energy.tension = s.tension_energy + a.problem.tension * cap + s.frame_work;
-  r.energy.constraint = 0.0;
-  r.energy.total = s.total_energy + cap_bending + a.problem.tension * cap + s.frame_work;
-  r.area = s.area + cap;
-  r.residual = s.max_error;
-  r.newton_iterations = s.newton_iterations;
-  const ax::Problem p = ax::with_load(a.problem, a.load, a.loads[k]);
-  for (const auto& m : a.measures) r.measures.emplace_back(m.name, measure_value(m, p, s));
-  return r;
+RunResult interrupted(Writer& w, const RunSettings& settings, const std::string& where) {
+  RunResult result;
+  w.summary.status = "interrupted";
+  w.summary.reason = "stopped " + where;
+  result.interrupted = true;
+  result.stop_reason = settings.stop.reason();
+  w.save();
+  result.summary = w.summary;
+  return result;
 }
 
-// The meridian revolved about z: kMeridianPoints rings (or the mesh's own points if fewer)
-// of kSegments points, with H and the meridian's tangent angle psi as point fields.
-void write_surface(const std::filesystem::path& file, const ax::Solution& s, bool cap) {
-  const Eigen::Index n = s.r.size();
-  std::vector<Eigen::Index> rows;
-  const Eigen::Index m = std::min<Eigen::Index>(n, kMeridianPoints);
-  for (Eigen::Index i = 0; i < m; ++i) rows.push_back(m == 1 ? 0 : (i * (n - 1)) / (m - 1));
-  const Eigen::Index ring_points = static_cast<Eigen::Index>(rows.size()) * kSegments;
-  Eigen::MatrixX3d points(ring_points + (cap ? 1 : 0), 3);
-  output::VtkField H{"H", 1, {}}, psi{"psi", 1, {}};
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      const double t = 2.0 * std::numbers::pi * j / kSegments;
-      const Eigen::Index p = static_cast<Eigen::Index>(i) * kSegments + j;
-      points.row(p) << s.r[rows[i]] * std::cos(t), s.r[rows[i]] * std::sin(t), s.z[rows[i]];
-      H.values.push_back(case_H(s, rows[i]));
-      psi.values.push_back(s.psi[rows[i]]);
+[[noreturn]] void fail(Writer& w, const RunSettings& settings, const std::string& reason, int step,
+                       double residual) {
+  w.summary.reason = reason;
+  w.save();
+  throw ConvergenceError(reason + "; the converged steps are in " + settings.out_dir.string(),
+                         step, residual);
+}
+
+RunResult load_stepping(const AxisymmetricCase& a, const RunSettings& settings, const Log& log,
+                        Writer& w) {
+  ax::SolveOptions options;
+  options.tolerance = a.tolerance;
+  ax::Solution previous;
+  double previous_load = 0.0;
+  const std::size_t n = a.loads.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (settings.stop.stop_requested())
+      return interrupted(w, settings, "before step " + std::to_string(k));
+    // From the flat state, halving reaches a 25 degree slope or a long tether; from a
+    // converged step, arc length (diagnose_step) follows the branch better than more halving.
+    const ax::Solution* from = k == 0 ? nullptr : &previous;
+    ax::Solution s =
+        advance(a.problem, a.load, from, previous_load, a.loads[k], options, from ? 2 : 6);
+    if (!s.converged) {
+      log.info("step " + std::to_string(k) + " did not converge by load stepping; following the "
+               "branch towards it by arc length");
+      StepDiagnosis d = diagnose_step(a, from, previous_load, a.loads[k], options);
+      if (d.solution) {
+        s = std::move(*d.solution);
+      } else {
+        const std::string reason =
+            d.why.empty() ? "the axisymmetric solve at step " + std::to_string(k) +
+                                " (parameter " + num(a.parameters[k]) +
+                                ") did not converge: " + s.reason
+                          : d.why + " (step " + std::to_string(k) + ")";
+        if (k > 0) w.finish(previous);  // the last converged step's surface
+        fail(w, settings, reason, static_cast<int>(k), s.max_error);
+      }
     }
-  std::vector<std::array<int, 3>> triangles;
-  for (std::size_t i = 0; i + 1 < rows.size(); ++i)
-    for (int j = 0; j < kSegments; ++j) {
-      const int a = static_cast<int>(i) * kSegments + j;
-      const int b = static_cast<int>(i) * kSegments + (j + 1) % kSegments;
-      // Counter-clockwise seen from +z: the normal of the flat disk is +z, as in the cases.
-      triangles.push_back({a, a + kSegments, b});
-      triangles.push_back({b, a + kSegments, b + kSegments});
-    }
-  if (cap) {  // the flat patch inside the inner rim, a fan about its centre
-    const int c = static_cast<int>(ring_points);
-    points.row(c) << 0.0, 0.0, s.z[0];
-    H.values.push_back(case_H(s, 0));
-    psi.values.push_back(0.0);
-    for (int j = 0; j < kSegments; ++j) triangles.push_back({c, j, (j + 1) % kSegments});
+    w.step(a.parameters[k], a.loads[k], s, k + 1 == n);
+    log.info("step " + std::to_string(k) + ": parameter " + num(a.parameters[k]) + ", energy " +
+             num(s.total_energy) + " pN nm, " + std::to_string(s.nodes) + " nodes");
+    previous = std::move(s);
+    previous_load = a.loads[k];
   }
-  output::write_vtp(file, points, triangles, {H, psi});
+  RunResult result;
+  w.summary.status = "converged";
+  result.converged = true;
+  w.save();
+  result.summary = w.summary;
+  return result;
+}
+
+// continuation.method = "arc_length": the library's pseudo-arc-length path from the first
+// value (reached by load stepping from the flat state) to the last, a step per point. The
+// steps of [continuation.arc_length] are in the parameter's units; the 1D metric's load entry
+// is the scaled load, so they are multiplied by the mean |d load / d parameter| over the path
+// (scaled; exact where the load is linear in the parameter). `scale` has no 1D counterpart:
+// the 1D metric weighs the shape by the RMS of its scaled state (continuation.h).
+RunResult arc_length(const AxisymmetricCase& a, const RunSettings& settings, const Log& log,
+                     Writer& w) {
+  ax::SolveOptions options;
+  options.tolerance = a.tolerance;
+  const double l0 = a.loads.front(), l1 = a.loads.back();
+  const double p0 = a.parameters.front(), p1 = a.parameters.back();
+  const ax::Solution first = advance(a.problem, a.load, nullptr, 0.0, l0, options, 6);
+  if (!first.converged)
+    fail(w, settings,
+         "the axisymmetric solve at the start of the path (parameter " + num(p0) +
+             ") did not converge: " + first.reason,
+         0, first.max_error);
+  const ax::ScaledProblem sp = ax::scale_problem(ax::with_load(a.problem, a.load, l0), a.load);
+  const double rate = std::abs(ax::to_scaled_load(sp, l1) - ax::to_scaled_load(sp, l0)) /
+                      std::abs(p1 - p0);
+  ax::ContinuationOptions o;
+  o.start = l0;
+  o.stop = l1;
+  o.step = a.arc.initial_step * rate;
+  o.min_step = a.arc.min_step * rate;
+  o.max_step = a.arc.max_step * rate;
+  o.max_points = a.arc.max_steps + 1;
+  o.pinch_radius = a.pinch_radius;
+  o.solve = options;
+  if (a.arc.scale > 0.0)
+    log.warning("--axisymmetric: continuation.arc_length.scale has no 1D counterpart (the 1D "
+                "metric weighs the shape by its scaled state); it is not used");
+  bool stop = false;
+  const auto on_point = [&](const ax::CurvePoint& c, const ax::Solution& s) {
+    w.step(a.parameter_of(c.load), c.load, s, false);
+    log.info("point " + std::to_string(w.summary.steps.size() - 1) + ": parameter " +
+             num(a.parameter_of(c.load)) + ", energy " + num(s.total_energy) + " pN nm, " +
+             std::to_string(s.nodes) + " nodes");
+    stop = settings.stop.stop_requested();
+    return !stop;
+  };
+  ax::Curve c;
+  try {
+    c = ax::trace_load(a.problem, a.load, first, o, on_point);
+  } catch (const ConvergenceError& e) {
+    fail(w, settings, std::string("the arc-length path did not start: ") + e.what(), 0,
+         e.residual());
+  }
+  for (int i : c.limit_points) {
+    output::CriticalPointRecord r;
+    r.step = i;
+    r.parameter = a.parameter_of(c.points[static_cast<std::size_t>(i)].load);
+    r.type = "limit_point";
+    w.summary.critical_points.push_back(r);
+    log.info("limit point at point " + std::to_string(i) + ": " + a.parameter_key + " = " +
+             num(r.parameter) + " (the parameter turns back)");
+  }
+  w.finish(c.last);
+  if (stop) return interrupted(w, settings, "after point " + std::to_string(c.points.size() - 1));
+  const int last = static_cast<int>(c.points.size()) - 1;
+  if (c.pinched) fail(w, settings, pinch_sentence(a, c, l1), last, c.last.max_error);
+  if (!c.reached_stop && c.reason != "max_points reached")
+    fail(w, settings,
+         "the arc-length path stopped after " + std::to_string(last) + " points: " + c.reason,
+         last, c.last.max_error);
+  RunResult result;
+  w.summary.status = "converged";
+  if (!c.reached_stop)
+    w.summary.reason = "continuation.arc_length.max_steps = " + std::to_string(a.arc.max_steps) +
+                       " points reached before stop = " + num(p1);
+  result.converged = true;
+  w.save();
+  result.summary = w.summary;
+  return result;
 }
 
 }  // namespace
 
 RunResult run_axisymmetric(const AxisymmetricCase& a, const RunSettings& settings, const Log& log) {
-  const auto t0 = Clock::now();
-  RunResult result;
-  output::RunSummary& summary = result.summary;
-  summary.status = "failed";
-  summary.case_name = a.name;
-  summary.case_file = a.file;
-  summary.description = a.description;
-  summary.overrides = a.overrides;
-  summary.active_terms = {"axisymmetric"};
-  const auto& dir = settings.out_dir;
-  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  const auto save = [&] {
-    summary.wall_time_s = wall();
-    output::write_summary(dir / "summary.json", summary);
-    output::write_history(dir / "history.csv", summary.steps);
-  };
+  Writer w(a, settings, Clock::now());
   if (!a.skipped_measures.empty()) {
     std::string names;
     for (const auto& n : a.skipped_measures) names += (names.empty() ? "" : ", ") + n;
     log.warning("--axisymmetric: no 1D counterpart for the measure(s) " + names +
                 "; they are left out of history.csv");
   }
-  std::filesystem::create_directories(dir / "steps");
-  ax::SolveOptions options;
-  options.tolerance = a.tolerance;
-  std::vector<std::pair<double, std::string>> pvd;
-  ax::Solution previous;
-  double previous_load = 0.0;
-  const std::size_t n = a.loads.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (settings.stop.stop_requested()) {
-      summary.status = "interrupted";
-      summary.reason = "stopped before step " + std::to_string(k);
-      result.interrupted = true;
-      result.stop_reason = settings.stop.reason();
-      save();
-      return result;
-    }
-    const ax::Solution s = advance(a.problem, a.load, k == 0 ? nullptr : &previous, previous_load,
-                                   a.loads[k], options, 6);
-    if (!s.converged) {
-      summary.reason = "the axisymmetric solve at step " + std::to_string(k) + " (parameter " +
-                       std::to_string(a.parameters[k]) + ") did not converge: " + s.reason;
-      save();
-      throw ConvergenceError(summary.reason + "; results so far in " + dir.string(),
-                             static_cast<int>(k), s.max_error);
-    }
-    summary.steps.push_back(step_record(a, k, s));
-    if (k % static_cast<std::size_t>(a.every) == 0 || k + 1 == n) {
-      char name[32];
-      std::snprintf(name, sizeof name, "steps/step_%04d.vtp", static_cast<int>(k));
-      write_surface(dir / name, s, a.cap_radius > 0.0);
-      pvd.emplace_back(a.parameters[k], name);
-      output::write_pvd(dir / "result.pvd", pvd);
-    }
-    save();
-    log.info("step " + std::to_string(k) + ": parameter " + std::to_string(a.parameters[k]) +
-             ", energy " + std::to_string(s.total_energy) + " pN nm, " + std::to_string(s.nodes) +
-             " nodes");
-    previous = s;
-    previous_load = a.loads[k];
-  }
-  summary.status = "converged";
-  result.converged = true;
-  save();
-  return result;
+  return a.arc_length ? arc_length(a, settings, log, w) : load_stepping(a, settings, log, w);
 }
 
 }  // namespace memshell::driver

@@ -248,8 +248,10 @@ void map_physics(const LoadedCase& loaded, const Geometry& g, axisymmetric::Prob
 void map_continuation(const LoadedCase& loaded, const Geometry& g,
                       std::optional<std::size_t> inner_boundary, AxisymmetricCase& a) {
   const Continuation& k = loaded.model.continuation;
-  if (k.method != Continuation::Method::load)
-    refuse(loaded, "continuation.method", "give the parameter's values");
+  a.arc_length = k.method == Continuation::Method::arc_length;
+  a.arc = k.arc_length;
+  a.parameter_key = k.parameter;
+  a.direction_z = g.direction_z;
   if (k.branch_switch)
     refuse(loaded, "continuation.branch_switch", "the 1D solver follows the symmetric branch");
   std::string dotted = k.parameter;
@@ -340,6 +342,21 @@ void map_measures(const LoadedCase& loaded, const Geometry& g, AxisymmetricCase&
 
 }  // namespace
 
+double AxisymmetricCase::parameter_of(double value) const {
+  switch (load) {
+    case axisymmetric::Load::inner_height:
+      return direction_z * value;
+    case axisymmetric::Load::coat_H0:
+      return -value;
+    case axisymmetric::Load::coat_area:
+      return std::sqrt(std::max(0.0, value) / std::numbers::pi);
+    case axisymmetric::Load::inner_angle:
+      return -value * 180.0 / std::numbers::pi;
+    default:
+      return value;
+  }
+}
+
 AxisymmetricCase axisymmetric_case(const LoadedCase& loaded) {
   const Case& c = loaded.model;
   AxisymmetricCase a;
@@ -356,6 +373,7 @@ AxisymmetricCase axisymmetric_case(const LoadedCase& loaded) {
   map_physics(loaded, g, a.problem);
   map_continuation(loaded, g, inner_boundary, a);
   if (g.displacement) a.cap_radius = g.inner;
+  a.pinch_radius = 1e-4 * g.outer;
   for (auto& m : a.measures) m.cap_radius = a.cap_radius;
   map_measures(loaded, g, a);
   try {

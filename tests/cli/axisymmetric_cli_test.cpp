@@ -138,6 +138,36 @@ TEST(AxisymmetricRun, PiezoFirstAngleMatchesTheLibrary) {
   EXPECT_NEAR(footprint[0], ax::footprint_radius(s, 0.1), 1e-6 * footprint[0]);
 }
 
+// Budding case (i): the coat grows until the bud's neck closes at r_c = 111.62 nm (the
+// library's path: tests/axisymmetric/budding_branch_test.cpp), so the step to 112.838 nm has
+// no symmetric shape. The run says so, exits 3 and keeps the converged steps, the last one's
+// surface too.
+TEST(AxisymmetricRun, BuddingCoatAreaStopsWhereTheNeckCloses) {
+  const fs::path dir = fresh_dir("budding_area");
+  const fs::path out = dir / "out";
+  std::string log;
+  ASSERT_EQ(run(source_case("budding_area.toml"), out,
+                "--set 'continuation.values=[50.463, 79.788, 100.925, 109.981, 112.838, 115.624]'",
+                log),
+            3)
+      << log;
+  EXPECT_NE(log.find("the neck closes"), std::string::npos) << log;
+  EXPECT_NE(log.find("pinch-off"), std::string::npos) << log;
+  EXPECT_NE(log.find("material.H0_field.radius = 112.838"), std::string::npos) << log;
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(summary["status"], "failed");
+  EXPECT_NE(summary["reason"].get<std::string>().find("pinch-off"), std::string::npos);
+  ASSERT_EQ(summary["steps"].size(), 4u);
+  const auto height = column(out / "history.csv", "bud_height");
+  ASSERT_EQ(height.size(), 4u);
+  EXPECT_NEAR(height[3], 177.44, 0.1);  // r_c = 109.981 nm, the neck 1.1 nm wide
+  EXPECT_TRUE(fs::exists(out / "steps" / "step_0003.vtp"));
+  // Where the neck closes, from the message's extrapolation: 111.62 nm on the library's path.
+  const std::size_t at = log.find("zero at ");
+  ASSERT_NE(at, std::string::npos) << log;
+  EXPECT_NEAR(std::stod(log.substr(at + 8)), 111.62, 0.05) << log;
+}
+
 TEST(AxisymmetricRun, NonAxisymmetricCasesExitTwoNamingTheKey) {
   const fs::path dir = fresh_dir("refused");
   struct Refusal {

@@ -20,6 +20,11 @@ double mean_radius(const Solution& solution, double z_lo, double z_hi);
 /// of the 3D Piezo case (footprint_radius) on the same profile. NaN if it never falls so far.
 double footprint_radius(const Solution& solution, double fraction);
 
+/// A bud's neck: the narrowest circle of the meridian beyond its widest one, walking out
+/// from the inner end (the smallest mesh-point radius after r first stops rising; nm).
+/// Infinite while r rises all the way (no equator yet).
+double neck_radius(const Solution& solution);
+
 struct ForceMaximum {
   bool converged = false;
   double height = 0.0;  ///< inner-end height at the maximum (nm)

@@ -52,6 +52,19 @@ struct AxisymmetricCase {
   double cap_radius = 0.0;  ///< a rigid flat patch inside the inner rim (nm): in area and energy
   double tolerance = 1e-6;  ///< the 1D collocation tolerance
   int every = 1;            ///< write steps/*.vtp every N steps (the last one always), output.every
+  std::string parameter_key;  ///< continuation.parameter as the case wrote it
+  /// continuation.method = "arc_length": pseudo-arc-length from loads.front() to loads.back(),
+  /// the step control of [continuation.arc_length] in the parameter's units (`scale` unused).
+  bool arc_length = false;
+  model::Continuation::ArcLength arc;
+  /// A neck narrower than this (nm) has closed: the symmetric branch ends there (a pinch-off).
+  /// 1e-4 of the outer radius: the narrowest neck that reopens on the budding branches is
+  /// 0.24 nm of 400 nm.
+  double pinch_radius = 0.0;
+  double direction_z = 1.0;  ///< the displacement load's sign along z (inner_height)
+
+  /// The case's parameter value of a load value (the inverse of the mapping of `loads`).
+  double parameter_of(double load) const;
 };
 
 /// Maps a loaded case; throws InputError naming the first key that is not axisymmetric.
