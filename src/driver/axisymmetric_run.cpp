@@ -262,6 +262,9 @@ RunResult arc_length(const AxisymmetricCase& a, const RunSettings& settings, con
          e.residual());
   }
   for (int i : c.limit_points) {
+    // The sampled turning point (located = false): a parabola through it and its neighbours
+    // in the path's length moves it away on coarse steps (the length is mostly the shape's),
+    // by 0.13 nm on the budding fold, where the sampled point is within 0.01 nm.
     output::CriticalPointRecord r;
     r.step = i;
     r.parameter = a.parameter_of(c.points[static_cast<std::size_t>(i)].load);

@@ -168,6 +168,65 @@ TEST(AxisymmetricRun, BuddingCoatAreaStopsWhereTheNeckCloses) {
   EXPECT_NEAR(std::stod(log.substr(at + 8)), 111.62, 0.05) << log;
 }
 
+// continuation.method = "arc_length" drives the 1D pseudo-arc-length path: budding case (i) at
+// ten times its tension (gamma = 0.02 pN/nm) folds twice, at r_c = 82.019 and 77.042 nm (the
+// sampled turns with steps of at most 1 nm; tests/axisymmetric/budding_branch_test.cpp follows
+// the same path in the library). The run passes both folds (the parameter goes back between
+// them), records them as limit points (the sampled turns), and ends on the stop value.
+// Load stepping over the same values stops at the first fold and says so.
+TEST(AxisymmetricRun, ArcLengthFollowsTheBuddingSnapThroughFolds) {
+  const fs::path dir = fresh_dir("arc_length");
+  std::string text = read(source_case("budding_area.toml"));
+  const std::size_t from = text.find("[continuation]"), to = text.find("[solver]");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  text.replace(from, to - from,
+               "[continuation]\nparameter = \"material.H0_field.radius\"\n"
+               "method = \"arc_length\"\nstart = 25.231\nstop = 90.0\nsteps = 20\n\n"
+               "[continuation.arc_length]\nmax_steps = 200\n\n");
+  const fs::path case_file = dir / "budding_area_arc.toml";
+  std::ofstream(case_file) << text;
+  const fs::path out = dir / "out";
+  std::string log;
+  ASSERT_EQ(run(case_file, out, "--set boundary.0.tension=0.02", log), 0) << log;
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(summary["status"], "converged");
+  const auto parameter = column(out / "history.csv", "parameter");
+  const auto height = column(out / "history.csv", "bud_height");
+  ASSERT_GE(parameter.size(), 10u);
+  ASSERT_EQ(height.size(), parameter.size());
+  EXPECT_NEAR(parameter.front(), 25.231, 1e-9);
+  EXPECT_NEAR(parameter.back(), 90.0, 1e-9);
+  std::size_t back = 0;
+  for (std::size_t i = 1; i < parameter.size(); ++i) back += parameter[i] < parameter[i - 1];
+  EXPECT_GE(back, 2u) << "the parameter never went back";
+  const auto& critical = summary["critical_points"];
+  ASSERT_EQ(critical.size(), 2u) << summary.dump();
+  EXPECT_EQ(critical[0]["type"], "limit_point");
+  EXPECT_EQ(critical[1]["type"], "limit_point");
+  const double upper = critical[0]["parameter"], lower = critical[1]["parameter"];
+  std::printf("folds at r_c = %.4f and %.4f nm (sampled), %zu points\n", upper, lower,
+              parameter.size());
+  EXPECT_NEAR(upper, 82.02, 0.15);  // measured 82.008 and 77.048 on the default steps
+  EXPECT_NEAR(lower, 77.04, 0.15);
+  // Between the folds the coat shrinks while the bud keeps rising.
+  const int i0 = critical[0]["step"], i1 = critical[1]["step"];
+  EXPECT_GT(height[static_cast<std::size_t>(i1)], height[static_cast<std::size_t>(i0)]);
+  EXPECT_TRUE(fs::exists(out / "result.pvd"));
+
+  const fs::path stepped = dir / "stepped";
+  EXPECT_EQ(run(source_case("budding_area.toml"), stepped,
+                "--set boundary.0.tension=0.02 "
+                "--set 'continuation.values=[25.231, 50.463, 71.365, 79.788, 83.683, 90.0]'",
+                log),
+            3)
+      << log;
+  EXPECT_NE(log.find("the symmetric branch folds at material.H0_field.radius = 82.0"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(column(stepped / "history.csv", "parameter").size(), 4u);
+}
+
 TEST(AxisymmetricRun, NonAxisymmetricCasesExitTwoNamingTheKey) {
   const fs::path dir = fresh_dir("refused");
   struct Refusal {
