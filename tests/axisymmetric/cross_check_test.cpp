@@ -100,6 +100,22 @@ TEST(CrossCheck, PiezoSeventyDegreesFootprint) {
   EXPECT_LT(relative(p, 2, "z_outer"), -0.02);
 }
 
+TEST(CrossCheck, PiezoSeventyDegreesFootprintAtALowerTension) {
+  // The same at gamma = 0.05 pN/nm (lambda = 17.3 nm) on an annulus cut to R = 60 nm.
+  // Measured 3D/1D - 1 at the last solve: u(a) -0.22 % (12.286963 against 12.313952 nm),
+  // footprint -0.083 % (36.666995 against 36.697423 nm); 54 s CPU.
+  const Pair p = run_both("piezo_footprint.toml",
+                          {"constraints.tension=0.05", "mesh.outer=60.0", "mesh.edge_length=4.0",
+                           "mesh.edge_length_outer=10.0",
+                           "continuation.values=[25.0, 50.0, 70.0, 70.0, 70.0, 70.0, 70.0]",
+                           "output.formats=[]"},
+                          "piezo_g0.05");
+  ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
+  ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
+  EXPECT_LT(std::abs(relative(p, 6, "z_outer")), 0.006);
+  EXPECT_LT(std::abs(relative(p, 6, "footprint")), 0.002);
+}
+
 TEST(CrossCheck, TetherPlateauForceAndRadius) {
   // cases/tube_pulling.toml on a coarser mesh (centre edge 2.1 nm = 0.3 R0, rim edge 8.5 nm),
   // pulled to 70 nm = 9.9 R0 in steps of 5 nm and held for two more. Measured 3D/1D - 1:
