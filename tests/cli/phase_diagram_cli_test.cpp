@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,41 @@ TEST(PhaseDiagramTool, SixRunsGiveAClassifiedRowPerStepAndThePng) {
     name << "ii_r_" << rc;
     EXPECT_EQ(per_run[name.str()], 3) << name.str();
     EXPECT_EQ(paper_min[name.str()], 1) << name.str();  // the paper's criterion: one step per run
+  }
+}
+
+// `reference` solves the same six runs in 1D (memshell run --axisymmetric), and `plot` then
+// puts the symmetric branch's bud height beside each 3D step.
+TEST(PhaseDiagramTool, TheSymmetricReferenceIsBesideEveryStep) {
+  const fs::path out = fs::temp_directory_path() / "memshell_phase_diagram_cli_reference";
+  ASSERT_EQ(phase_diagram(out, ""), 0) << log_of(out);
+  const std::string tool =
+      "/usr/bin/python3 \"" + (fs::path(MEMSHELL_SOURCE_DIR) / "tools" / "phase-diagram").string() +
+      "\" ";
+  const std::string sets = " --set continuation.stop=0.012 --set continuation.steps=2";
+  const std::string log = " >> \"" + out.string() + ".log\" 2>&1";
+  ASSERT_EQ(std::system((tool + "reference --cases ii --coarse --jobs 2 --out \"" + out.string() +
+                         "\" --build \"" + fs::path(MEMSHELL_EXE).parent_path().string() + "\"" +
+                         sets + log)
+                            .c_str()),
+            0)
+      << log_of(out);
+  EXPECT_TRUE(fs::exists(out / "phase_reference.png"));
+  const std::vector<Row> reference = read_csv(out / "phase_reference.csv");
+  EXPECT_EQ(reference.size(), 18u) << log_of(out);  // every run reaches H0 = 0.012 in 1D
+  ASSERT_EQ(std::system((tool + "plot --out \"" + out.string() + "\"" + log).c_str()), 0)
+      << log_of(out);
+  const std::vector<Row> rows = read_csv(out / "phase_diagram.csv");
+  ASSERT_EQ(rows.size(), 18u);
+  for (const Row& r : rows) {
+    SCOPED_TRACE(r.at("run") + " step " + r.at("step"));
+    EXPECT_EQ(r.at("reference"), "symmetric");
+    if (r.at("step") == "0") continue;
+    // The 40 -> 100 nm disk against the symmetric branch: the 3D bud is within a few per cent
+    // of the 1D one (it would be 0 if the columns were the 3D run's own).
+    const double d = std::stod(r.at("distance_1d"));
+    EXPECT_LT(std::abs(d), 0.1) << r.at("bud_height") << " against " << r.at("bud_height_1d");
+    EXPECT_NE(d, 0.0);
   }
 }
 
