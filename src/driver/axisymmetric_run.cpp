@@ -102,10 +102,6 @@ class Writer {
   std::vector<std::pair<int, std::string>> pvd_;
 };
 
-/// Why a load step that Newton could not reach fails, found by following the branch from the
-/// last converged solution towards the target by arc length: the step's solution (the path
-/// got there), or a sentence for the error: the neck closes on the way (the symmetric branch
-/// ends: a pinch-off), or the load turns back (a fold that load stepping cannot pass).
 std::string pinch_sentence(const AxisymmetricCase& a, const ax::Curve& c, double to_load) {
   const ax::CurvePoint& p = c.points.back();
   return "the symmetric branch ends before " + a.parameter_key + " = " +
@@ -114,27 +110,50 @@ std::string pinch_sentence(const AxisymmetricCase& a, const ax::Curve& c, double
          " by extrapolation), a pinch-off beyond which no axisymmetric shape exists";
 }
 
+/// Why a load step that Newton could not reach fails, found by following the branch from the
+/// last converged solution towards the target by arc length: the step's solution (the path
+/// got there), or a sentence for the error: the neck closes on the way (the symmetric branch
+/// ends: a pinch-off), or the load turns back (a fold that load stepping cannot pass).
+/// An interrupt ends the search (neither).
 struct StepDiagnosis {
   std::optional<ax::Solution> solution;
   std::string why;
+  std::string search;  ///< where the search ended, when it neither reached nor explained it
 };
 
 StepDiagnosis diagnose_step(const AxisymmetricCase& a, const ax::Solution* from,
-                            double from_load, double to_load, const ax::SolveOptions& options) {
+                            double from_load, double to_load, const ax::SolveOptions& options,
+                            const RunSettings& settings) {
   ax::ContinuationOptions o;
   o.start = from_load;
   o.stop = to_load;
   o.solve = options;
   o.pinch_radius = a.pinch_radius;
   o.max_points = 400;
+  // A step may cross a neck that narrows and widens again, where the shape changes much for
+  // a small change of the load: steps up to 1 (the RMS of the scaled state) let the path's
+  // step follow the shape, not the load's span (400 points reached only a third of a
+  // 3.9 nm step of the coat radius past a 0.15 nm neck with the default 1/10 of the span).
+  o.max_step = 1.0;
   StepDiagnosis d;
   ax::Curve c;
   try {
-    c = from ? ax::trace_load(a.problem, a.load, *from, o) : ax::trace_load(a.problem, a.load, o);
+    const ax::PointCallback go_on = [&](const ax::CurvePoint&, const ax::Solution&) {
+      return !settings.stop.stop_requested();
+    };
+    c = from ? ax::trace_load(a.problem, a.load, *from, o, go_on)
+             : ax::trace_load(a.problem, a.load, o, go_on);
   } catch (const ConvergenceError&) {
     return d;
   }
-  if (c.reached_stop) {
+  if (c.stopped) return d;
+  // For the message if the search fails too: how far it got.
+  const double reached = a.parameter_of(c.points.back().load);
+  d.search = "the arc-length search from " + num(a.parameter_of(from_load)) + " reached " +
+             num(reached) + " (" + std::to_string(c.points.size()) + " points; " + c.reason + ")";
+  // A path that reaches the value round folds is not what load stepping asked for: the
+  // state would snap there; the fold is reported.
+  if (c.reached_stop && c.limit_points.empty()) {
     d.solution = c.last;
   } else if (c.pinched) {
     d.why = pinch_sentence(a, c, to_load);
@@ -185,14 +204,17 @@ RunResult load_stepping(const AxisymmetricCase& a, const RunSettings& settings, 
     if (!s.converged) {
       log.info("step " + std::to_string(k) + " did not converge by load stepping; following the "
                "branch towards it by arc length");
-      StepDiagnosis d = diagnose_step(a, from, previous_load, a.loads[k], options);
+      StepDiagnosis d = diagnose_step(a, from, previous_load, a.loads[k], options, settings);
+      if (settings.stop.stop_requested())
+        return interrupted(w, settings, "in step " + std::to_string(k));
       if (d.solution) {
         s = std::move(*d.solution);
       } else {
         const std::string reason =
             d.why.empty() ? "the axisymmetric solve at step " + std::to_string(k) +
                                 " (parameter " + num(a.parameters[k]) +
-                                ") did not converge: " + s.reason
+                                ") did not converge: " + s.reason +
+                                (d.search.empty() ? "" : "; " + d.search)
                           : d.why + " (step " + std::to_string(k) + ")";
         if (k > 0) w.finish(previous);  // the last converged step's surface
         fail(w, settings, reason, static_cast<int>(k), s.max_error);
