@@ -36,7 +36,7 @@ def main():
 
         def run(*args):
             return subprocess.run([sys.executable, tool, "--page", page, "--records", records,
-                                   *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                   "--benchmarks", "none", *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                   text=True).returncode
 
         with open(page, "w") as f:
