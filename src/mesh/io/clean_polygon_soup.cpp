@@ -178,15 +178,6 @@ bool check_indices(const PolygonSoup& soup, MeshReport& report) {
     return false;
   }
 
-  if (soup.ignored_primitives > 0) {
-    MeshProblem p;
-    p.kind = "ignored_primitives";
-    p.element_type = "face";
-    p.count = soup.ignored_primitives;
-    p.message = std::to_string(soup.ignored_primitives) + " line/point elements were ignored";
-    p.action = ProblemAction::repaired;
-    report.problems.push_back(std::move(p));
-  }
   return true;
 }
 

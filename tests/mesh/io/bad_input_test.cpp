@@ -2,6 +2,8 @@
 // the repairable ones are repaired with a report (clean_polygon_soup.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstring>
 
 #include "io_test_util.h"
@@ -354,6 +356,9 @@ TEST(BadInput, ObjLinesArePassedOverWithAReport) {
   const ImportResult in = import_mesh(path, Log());
   EXPECT_EQ(in.mesh.face_count(), 1u);
   ASSERT_NE(find(in.report, "ignored_primitives"), nullptr);
+  EXPECT_EQ(std::count_if(in.report.problems.begin(), in.report.problems.end(),
+                          [](const auto& p) { return p.kind == "ignored_primitives"; }),
+            1);  // reported once
 }
 
 TEST(BadInput, RejectionMessageDoesNotRepeatTheElement) {
