@@ -23,10 +23,13 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-TEST(BuddingBranch, TheSymmetricBranchHasNoFoldInH0ThroughTheClosingNeck) {
+// cases/budding_area.toml: H0 = 0.02 /nm in a coat of reference radius r_c (10 nm tanh edge),
+// the rim sliding in under the frame tension gamma.
+Problem coat_area_problem(double gamma) {
   Problem p;
   p.kB = 320.0;
-  p.H0.coat_area = kPi * 80.0 * 80.0;
+  p.H0.coat_H0 = -0.02;  // the 1D normal: -H0
+  p.H0.coat_area = kPi * 25.231 * 25.231;
   p.H0.coat_width = 10.0;
   p.H0.profile = SpontaneousCurvature::Profile::radius;
   p.inner.kind = End::Kind::pole;
@@ -34,8 +37,16 @@ TEST(BuddingBranch, TheSymmetricBranchHasNoFoldInH0ThroughTheClosingNeck) {
   p.outer.guess_r = 400.0;
   p.outer.z = 0.0;
   p.outer.psi = 0.0;
-  p.outer.frame_tension = 0.002;
+  p.outer.frame_tension = gamma;
   p.area = kPi * 400.0 * 400.0;
+  return p;
+}
+
+// cases/budding_h0.toml: the coat of radius 80 nm, its H0 ramped from 0.
+TEST(BuddingBranch, TheSymmetricBranchHasNoFoldInH0ThroughTheClosingNeck) {
+  Problem p = coat_area_problem(0.002);
+  p.H0.coat_H0 = 0.0;
+  p.H0.coat_area = kPi * 80.0 * 80.0;
   ContinuationOptions o;
   o.start = 0.0;
   o.stop = -0.031;  // the 1D normal: -H0
@@ -59,24 +70,6 @@ TEST(BuddingBranch, TheSymmetricBranchHasNoFoldInH0ThroughTheClosingNeck) {
   EXPECT_NEAR(at, 0.0304, 5e-4);
 }
 
-// cases/budding_area.toml: H0 = 0.02 /nm in a coat of reference radius r_c (10 nm tanh edge),
-// the rim sliding in under the frame tension gamma.
-Problem coat_area_problem(double gamma) {
-  Problem p;
-  p.kB = 320.0;
-  p.H0.coat_H0 = -0.02;  // the 1D normal: -H0
-  p.H0.coat_area = kPi * 25.231 * 25.231;
-  p.H0.coat_width = 10.0;
-  p.H0.profile = SpontaneousCurvature::Profile::radius;
-  p.inner.kind = End::Kind::pole;
-  p.inner.psi = 0.0;
-  p.outer.guess_r = 400.0;
-  p.outer.z = 0.0;
-  p.outer.psi = 0.0;
-  p.outer.frame_tension = gamma;
-  p.area = kPi * 400.0 * 400.0;
-  return p;
-}
 
 double coat_radius(double area) { return std::sqrt(area / kPi); }
 
