@@ -1,4 +1,4 @@
-# docs/stability.md §9: up-down parity and axisymmetry of the modes in a steps/*.vtp written with
+# docs/stability.md, "Prolate to pear": up-down parity and axisymmetry of the modes in a steps/*.vtp written with
 # output.modes = true (mirror z -> -z through the vertex permutation of the icosphere).
 import re, numpy as np, sys
 t=open(sys.argv[1]).read()
