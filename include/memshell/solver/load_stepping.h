@@ -15,7 +15,7 @@
 // reparametrisation that the Helfrich energy does not see (a fluid membrane) and the
 // previous-step stabilisation lets through, and pushed into stiff rim penalties that
 // drift costs far more than the prediction saves (measured on the Piezo1 slope ramp:
-// |F| = 1.1e7 at the predicted start against 1.8e4 at x_k; docs/solver.md).
+// |F| = 1.1e7 at the predicted start against 1.8e4 at x_k; docs/theory/solver.md).
 //
 // The parameter acts on the problem only through set_parameter (the scene sets H0, a
 // force, a fixed displacement through Assembler::set_fixed_value or a constraint target).
