@@ -1,4 +1,4 @@
-# docs/stability.md section 9 ("Sub- or supercritical"): the up-down (z -> -z) odd amplitude of
+# docs/stability.md, "Prolate to pear": the up-down (z -> -z) odd amplitude of
 # every step of a run of cases/vesicle_pear_arc.toml (or vesicle_pear.toml): the RMS over the
 # limit vertices of the antisymmetric part (d - M d) / 2 of the centred positions d, with the
 # mirror M taken from step 0 (z -> -z is a vertex permutation of the mirror-symmetrised

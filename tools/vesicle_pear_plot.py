@@ -1,4 +1,4 @@
-# docs/img/vesicle_pear.png (docs/stability.md section 9): the Ritz pear-mode eigenvalues
+# docs/img/vesicle_pear.png (docs/stability.md, "Prolate to pear"): the Ritz pear-mode eigenvalues
 # against c0 and the energy of the symmetric branch, beside a memshell run.
 # Usage: /usr/bin/python3 tools/vesicle_pear_plot.py RUN_DIR RITZ_DIR [OUT_PNG]
 #   RUN_DIR   a `memshell run cases/vesicle_pear.toml` output directory (summary.json)

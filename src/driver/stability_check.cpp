@@ -57,7 +57,7 @@ std::optional<scene::StateStability> StabilityCheck::analyse(std::size_t i,
                  " after the stabilisation's re-reference (the smallest eigenvalues are "
                  "those of the latter; history column negative_rereferenced): a mode lies "
                  "within the in-plane stabilisation's prestress of zero, so its sign is the "
-                 "stabilisation's, not the membrane's (docs/stability.md, "Two counts, one state")");
+                 "stabilisation's, not the membrane's (docs/stability.md, 'Two counts, one state')");
   return stability;
 }
 

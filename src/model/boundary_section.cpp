@@ -53,7 +53,7 @@ SectionSchema boundary_schema() {
                "energy −γ·(area enclosed by the rim, projected on the plane ⟂ direction; one "
                "rim per case, every other rim held). "
                "With `constraints.area = \"local\"` it is how the reservoir feeds membrane "
-               "in (docs/cases/budding.md)",
+               "in (docs/tutorials/budding.md)",
        .min = 0.0},
       {.name = "penalty",
        .kinds = kind_real,
@@ -69,7 +69,7 @@ SectionSchema boundary_schema() {
                "slope keeps `penalty` h²). A stiff position penalty beside a soft slope "
                "penalty: the slope penalty must stay soft to keep the tangent definite at "
                "steep rims, the position penalty need not, and with `augmented` its Uzawa "
-               "updates then converge in a few steps (docs/cases/piezo_footprint.md); "
+               "updates then converge in a few steps (docs/tutorials/piezo.md); "
                "default: `penalty`, or 1e3 kB/h³",
        .min = 0.0,
        .min_exclusive = true},
@@ -81,7 +81,7 @@ SectionSchema boundary_schema() {
                "the position's components, in the edge mean) added to the penalty and updated "
                "by Uzawa (l ← l + k·mismatch) after each step until the conditions hold to "
                "`tolerance` (at most 30 updates), so that a moderate `penalty` (e.g. 10) "
-               "imposes them: docs/cases/piezo_footprint.md",
+               "imposes them: docs/tutorials/piezo.md",
        .allowed = {"penalty", "augmented"}},
       {.name = "tolerance",
        .kinds = kind_real,

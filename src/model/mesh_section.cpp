@@ -150,7 +150,7 @@ SectionSchema mesh_schema() {
        .help = "Global Loop subdivisions of the control mesh before solving",
        .min = 0.0,
        .max = 6.0},
-      // Distortion on purpose (tools/stress, docs/stability.md section 8): the same
+      // Distortion on purpose (tools/stress, docs/stability.md, "Stiff and extreme cases"): the same
       // operations and seeds as the generator specs of `memshell energy` / `mesh info`.
       {.name = "flips",
        .kinds = kind_real,
@@ -182,7 +182,7 @@ SectionSchema mesh_schema() {
       "\"outer\"); tube {radius, length, "
       "edge_length} (loops \"bottom\", \"top\"); torus {R, r, n_major, n_minor}. "
       "`flips`, `jitter` and `seed` distort any mesh, generated or read (the stress suite's "
-      "distorted-mesh rows, docs/stability.md section 8).";
+      "distorted-mesh rows, docs/stability.md, 'Stiff and extreme cases').";
   return s;
 }
 

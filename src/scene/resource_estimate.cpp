@@ -16,7 +16,7 @@ namespace memshell::scene {
 
 namespace {
 /// Scalar nonzeros per control point in the Hessian's upper triangle: 37 coupled points x 9
-/// entries, halved, plus the diagonal blocks (docs/performance.md, section 5: 164 .. 168).
+/// entries, halved, plus the diagonal blocks (docs/performance.md, "One Newton iteration": 164 .. 168).
 constexpr double nonzeros_per_control_point = 168.0;
 }  // namespace
 

@@ -148,7 +148,7 @@ TEST(RunCli, ImportedStlWithARimConditionAndARampedLoad) {
 }
 
 TEST(RunCli, StiffCasesConvergeAndScalingALengthKeepsTheDimensionlessAnswer) {
-  // Fast variants of tools/stress (docs/stability.md section 8) on cases/demo.toml: the
+  // Fast variants of tools/stress (docs/stability.md, "Stiff and extreme cases") on cases/demo.toml: the
   // tension at kB/(gamma L^2) = 1e-4 and 1e4, and the whole case scaled by a length factor 10
   // (lengths x 10, gamma / 100, force / 10), whose tip over radius must not change.
   const fs::path dir = fresh_dir("stress");

@@ -2,7 +2,7 @@
 // generator spec (`memshell mesh info "disk:...,flips=..,jitter=..,seed=.."`), bad values are
 // InputErrors naming the key, and the stress suite's worst disk (tools/stress, mesh_v3_v12:
 // a valence-12 vertex next to a valence-3 one, a cap and needles) still converges under the
-// demo's load, close to the undistorted hex disk (docs/stability.md section 8).
+// demo's load, close to the undistorted hex disk (docs/stability.md, "Stiff and extreme cases").
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -81,7 +81,7 @@ TEST(DistortedMeshCase, BadValuesNameTheKey) {
 
 // cases/demo.toml with its [mesh] section replaced by a mesh file of meshes/ (fit = control:
 // on a flat disk the limit surface is then flat whatever the triangles; the demo's
-// fit = interpolate folds on an irregular mesh, docs/stability.md section 8).
+// fit = interpolate folds on an irregular mesh, docs/stability.md, "Stiff and extreme cases").
 RunResult run_demo_on(const std::string& mesh_file, const std::string& name) {
   const auto demo = std::filesystem::path(MEMSHELL_SOURCE_DIR) / "cases" / "demo.toml";
   std::ifstream in(demo);

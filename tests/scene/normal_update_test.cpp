@@ -74,7 +74,7 @@ NormalRun relax_normal(Scene& scene, NormalSource source) {
 // sphere with the normal update. Tolerance on the energy, and why: the normal update keeps
 // the tangential distribution of the control points, so its error is that of the round
 // sphere on this mesh's parametrisation -- the error of evaluating the interpolated
-// icosphere (no relaxation, 1.65e-2 at level 2, docs/performance.md section 9), not the much
+// icosphere (no relaxation, 1.65e-2 at level 2, docs/performance.md, "Error against run time"), not the much
 // smaller error of the full update with its tangential relaxation (2.3e-4): the assertion is
 // 0 < E/4pikB - 1 < 1.1 x that evaluation error, computed here.
 TEST(NormalUpdate, EllipsoidRelaxesToSphereWithLaplaceTensionInFewPasses) {

@@ -297,7 +297,7 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
   // gamma = 0.1 pN/nm (lambda = 12.2 nm), the slope ramped 25 -> 50 -> 70 degrees with the
   // augmented-Lagrangian rim (penalty 10 pN/nm^2, 17x softer than the default here; the
   // multipliers per rim edge make the slope exact in the edge mean) and the `initial` shear
-  // reference with mu = 2 gamma (docs/tutorials/piezo.md section 5b). With the plain
+  // reference with mu = 2 gamma (docs/tutorials/piezo.md, "Results"). With the plain
   // penalty 100 the tangent is indefinite in most iterations on the R = 60 nm, edge 3 -> 8
   // mesh (52 Newton iterations at 30 degrees, 30 of them at a relative residual of 2.4e-5
   // with a diagonal shift of 50-76), and a plain soft penalty imposes the slope loosely;
@@ -340,7 +340,7 @@ TEST(PiezoFootprintCase, AugmentedRimReachesSeventyDegreesAtLowTension) {
 
 TEST(PiezoFootprintCase, StiffPositionPenaltyMeetsTheRimInFewerUzawaUpdates) {
   // The augmented rim with a soft penalty (10 pN/nm: the slope's k h² must stay soft to keep
-  // the tangent definite, section 5b) holds the position softly too, and its multipliers
+  // the tangent definite) holds the position softly too, and its multipliers
   // converge slowly (contraction ~0.99 per update on the larger meshes: 30 updates, 88-107
   // Newton iterations per step on the R = 60 nm mesh). boundary.0.position_penalty = 1000
   // stiffens the position alone. Measured on this fast mesh (default previous-step
@@ -380,7 +380,7 @@ TEST(PiezoFootprintCase, StiffPositionPenaltyMeetsTheRimInFewerUzawaUpdates) {
 
 TEST(PiezoFootprintCase, CaseFileRepeatsSeventyDegreesToTheConvergedPasses) {
   // The case file's own ramp (plain penalty 10 rim, previous-step stabilisation with one pass
-  // per step, values 25, 50, 70, 70, 70: docs/tutorials/piezo.md section 5e) on the fast
+  // per step, values 25, 50, 70, 70, 70: docs/tutorials/piezo.md, "Results") on the fast
   // mesh. With one pass the last step's size biases the answer (the term resists the step's
   // in-plane motion); the repeated 70-degree steps are passes at the final angle and must
   // reach what 8 passes per step give. Measured: u(a) 9.378 -> 9.723 -> 9.754 nm against

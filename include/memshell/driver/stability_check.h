@@ -3,7 +3,7 @@
 // inertia of the constrained Hessian (scene/step_stability.h), with the warnings a user
 // needs to read them: free dofs no term touches, eigenpairs that failed, and a negative
 // count that differs between convergence and the stabilisation's re-reference (a mode
-// within the stabilisation's prestress of zero: docs/stability.md section 7).
+// within the stabilisation's prestress of zero: docs/stability.md, "Two counts, one state").
 
 #include <cstddef>
 #include <optional>

@@ -26,7 +26,7 @@
 // l held fixed during a Newton solve and updated between solves by Uzawa's rule
 // l <- l + k <s>_edge (update_multipliers, <.> the edge mean), so that the slope is met in
 // the mean over every rim edge while k stays moderate (a stiff k ill-conditions the tangent
-// at a steep rim, docs/tutorials/piezo.md section 5). Why per edge and not per
+// at a steep rim, docs/tutorials/piezo.md, "Results"). Why per edge and not per
 // quadrature point: the limit surface has about one dof per rim edge that turns the rim's
 // normal (the ghost ring), so pointwise conditions at three points per edge over-constrain
 // it; measured on the piezo annulus, per-point multipliers grow linearly over 24 updates

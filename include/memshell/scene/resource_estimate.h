@@ -10,7 +10,7 @@
 //    extraordinary vertices else 0) times;
 //  - Hessian nonzeros: a control point couples to the points of every 12-point patch it is
 //    in (its two-ring, 37 points on a regular mesh), 3 x 3 per pair, upper triangle stored:
-//    about 168 scalar nonzeros per control point (docs/performance.md, section 5);
+//    about 168 scalar nonzeros per control point (docs/performance.md, "One Newton iteration");
 //  - peak memory: bytes_per_control_point_* per control point (assembly values and pattern,
 //    the supernodal factor, the basis at the quadrature points, eigen solver vectors) on top
 //    of the process's base, fitted to the peak RSS of `memshell run` (its unit test checks the
