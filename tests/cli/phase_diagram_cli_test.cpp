@@ -1,6 +1,7 @@
 // tools/phase-diagram end to end (docs/tutorials/budding.md "The phase diagram"):
 // six case (ii) runs as parallel processes on a very coarse disk (40 -> 100 nm, two H0
-// steps), then the CSV that classifies every step and marks where a run lost convergence.
+// steps), then the CSV that classifies every step, its symmetric reference in 1D, and the
+// CSV that marks where a run lost convergence.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -55,7 +56,10 @@ std::string log_of(const fs::path& out) {
   return s.str();
 }
 
-TEST(PhaseDiagramTool, SixRunsGiveAClassifiedRowPerStepAndThePng) {
+// One `run` of the six runs, read twice: the classified rows and the PNG, then `reference`
+// (the same six runs solved in 1D, memshell run --axisymmetric) and `plot`, which puts the
+// symmetric branch's bud height beside each 3D step.
+TEST(PhaseDiagramTool, SixRunsGiveClassifiedRowsThePngAndTheSymmetricReference) {
   const fs::path out = fs::temp_directory_path() / "memshell_phase_diagram_cli";
   ASSERT_EQ(phase_diagram(out, ""), 0) << log_of(out);
   ASSERT_TRUE(fs::exists(out / "phase_diagram.png"));
@@ -66,6 +70,7 @@ TEST(PhaseDiagramTool, SixRunsGiveAClassifiedRowPerStepAndThePng) {
   for (const Row& r : rows) {
     SCOPED_TRACE(r.at("run") + " step " + r.at("step"));
     ++per_run[r.at("run")];
+    EXPECT_EQ(r.at("reference"), "");  // no symmetric reference before `reference` has run
     paper_min[r.at("run")] += std::stoi(r.at("paper_min"));
     const int step = std::stoi(r.at("step"));
     EXPECT_DOUBLE_EQ(std::stod(r.at("H0")), 0.006 * step);
@@ -90,13 +95,7 @@ TEST(PhaseDiagramTool, SixRunsGiveAClassifiedRowPerStepAndThePng) {
     EXPECT_EQ(per_run[name.str()], 3) << name.str();
     EXPECT_EQ(paper_min[name.str()], 1) << name.str();  // the paper's criterion: one step per run
   }
-}
 
-// `reference` solves the same six runs in 1D (memshell run --axisymmetric), and `plot` then
-// puts the symmetric branch's bud height beside each 3D step.
-TEST(PhaseDiagramTool, TheSymmetricReferenceIsBesideEveryStep) {
-  const fs::path out = fs::temp_directory_path() / "memshell_phase_diagram_cli_reference";
-  ASSERT_EQ(phase_diagram(out, ""), 0) << log_of(out);
   const std::string tool =
       "/usr/bin/python3 \"" + (fs::path(MEMSHELL_SOURCE_DIR) / "tools" / "phase-diagram").string() +
       "\" ";
@@ -113,9 +112,9 @@ TEST(PhaseDiagramTool, TheSymmetricReferenceIsBesideEveryStep) {
   EXPECT_EQ(reference.size(), 18u) << log_of(out);  // every run reaches H0 = 0.012 in 1D
   ASSERT_EQ(std::system((tool + "plot --out \"" + out.string() + "\"" + log).c_str()), 0)
       << log_of(out);
-  const std::vector<Row> rows = read_csv(out / "phase_diagram.csv");
-  ASSERT_EQ(rows.size(), 18u);
-  for (const Row& r : rows) {
+  const std::vector<Row> plotted = read_csv(out / "phase_diagram.csv");
+  ASSERT_EQ(plotted.size(), 18u);
+  for (const Row& r : plotted) {
     SCOPED_TRACE(r.at("run") + " step " + r.at("step"));
     EXPECT_EQ(r.at("reference"), "symmetric");
     if (r.at("step") == "0") continue;
@@ -128,11 +127,13 @@ TEST(PhaseDiagramTool, TheSymmetricReferenceIsBesideEveryStep) {
 }
 
 TEST(PhaseDiagramTool, RunsThatFailAreMarkedLostWhereNewtonFailed) {
-  // Two Newton iterations and no cut-back: every run fails at its first step (memshell's exit
-  // 3, which the tool accepts), and the CSV has one "lost" row per run at that step's H0 with
-  // memshell's reason.
+  // Two Newton iterations and no cut-back (max_cutbacks = 0: the step is not halved before
+  // the run gives up): every run fails at its first step (memshell's exit 3, which the tool
+  // accepts), and the CSV has one "lost" row per run at that step's H0 with memshell's reason.
   const fs::path out = fs::temp_directory_path() / "memshell_phase_diagram_cli_lost";
-  ASSERT_EQ(phase_diagram(out, "--set solver.max_iterations=2 --set continuation.adaptive=false"), 0)
+  ASSERT_EQ(phase_diagram(out, "--set solver.max_iterations=2 --set continuation.adaptive=false"
+                               " --set continuation.max_cutbacks=0"),
+            0)
       << log_of(out);
   const std::vector<Row> rows = read_csv(out / "phase_diagram.csv");
   int lost = 0;
