@@ -107,7 +107,7 @@ memshell_stage_tests(scene scene memshell_driver integration NEEDS_EXE
     vesicle_pear_test.cpp piezo_footprint_test.cpp stability_test.cpp sliding_rim_test.cpp)
 memshell_stage_tests(driver driver memshell_driver unit)
 memshell_stage_tests(cli cli memshell_driver integration NEEDS_EXE
-  VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp)
+  VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp axisymmetric_budding_cli_test.cpp)
 
 # Functions under 120 lines and files under 600 in src/ (declarative key tables excepted:
 # the allow-list in the script); the scanner's own samples first, so the check can fail.
