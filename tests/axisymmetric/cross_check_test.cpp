@@ -157,11 +157,12 @@ TEST(CrossCheck, BuddingHeightOnTheSymmetricBranch) {
   // four steps (the last bud 76 nm high, h(0.008) / h(0.002) = 4.063 in 1D: past the linear
   // regime). Measured
   // 3D/1D - 1: bud height -0.062 %, -0.064 %, -0.077 %, -0.104 % (76.2942 against 76.3737 nm
-  // at 0.008); coat area +0.033 % .. -0.017 %.
+  // at 0.008); coat area +0.033 % .. -0.017 %. No stability analysis in 3D (the test compares
+  // shapes; the inertia and eigenpairs of every step were 40 % of the run).
   const Pair p = run_both("budding_h0.toml",
                           {"mesh.edge_length=16.0", "mesh.edge_length_outer=64.0",
                            "material.H0_field.width=20.0", "continuation.stop=0.008",
-                           "continuation.steps=4", "output.formats=[]"},
+                           "continuation.steps=4", "solver.stability=false", "output.formats=[]"},
                           "budding");
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;

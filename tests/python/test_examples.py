@@ -7,10 +7,12 @@ import sys
 
 from conftest import EXE, source
 
-# A coarse, short sweep (two tensions, three displacement steps): the comparison, not the
-# physics, is the point here; docs/tutorials/tether.md has the converged sweep.
+# A coarse, short sweep (two tensions, three displacement steps, no stability analysis): the
+# comparison, not the physics, is the point here; docs/tutorials/tether.md has the converged
+# sweep.
 SWEEP = ["--gammas", "1,2", "--threads", "1", "--set", "continuation.values=[0, 2, 4, 6]",
-         "--set", "mesh.edge_length=2.5", "--set", "mesh.edge_length_outer=6"]
+         "--set", "mesh.edge_length=2.5", "--set", "mesh.edge_length_outer=6",
+         "--set", "solver.stability=false"]
 
 
 def test_tether_sweep_equals_tools_tether_sweep(in_tmp):

@@ -119,8 +119,11 @@ double flat_coat_area(double rc, double w, double R) {
 RunResult run_coarse(const std::string& file, std::vector<std::string> sets,
                      const std::string& dir) {
   namespace fs = std::filesystem;
+  // No stability analysis and no mesh files: these tests read the steps' measures and
+  // energies only (the inertia and Lanczos eigenpairs of every step were 40 % of the run).
   sets.insert(sets.begin(), {"mesh.edge_length=16.0", "mesh.edge_length_outer=64.0",
-                             "material.H0_field.width=20.0"});
+                             "material.H0_field.width=20.0", "solver.stability=false",
+                             "output.formats=[]", "output.refine=0"});
   const LoadedCase lc = load_case((fs::path(MEMSHELL_SOURCE_DIR) / "cases" / file).string(), sets);
   RunSettings rs;
   rs.out_dir = fs::temp_directory_path() / dir;
