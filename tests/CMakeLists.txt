@@ -164,8 +164,12 @@ if(MEMSHELL_PETSC)
   add_test(NAME parallel.pressure_buckling_matches_serial
     COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_pressure_buckling.toml
             --set solver.update="full")
-  set_tests_properties(parallel.sphere_relax_matches_serial
-    parallel.pressure_buckling_matches_serial PROPERTIES LABELS integration TIMEOUT 1800)
+  # The relaxed sphere (about 10 s) is the quick set's check of the backend; the buckling
+  # case (its bifurcation located on one and two processes, about 20 s) is validation.
+  set_tests_properties(parallel.sphere_relax_matches_serial PROPERTIES LABELS integration
+    TIMEOUT 1800)
+  set_tests_properties(parallel.pressure_buckling_matches_serial PROPERTIES LABELS validation
+    TIMEOUT 1800)
 endif()
 
 add_subdirectory(docs)  # scripts that check the docs and the product text

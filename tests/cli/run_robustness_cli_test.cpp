@@ -111,7 +111,8 @@ fs::path staging_of(const fs::path& target, pid_t pid) {
 // A clamped disk under a point force: step 0 at zero force is the flat start (two Newton
 // iterations), step 1 at 20 pN, five times the tether force 2 pi sqrt(kB gamma) = 3.97 pN,
 // pulls a tube out of the patch: Newton takes many shifted, damped iterations of ~1 s each
-// (4128 control points, several factorisations per iteration) and the step minutes.
+// (4128 control points, several factorisations per iteration) and the step minutes. No
+// stability analysis: it would only lengthen step 0 (its eigenpairs: 2.3 s of its 5 s CPU).
 const char* kSlowDisk =
     "[case]\nname = \"slow\"\ndescription = \"a fine disk whose second step takes minutes\"\n"
     "[mesh]\ngenerator = \"disk\"\nradius = 80.0\nedge_length = 5.0\n"
@@ -120,6 +121,7 @@ const char* kSlowDisk =
     "[[boundary]]\nloop = \"outer\"\ncondition = \"clamped\"\n"
     "[[load]]\ntype = \"point_force\"\npoint = [0.0, 0.0, 0.0]\nvalue = 0.0\n"
     "[continuation]\nparameter = \"load.0.value\"\nvalues = [0.0, 20.0]\n"
+    "[solver]\nstability = false\n"
     "[output]\nformats = [\"obj\"]\n";
 
 // Interrupt during step 1: the summary says "interrupted", step 0 is kept complete, and the

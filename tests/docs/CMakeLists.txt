@@ -61,11 +61,12 @@ foreach(page demo vesicles tether piezo budding constriction reconstruction)
     COMMAND ${MEMSHELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_commands_test.py
             ${PROJECT_SOURCE_DIR} $<TARGET_FILE:memshell> docs/tutorials/${page}.md)
 endforeach()
-# These four take about 75 s of CPU together: integration. The other three (vesicles,
-# tether, budding: about 140 s together) are validation.
-set_tests_properties(tutorial_demo tutorial_reconstruction tutorial_constriction tutorial_piezo
-  PROPERTIES LABELS "integration;docs" TIMEOUT 900)
-set_tests_properties(tutorial_vesicles tutorial_tether tutorial_budding
+# The Piezo page (about 8 s) is the quick set's tutorial check: integration. The others run
+# whole cases (the demo's refined disk, the tube's bifurcation, the imported vesicle, the
+# vesicles, the tether, the bud: 20-140 s each): validation.
+set_tests_properties(tutorial_piezo PROPERTIES LABELS "integration;docs" TIMEOUT 900)
+set_tests_properties(tutorial_demo tutorial_reconstruction tutorial_constriction
+  tutorial_vesicles tutorial_tether tutorial_budding
   PROPERTIES LABELS "validation;docs" TIMEOUT 1800)
 
 # tools/validation-report itself: --check can fail (a changed digit, a record without a row).
