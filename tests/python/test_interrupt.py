@@ -33,6 +33,8 @@ value = 0.0
 [continuation]
 parameter = "load.0.value"
 values = [0.0, 20.0]
+[solver]
+stability = false  # it would only lengthen the first step
 [output]
 formats = []
 """
