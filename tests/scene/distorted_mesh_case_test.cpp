@@ -93,9 +93,12 @@ RunResult run_demo_on(const std::string& mesh_file, const std::string& name) {
   EXPECT_NE(begin, std::string::npos);
   text.replace(begin, end - begin,
                "[mesh]\nfile = \"../meshes/" + mesh_file + "\"\nfit = \"control\"\n");
-  // A mesh file's rim is loop 0 (the name "outer" is the generator's).
-  const LoadedCase lc =
-      load_case_from_string(text, demo.string(), {"boundary.0.loop=0", "measure.1.loop=0"});
+  // A mesh file's rim is loop 0 (the name "outer" is the generator's). No stability analysis
+  // and no mesh files: the tests read the Newton iterations and the measures.
+  const LoadedCase lc = load_case_from_string(
+      text, demo.string(),
+      {"boundary.0.loop=0", "measure.1.loop=0", "solver.stability=false", "output.formats=[]",
+       "output.refine=0"});
   RunSettings settings;
   settings.out_dir = test::fresh_dir("distorted", name);
   settings.threads = 1;
