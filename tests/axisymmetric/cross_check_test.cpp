@@ -9,7 +9,8 @@
 //    height on the symmetric branch, where the 3D run is cheap (H0 up to 0.008 /nm).
 // The bounds are about twice the measured 3D discretisation error of these meshes, which the
 // printed table shows (docs/axisymmetric.md quotes it); a 1D or 3D change in the physics
-// that moves either answer by more fails the test.
+// that moves either answer by more fails the test. The 3D runs leave out the stability
+// analysis: the shapes are compared, not their inertia.
 
 #include <gtest/gtest.h>
 
@@ -91,7 +92,7 @@ TEST(CrossCheck, PiezoSeventyDegreesFootprint) {
   const Pair p = run_both("piezo_footprint.toml",
                           {"mesh.outer=50.0", "mesh.edge_length=4.0", "mesh.edge_length_outer=10.0",
                            "continuation.values=[25.0, 50.0, 70.0, 70.0, 70.0, 70.0, 70.0]",
-                           "output.formats=[]"},
+                           "solver.stability=false", "output.formats=[]"},
                           "piezo");
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
@@ -117,7 +118,7 @@ TEST(CrossCheck, PiezoSeventyDegreesFootprintAtALowerTension) {
                           {"constraints.tension=0.05", "mesh.outer=60.0", "mesh.edge_length=4.0",
                            "mesh.edge_length_outer=10.0",
                            "continuation.values=[25.0, 50.0, 70.0, 70.0, 70.0, 70.0, 70.0]",
-                           "output.formats=[]"},
+                           "solver.stability=false", "output.formats=[]"},
                           "piezo_g0.05");
   ASSERT_TRUE(p.three_d.converged) << p.three_d.summary.reason;
   ASSERT_TRUE(p.one_d.converged) << p.one_d.summary.reason;
