@@ -20,6 +20,12 @@ MpiSession::MpiSession() {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) {
+    // A process not started by mpirun is an MPI singleton, for which Open MPI would start a
+    // daemon so that it could spawn processes; memshell never spawns, and the daemon cost
+    // every command (and every test program) a fork and its start-up. The variable is left
+    // as it is when set, and an mpirun launch (OMPI_COMM_WORLD_SIZE) is no singleton.
+    if (!std::getenv("OMPI_COMM_WORLD_SIZE"))
+      ::setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
     // Serialized: the solve may run on another thread than main's, never two at once;
     // OpenMP threads of the assembly make no MPI calls.
     int provided = 0;
