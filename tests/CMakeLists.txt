@@ -107,7 +107,7 @@ memshell_stage_tests(scene scene memshell_driver integration NEEDS_EXE
     vesicle_pear_test.cpp piezo_footprint_test.cpp stability_test.cpp sliding_rim_test.cpp)
 memshell_stage_tests(driver driver memshell_driver unit)
 memshell_stage_tests(cli cli memshell_driver integration NEEDS_EXE
-  VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp)
+  VALIDATION phase_diagram_cli_test.cpp study_cli_test.cpp axisymmetric_budding_cli_test.cpp)
 
 # Functions under 120 lines and files under 600 in src/ (declarative key tables excepted:
 # the allow-list in the script); the scanner's own samples first, so the check can fail.
@@ -164,8 +164,12 @@ if(MEMSHELL_PETSC)
   add_test(NAME parallel.pressure_buckling_matches_serial
     COMMAND ${_compare} ${PROJECT_SOURCE_DIR}/cases/sphere_pressure_buckling.toml
             --set solver.update="full")
-  set_tests_properties(parallel.sphere_relax_matches_serial
-    parallel.pressure_buckling_matches_serial PROPERTIES LABELS integration TIMEOUT 1800)
+  # The relaxed sphere (about 10 s) is the quick set's check of the backend; the buckling
+  # case (its bifurcation located on one and two processes, about 20 s) is validation.
+  set_tests_properties(parallel.sphere_relax_matches_serial PROPERTIES LABELS integration
+    TIMEOUT 1800)
+  set_tests_properties(parallel.pressure_buckling_matches_serial PROPERTIES LABELS validation
+    TIMEOUT 1800)
 endif()
 
 add_subdirectory(docs)  # scripts that check the docs and the product text
