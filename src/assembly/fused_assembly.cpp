@@ -73,7 +73,7 @@ void Assembler::fused_jet_sums(int item, const physics::ElementState& es,
         for (int c = 0; c < 3; ++c)
           for (int l = 0; l < 6; ++l)
             for (int d = 0; d < 3; ++d) Fp(6 * c + k, 6 * d + l) = F(3 * k + c, 3 * l + d);
-      const auto Bq = basis.values.middleCols(6 * q, 6);  // n x 6
+      const auto Bq = basis.values().middleCols(6 * q, 6);  // n x 6
       for (int c = 0; c < 3; ++c)
         for (int d = 0; d < 3; ++d)
           w.Z.block(c * n, d * nv + 6 * q, n, 6).noalias() = Bq * Fp.block<6, 6>(6 * c, 6 * d);
@@ -88,7 +88,7 @@ void Assembler::fused_gradient(int item, Scratch& w, std::vector<double>& item_f
   const int nd = 3 * n;
   const int nv = 6 * basis.quadrature_count();
   const int m = constraint_count();
-  const auto V = basis.values.leftCols(nv);  // n x 6nq
+  const auto V = basis.values().leftCols(nv);  // n x 6nq
   // g(3i + c) = sum_(q, k) V(i, 6q + k) G_q(3k + c)
   w.gl.topLeftCorner(n, 3).noalias() = V * w.gm.topRows(nv);
   for (int i = 0; i < n; ++i)
@@ -113,7 +113,7 @@ void Assembler::fused_hessian(int item, Scratch& w) const {
   const int n = static_cast<int>(basis.controls.size());
   const int nd = 3 * n;
   const int nv = 6 * basis.quadrature_count();
-  const auto V = basis.values.leftCols(nv);  // n x 6nq
+  const auto V = basis.values().leftCols(nv);  // n x 6nq
   for (int d = 0; d < 3; ++d)
     w.hp.block(0, d * n, nd, n).noalias() = w.Z.block(0, d * nv, nd, nv) * V.transpose();
   // Back to the (i, c) layout; upper triangle from the product, lower mirrored (exactly
@@ -143,7 +143,7 @@ void Assembler::assemble_fused(int item, const State& s, const Eigen::VectorXd& 
   const int m = constraint_count();
   gather_element(basis, s, w);
   const physics::ElementState es{basis, w.x.topRows(n), w.X.topRows(n), domain_element(item)};
-  const auto V = basis.values.leftCols(nv);  // n x 6nq
+  const auto V = basis.values().leftCols(nv);  // n x 6nq
   w.jx.leftCols(nv).noalias() = w.x.topRows(n).transpose() * V;
   w.jX.leftCols(nv).noalias() = w.X.topRows(n).transpose() * V;
   const int t0 = task_starts_[item], t1 = task_starts_[item + 1];

@@ -3,12 +3,10 @@
 
 #include <Eigen/Geometry>
 
-#include <map>
 #include <string>
 #include <utility>
 
 #include "memshell/core/error.h"
-#include "memshell/discretisation/loop_basis.h"
 #include "memshell/mesh/connectivity.h"
 
 namespace memshell::discretisation {
@@ -92,47 +90,38 @@ ElementBasis evaluate_patch(const Patch& patch, const Eigen::MatrixX2d& params,
   eb.weights = weights;
   eb.parameters = params;
   eb.face = patch.face;
-  const Eigen::Index np = params.rows();
-  eb.values.resize(static_cast<Eigen::Index>(patch.controls.size()), 6 * np);
-  Eigen::MatrixXd out;
-  for (Eigen::Index q = 0; q < np; ++q) {
-    loop_basis(patch.valence, params(q, 0), params(q, 1), out);
-    eb.values.middleCols(6 * q, 6) = out;
-  }
+  eb.set_values(evaluate_basis(patch.valence, params));
   return eb;
 }
 
-std::vector<ElementBasis> build_element_bases(const ControlMesh& control,
-                                              const std::vector<Patch>& patches,
+namespace {
+
+ElementBasis element_of(const Patch& p, const BasisTable& t) {
+  ElementBasis eb;
+  eb.controls = p.controls;
+  eb.weights = t.weights;
+  eb.table = t.values;
+  eb.parameters = t.parameters;
+  eb.face = p.face;
+  return eb;
+}
+
+}  // namespace
+
+std::vector<ElementBasis> build_element_bases(const std::vector<Patch>& patches,
                                               const TriangleRule& rule,
-                                              const RingQuadrature& rings) {
-  // The basis values depend only on the valence of v0 (the parameters are the same for
-  // every face of that valence), so each valence is evaluated once: exact evaluation at an
-  // extraordinary vertex costs a subdivide-until-regular recursion per point.
-  std::map<int, ElementBasis> by_valence;
+                                              const RingQuadrature& rings, BasisTables& tables) {
   std::vector<ElementBasis> out;
   out.reserve(patches.size());
-  for (const Patch& p : patches) {
-    auto it = by_valence.find(p.valence);
-    if (it == by_valence.end()) {
-      const TriangleRule r = ring_rule(rule, rings.depth_for(p.valence, rule.degree));
-      Eigen::MatrixX2d params(r.size(), 2);
-      for (int q = 0; q < r.size(); ++q) params.row(q) = r.points[q].transpose();
-      it = by_valence.emplace(p.valence, evaluate_patch(p, params, r.weights)).first;
-    }
-    ElementBasis eb = it->second;
-    eb.controls = p.controls;
-    eb.face = p.face;
-    out.push_back(std::move(eb));
-  }
+  for (const Patch& p : patches)
+    out.push_back(element_of(p, tables.face(p.valence, rule, rings.depth_for(p.valence, rule.degree))));
   return out;
 }
 
 std::vector<ElementBasis> build_boundary_bases(const ControlMesh& control,
                                                const Connectivity& conn,
                                                const std::vector<Patch>& patches,
-                                               const LineRule& rule) {
-  std::map<std::pair<int, int>, ElementBasis> cache;  // (valence, local edge)
+                                               const LineRule& rule, BasisTables& tables) {
   std::vector<ElementBasis> out;
   for (const Patch& p : patches) {
     for (int k = 0; k < 3; ++k) {
@@ -140,20 +129,9 @@ std::vector<ElementBasis> build_boundary_bases(const ControlMesh& control,
       const HalfedgeId h = Connectivity::halfedge(p.face, (p.rotation + k) % 3);
       const HalfedgeId ht = conn.twin(h);
       if (ht.valid() && control.integrated[Connectivity::face(ht)]) continue;
-      const Eigen::Vector2d a = corner_parameter(k), b = corner_parameter((k + 1) % 3);
-      Eigen::MatrixX2d params(rule.size(), 2);
-      for (int q = 0; q < rule.size(); ++q) {
-        params.row(q) = ((1.0 - rule.points[q]) * a + rule.points[q] * b).transpose();
-      }
-      auto it = cache.find({p.valence, k});
-      if (it == cache.end()) {
-        it = cache.emplace(std::make_pair(p.valence, k), evaluate_patch(p, params, rule.weights)).first;
-      }
-      ElementBasis eb = it->second;
-      eb.controls = p.controls;
-      eb.face = p.face;
+      ElementBasis eb = element_of(p, tables.edge(p.valence, k, rule));
       // The face is counter-clockwise, so walking its edges in order keeps it on the left.
-      eb.edge_direction = b - a;
+      eb.edge_direction = corner_parameter((k + 1) % 3) - corner_parameter(k);
       out.push_back(std::move(eb));
     }
   }

@@ -74,9 +74,10 @@ LoopSurface::LoopSurface(const mesh::TriangleMesh& input, const LoopSurfaceOptio
     const mesh::FaceId fid = cm.mesh.face(f);
     if (cm.integrated[fid]) patches_.push_back(gather_patch(cm, *conn_, fid));
   }
-  elements_ = build_element_bases(cm, patches_, rule_, options.rings);
+  elements_ = build_element_bases(patches_, rule_, options.rings, tables_);
   if (!cm.closed) {
-    boundary_ = build_boundary_bases(cm, *conn_, patches_, gauss_legendre(options.boundary_quadrature));
+    boundary_ = build_boundary_bases(cm, *conn_, patches_, gauss_legendre(options.boundary_quadrature),
+                                     tables_);
   }
 
   // Limit masks at the input vertices (control point i is input vertex i's image).

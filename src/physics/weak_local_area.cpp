@@ -28,6 +28,98 @@ WeakLocalAreaTerm::WeakLocalAreaTerm(double Ka,
                 std::to_string(patches_->size()) + " node patches");
 }
 
+namespace {
+
+// Scratch of one member element's share of g_a (sizes follow the element).
+struct MemberScratch {
+  Eigen::MatrixXd T;                      // n x 2 nq: N_1, N_2 of point q at columns 2q, 2q + 1
+  Eigen::Matrix<double, 3, Eigen::Dynamic> a, A;  // a_1, a_2 (current, reference) likewise
+  Eigen::MatrixX3d x, X;                  // the element's control points
+  Eigen::MatrixX3d G;                     // 2 nq x 3: c dj/da_alpha per point
+  Eigen::MatrixXd Z;                      // 3n x 3 (2nq): Z^(cd) = T M^(cd), block (c, d)
+  Eigen::MatrixXd H;                      // 3n x 3n: H^(cd) = Z^(cd) T^T, block (c, d)
+};
+
+// Adds member element b's share of g_a, m_a, dg_a and d2g_a. The derivatives are batched over
+// the element's points as dense products with the tangent columns T of its basis:
+//   dg = T G,   d2g^(cd) = T M^(cd) T^T,   M^(cd) = blockdiag_q (c_q d2j_q(3 alpha + c, 3 beta + d)),
+// because faces at extraordinary vertices carry their rings' points (up to 3 depth + 1
+// copies of the rule, quadrature.h) and a loop over control pairs per point made the weak
+// local area the dearest term of a run. The local Hessian is mirrored from its upper
+// triangle, so d2g stays exactly symmetric.
+void add_member(const discretisation::ElementBasis& b, const std::vector<int>& rows,
+                const Eigen::VectorXd& hats, const ElementState& e, double& g, double& m,
+                Eigen::Ref<Eigen::VectorXd>* dg, Eigen::Ref<Eigen::MatrixXd>* d2g,
+                MemberScratch& w) {
+  const int n = static_cast<int>(rows.size());
+  const int nq = b.quadrature_count();
+  const int nt = 2 * nq;
+  const Eigen::MatrixXd& V = b.values();
+  w.T.resize(n, nt);
+  for (int q = 0; q < nq; ++q) w.T.middleCols(2 * q, 2) = V.middleCols(6 * q + 1, 2);
+  w.x.resize(n, 3);
+  w.X.resize(n, 3);
+  for (int i = 0; i < n; ++i) {
+    w.x.row(i) = e.x.row(rows[i]);
+    w.X.row(i) = e.X.row(rows[i]);
+  }
+  w.a.noalias() = w.x.transpose() * w.T;
+  w.A.noalias() = w.X.transpose() * w.T;
+  const bool derivatives = dg || d2g;
+  if (derivatives) w.G.setZero(nt, 3);
+  if (d2g) w.Z.setZero(3 * n, 3 * nt);
+  Eigen::Matrix<double, 6, 6> Hq;
+  Eigen::Matrix<double, 3, 6> L;
+  for (int q = 0; q < nq; ++q) {
+    const double c = b.weights[q] * hats[q];
+    if (c == 0.0) continue;
+    const Eigen::Vector3d a1 = w.a.col(2 * q), a2 = w.a.col(2 * q + 1);
+    const Eigen::Vector3d nu = a1.cross(a2);
+    const double j = nu.norm();
+    const double jref = w.A.col(2 * q).cross(w.A.col(2 * q + 1)).norm();
+    g += c * (j - jref);
+    m += c * jref;
+    if (!derivatives) continue;
+    const Eigen::Vector3d nn = nu / j;
+    w.G.row(2 * q) = c * a2.cross(nn).transpose();      // dj/da_1
+    w.G.row(2 * q + 1) = c * nn.cross(a1).transpose();  // dj/da_2
+    if (!d2g) continue;
+    L.leftCols<3>() = -cross_matrix(a2);
+    L.rightCols<3>() = cross_matrix(a1);
+    Hq.noalias() = (1.0 / j) * L.transpose() * (Eigen::Matrix3d::Identity() - nn * nn.transpose()) * L;
+    const Eigen::Matrix3d N = cross_matrix(nn);
+    Hq.block<3, 3>(0, 3) -= N;
+    Hq.block<3, 3>(3, 0) += N;
+    Hq *= c;
+    const auto Tq = w.T.middleCols(2 * q, 2);
+    for (int cc = 0; cc < 3; ++cc)
+      for (int d = 0; d < 3; ++d) {
+        Eigen::Matrix2d M;
+        M << Hq(cc, d), Hq(cc, 3 + d), Hq(3 + cc, d), Hq(3 + cc, 3 + d);
+        w.Z.block(cc * n, d * nt + 2 * q, n, 2).noalias() = Tq * M;
+      }
+  }
+  if (dg) {
+    const Eigen::MatrixX3d gl = w.T * w.G;
+    for (int i = 0; i < n; ++i) (*dg).segment<3>(3 * rows[i]) += gl.row(i).transpose();
+  }
+  if (!d2g) return;
+  w.H.resize(3 * n, 3 * n);
+  for (int d = 0; d < 3; ++d)
+    w.H.middleCols(d * n, n).noalias() = w.Z.middleCols(d * nt, nt) * w.T.transpose();
+  for (int i = 0; i < n; ++i)
+    for (int cc = 0; cc < 3; ++cc)
+      for (int l = i; l < n; ++l)
+        for (int d = (l == i ? cc : 0); d < 3; ++d) {
+          const double v = w.H(cc * n + i, d * n + l);
+          const int r = 3 * rows[i] + cc, s = 3 * rows[l] + d;
+          (*d2g)(r, s) += v;
+          if (r != s) (*d2g)(s, r) += v;
+        }
+}
+
+}  // namespace
+
 void WeakLocalAreaTerm::constraint(const ElementState& e, double& g, double& m,
                                    Eigen::Ref<Eigen::VectorXd>* dg,
                                    Eigen::Ref<Eigen::MatrixXd>* d2g) const {
@@ -38,55 +130,10 @@ void WeakLocalAreaTerm::constraint(const ElementState& e, double& g, double& m,
   m = 0.0;
   if (dg) dg->setZero();
   if (d2g) d2g->setZero();
-  Eigen::Matrix<double, 6, 6> Hq;
-  Eigen::Matrix<double, 3, 6> L;
-  for (std::size_t k = 0; k < p.elements.size(); ++k) {
-    const discretisation::ElementBasis& b =
-        patches_->elements[static_cast<std::size_t>(p.elements[k])];
-    const std::vector<int>& rows = p.rows[k];
-    const int n = static_cast<int>(rows.size());
-    for (int q = 0; q < b.quadrature_count(); ++q) {
-      const double c = b.weights[q] * p.hats[k][q];
-      if (c == 0.0) continue;
-      Eigen::Vector3d a1 = Eigen::Vector3d::Zero(), a2 = a1, A1 = a1, A2 = a1;
-      for (int i = 0; i < n; ++i) {
-        const double b1 = b.values(i, 6 * q + 1), b2 = b.values(i, 6 * q + 2);
-        a1 += b1 * e.x.row(rows[i]).transpose();
-        a2 += b2 * e.x.row(rows[i]).transpose();
-        A1 += b1 * e.X.row(rows[i]).transpose();
-        A2 += b2 * e.X.row(rows[i]).transpose();
-      }
-      const Eigen::Vector3d nu = a1.cross(a2);
-      const double j = nu.norm(), jref = A1.cross(A2).norm();
-      g += c * (j - jref);
-      m += c * jref;
-      if (!dg && !d2g) continue;
-      const Eigen::Vector3d nn = nu / j;
-      const Eigen::Vector3d d1 = a2.cross(nn), d2 = nn.cross(a1);  // dj/da_1, dj/da_2
-      if (dg)
-        for (int i = 0; i < n; ++i)
-          (*dg).segment<3>(3 * rows[i]) +=
-              c * (b.values(i, 6 * q + 1) * d1 + b.values(i, 6 * q + 2) * d2);
-      if (d2g) {
-        L.leftCols<3>() = -cross_matrix(a2);
-        L.rightCols<3>() = cross_matrix(a1);
-        Hq.noalias() =
-            (1.0 / j) * L.transpose() * (Eigen::Matrix3d::Identity() - nn * nn.transpose()) * L;
-        const Eigen::Matrix3d N = cross_matrix(nn);
-        Hq.block<3, 3>(0, 3) -= N;
-        Hq.block<3, 3>(3, 0) += N;
-        for (int i = 0; i < n; ++i) {
-          const double bi1 = b.values(i, 6 * q + 1), bi2 = b.values(i, 6 * q + 2);
-          for (int l = 0; l < n; ++l) {
-            const double bl1 = b.values(l, 6 * q + 1), bl2 = b.values(l, 6 * q + 2);
-            (*d2g).block<3, 3>(3 * rows[i], 3 * rows[l]) +=
-                c * (bi1 * bl1 * Hq.block<3, 3>(0, 0) + bi1 * bl2 * Hq.block<3, 3>(0, 3) +
-                     bi2 * bl1 * Hq.block<3, 3>(3, 0) + bi2 * bl2 * Hq.block<3, 3>(3, 3));
-          }
-        }
-      }
-    }
-  }
+  MemberScratch w;
+  for (std::size_t k = 0; k < p.elements.size(); ++k)
+    add_member(patches_->elements[static_cast<std::size_t>(p.elements[k])], p.rows[k], p.hats[k],
+               e, g, m, dg, d2g, w);
 }
 
 void WeakLocalAreaTerm::evaluate(const ElementState& e, bool want_gradient, bool want_hessian,

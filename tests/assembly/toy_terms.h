@@ -32,10 +32,11 @@ inline ElementBasis linear_triangle(int a, int b, int c, int face) {
   e.controls = {discretisation::ControlId(a), discretisation::ControlId(b),
                 discretisation::ControlId(c)};
   e.weights = {0.5};
-  e.values = Eigen::MatrixXd::Zero(3, 6);
-  e.values.col(0).setConstant(1.0 / 3.0);
-  e.values.col(1) << -1, 1, 0;
-  e.values.col(2) << -1, 0, 1;
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(3, 6);
+  values.col(0).setConstant(1.0 / 3.0);
+  values.col(1) << -1, 1, 0;
+  values.col(2) << -1, 0, 1;
+  e.set_values(std::move(values));
   e.parameters = Eigen::MatrixX2d::Constant(1, 2, 1.0 / 3.0);
   e.face = mesh::FaceId(face);
   return e;
@@ -46,9 +47,10 @@ inline ElementBasis linear_edge(int a, int b) {
   ElementBasis e;
   e.controls = {discretisation::ControlId(a), discretisation::ControlId(b)};
   e.weights = {1.0};
-  e.values = Eigen::MatrixXd::Zero(2, 6);
-  e.values.col(0).setConstant(0.5);
-  e.values.col(1) << -1, 1;
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(2, 6);
+  values.col(0).setConstant(0.5);
+  values.col(1) << -1, 1;
+  e.set_values(std::move(values));
   e.parameters = Eigen::MatrixX2d::Constant(1, 2, 0.5);
   return e;
 }

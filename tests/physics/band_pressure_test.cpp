@@ -61,7 +61,7 @@ TEST(BandPressureTerm, AxisFormWithSmoothEdgeProfileDerivatives) {
       std::vector<Eigen::Vector3d> Xq(nq);
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (int q = 0; q < nq; ++q) {
-        Xq[q] = X.transpose() * el.basis.values.col(6 * q);
+        Xq[q] = X.transpose() * el.basis.values().col(6 * q);
         mean += Xq[q] / nq;
       }
       // Centre plane 0.8 below the points' mean (their spread is ~1): on the edge [0.1, 1.5].

@@ -46,14 +46,15 @@ inline discretisation::ElementBasis loop_patch_basis(int n) {
   const auto rule = discretisation::triangle_rule(0);
   discretisation::ElementBasis b;
   b.weights = rule.weights;
-  b.values.resize(n + 6, 6 * rule.size());
+  Eigen::MatrixXd values(n + 6, 6 * rule.size());
   b.parameters.resize(rule.size(), 2);
   Eigen::MatrixXd out;
   for (int q = 0; q < rule.size(); ++q) {
     discretisation::loop_basis(n, rule.points[q][0], rule.points[q][1], out);
-    b.values.middleCols(6 * q, 6) = out;
+    values.middleCols(6 * q, 6) = out;
     b.parameters.row(q) = rule.points[q].transpose();
   }
+  b.set_values(std::move(values));
   for (int i = 0; i < n + 6; ++i) b.controls.emplace_back(i);
   return b;
 }

@@ -72,12 +72,13 @@ inline SyntheticElement make_element(std::mt19937& rng, bool boundary) {
     e.basis.weights = {1.0 / 6, 1.0 / 6, 1.0 / 6};
   }
   const int nq = static_cast<int>(pts.size());
-  e.basis.values.resize(12, 6 * nq);
+  Eigen::MatrixXd values(12, 6 * nq);
   e.basis.parameters.resize(nq, 2);
   for (int q = 0; q < nq; ++q) {
-    e.basis.values.middleCols(6 * q, 6) = e.M * monomials(pts[q][0], pts[q][1]);
+    values.middleCols(6 * q, 6) = e.M * monomials(pts[q][0], pts[q][1]);
     e.basis.parameters.row(q) = pts[q].transpose();
   }
+  e.basis.set_values(std::move(values));
   for (int i = 0; i < 12; ++i) e.basis.controls.emplace_back(i);
   return e;
 }
@@ -147,7 +148,7 @@ inline FdErrors fd_check(const Term& term, const discretisation::ElementBasis& b
 /// one quadrature point of weight 1: its energy is the density at that jet.
 inline discretisation::ElementBasis jet_basis() {
   discretisation::ElementBasis b;
-  b.values = Eigen::MatrixXd::Identity(6, 6);
+  b.set_values(Eigen::MatrixXd::Identity(6, 6));
   b.weights = {1.0};
   b.parameters = Eigen::MatrixX2d::Zero(1, 2);
   for (int i = 0; i < 6; ++i) b.controls.emplace_back(i);

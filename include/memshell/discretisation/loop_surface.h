@@ -107,6 +107,9 @@ class LoopSurface {
   /// One ElementBasis per boundary edge of the real surface (empty if closed).
   const std::vector<ElementBasis>& boundary_edges() const { return boundary_; }
   const TriangleRule& rule() const { return rule_; }
+  /// The basis tables the elements share (one per valence and ring depth, and per valence
+  /// and local boundary edge).
+  const BasisTables& basis_tables() const { return tables_; }
   bool closed() const { return control_->closed; }
 
   /// Control points (n_control x 3, nm), ghosts included.
@@ -146,6 +149,7 @@ class LoopSurface {
   std::unique_ptr<ControlMesh> control_;
   std::unique_ptr<mesh::Connectivity> conn_;
   std::vector<Patch> patches_;
+  BasisTables tables_;
   std::vector<ElementBasis> elements_;
   std::vector<ElementBasis> boundary_;
   TriangleRule rule_;

@@ -187,7 +187,7 @@ void add_hessian(const BasisBlock& B, double w, const PackedSymmetric<N>& packed
 template <class Density>
 double integrate_pointwise(const Density& f, const ElementState& e,
                            Eigen::Ref<Eigen::VectorXd>* g, Eigen::Ref<Eigen::MatrixXd>* h) {
-  [[maybe_unused]] const Eigen::Index n = e.basis.values.rows();
+  [[maybe_unused]] const Eigen::Index n = e.basis.values().rows();
   MEMSHELL_ASSERT(e.x.rows() == n && e.X.rows() == n,
                   "element " << e.element << ": " << e.x.rows() << " current / " << e.X.rows()
                              << " reference control points for " << n << " basis rows");
