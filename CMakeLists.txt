@@ -3,8 +3,8 @@ project(memshell VERSION 0.1.0 LANGUAGES CXX)
 
 # memshell: Kirchhoff-Love / Helfrich membrane solver on Loop subdivision surfaces.
 # One static library per stage, linked in the direction of flow only (cli -> driver -> scene ->
-# model, measures, solver -> assembly -> physics -> discretisation -> mesh -> core; output
-# reads discretisation and mesh). Each stage compiles against its own include root and
+# model -> measures, scene -> solver -> assembly -> physics -> discretisation -> mesh -> core;
+# measures -> discretisation; output reads discretisation and mesh). Each stage compiles against its own include root and
 # those of its dependencies, so an include against the flow does not compile.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -162,10 +162,13 @@ if(MEMSHELL_PETSC)
 endif()
 memshell_stage(memshell_output output DEPS memshell_discretisation memshell_mesh_io
   nlohmann_json::nlohmann_json)
-# The case model: every case-file section's schema and parser (read by scene and cli).
-memshell_stage(memshell_model model DEPS memshell_mesh tomlplusplus::tomlplusplus)
-# The paper's shape measures on a converged surface (tube radius, neck, footprint, ...).
+# The measures of a converged surface: one file per [[measure]] type (its keys, its
+# selector, its evaluation; measure_registry.h) and the paper's shape measures they use
+# (tube radius, neck, footprint, ...).
 memshell_stage(memshell_measures measures DEPS memshell_discretisation)
+# The case model: every case-file section's schema and parser (read by scene and cli); the
+# [[measure]] section reads each type as the measures declare it.
+memshell_stage(memshell_model model DEPS memshell_mesh memshell_measures tomlplusplus::tomlplusplus)
 memshell_stage(memshell_scene scene
   DEPS memshell_model memshell_measures memshell_solver memshell_axisymmetric memshell_output
   memshell_mesh_io)

@@ -138,6 +138,10 @@ set_tests_properties(include_flow.physics_includes_assembly PROPERTIES
 memshell_include_flow_probe(model_includes_scene memshell_model model_includes_scene.cpp)
 set_tests_properties(include_flow.model_includes_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "memshell/scene/case.h: No such file or directory")
+memshell_include_flow_probe(measures_includes_model memshell_measures
+  measures_includes_model.cpp)
+set_tests_properties(include_flow.measures_includes_model PROPERTIES
+  PASS_REGULAR_EXPRESSION "memshell/model/measure_section.h: No such file or directory")
 memshell_include_flow_probe(scene_includes_driver memshell_scene scene_includes_driver.cpp)
 set_tests_properties(include_flow.scene_includes_driver PROPERTIES
   PASS_REGULAR_EXPRESSION "memshell/driver/run_case.h: No such file or directory")

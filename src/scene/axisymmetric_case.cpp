@@ -286,18 +286,19 @@ void map_continuation(const LoadedCase& loaded, const Geometry& g,
 }
 
 void map_measures(const LoadedCase& loaded, const Geometry& g, AxisymmetricCase& a) {
-  using T = Measure::Type;
   for (const Measure& m : loaded.model.measures) {
+    // The band and the fraction of the types that declare them (0 for the others, unread).
+    auto value = [&m](const char* key) { return m.values.count(key) ? m.value(key) : 0.0; };
     AM am{.name = m.name,
-          .above_base = m.above_base,
-          .below_tip = m.below_tip,
-          .fraction = m.fraction};
+          .above_base = value("above_base"),
+          .below_tip = value("below_tip"),
+          .fraction = value("fraction")};
     const RegionSelector& w = m.where;
     const bool z =
         m.component == Measure::Component::z || m.component == Measure::Component::normal;
     const double rho = std::hypot(w.point.x(), w.point.y());
     bool mapped = true;
-    if (m.type == T::displacement && z && w.kind == RegionSelector::Kind::nearest_vertex) {
+    if (m.type == "displacement" && z && w.kind == RegionSelector::Kind::nearest_vertex) {
       // Material points are tracked only where the 1D problem pins them: the patch (or the
       // pole) and the rims.
       // A point beyond a rim selects the rim vertex nearest to it, as in 3D (the Piezo case's
@@ -308,28 +309,28 @@ void map_measures(const LoadedCase& loaded, const Geometry& g, AxisymmetricCase&
         am.kind = AM::Kind::outer_height;
       else
         mapped = false;
-    } else if (m.type == T::reaction_force && m.component == Measure::Component::z) {
+    } else if (m.type == "reaction_force" && m.component == Measure::Component::z) {
       if (w.selects_loop() && w.kind == RegionSelector::Kind::loop_name && w.name == "outer")
         am.kind = AM::Kind::outer_force;
       else if (g.displacement && !w.selects_loop() && centred(w.point))
         am.kind = AM::Kind::inner_force;
       else
         mapped = false;
-    } else if (m.type == T::tube_radius &&
+    } else if (m.type == "tube_radius" &&
                (w.kind == RegionSelector::Kind::all || (w.kind == RegionSelector::Kind::cylinder &&
                                                         centred(w.point) && on_axis(w.axis)))) {
       am.kind = AM::Kind::tube_radius;
-    } else if (m.type == T::footprint_radius && g.annulus) {
+    } else if (m.type == "footprint_radius" && g.annulus) {
       am.kind = AM::Kind::footprint;
-    } else if (m.type == T::rim_asymmetry || m.type == T::neck_offset ||
-               m.type == T::delta_h_median) {
+    } else if (m.type == "rim_asymmetry" || m.type == "neck_offset" ||
+               m.type == "delta_h_median") {
       am.kind = AM::Kind::zero;
-    } else if (m.type == T::coat_area) {
+    } else if (m.type == "coat_area") {
       am.kind = AM::Kind::coat_area;
-    } else if (m.type == T::area) {
+    } else if (m.type == "area") {
       am.kind = AM::Kind::area;
-    } else if (m.type == T::max_H || m.type == T::min_H) {
-      am.kind = m.type == T::max_H ? AM::Kind::max_H : AM::Kind::min_H;
+    } else if (m.type == "max_H" || m.type == "min_H") {
+      am.kind = m.type == "max_H" ? AM::Kind::max_H : AM::Kind::min_H;
     } else {
       mapped = false;
     }

@@ -57,7 +57,7 @@ TEST(Overrides, CreatesSectionsAndEntries) {
                                        {"constraints.pressure=0.0", "measure.1.type=\"volume\""})
                      .model;
   ASSERT_EQ(c.measures.size(), 2u);
-  EXPECT_EQ(c.measures[1].type, Measure::Type::volume);
+  EXPECT_EQ(c.measures[1].type, "volume");
 }
 
 TEST(Overrides, UnknownPathRejectedBySchema) {

@@ -1,27 +1,13 @@
 #pragma once
 // Per-step measures of a run ([[measure]] entries; summary.json "measures", history.csv
-// columns), computed from a converged state of a Scene:
-//  - displacement: limit-surface displacement of one vertex (nm), component x/y/z, along the
-//    reference limit normal ("normal") or its magnitude;
-//  - max_H / min_H: extreme mean curvature over the input vertices' limit points (1/nm);
-//  - area (nm^2), volume (nm^3, closed surfaces; 0 otherwise);
+// columns), computed from a converged state of a Scene. Each measure type is the measures'
+// (measures/measure_registry.h: one file per type); the scene hands them its state
+// (measures/measure_input.h) and resolves each entry's selector on its mesh. What only the
+// scene can compute is here:
 //  - reaction_force: force (pN) the supports exert ON the membrane in the region: for a rim
 //    held by penalties, -sum of the penalty forces on that rim's edges (partition of unity:
 //    the sum over control points of dE_pen/dx is the integrated penalty force); for fixed
-//    dofs, the Lagrangian gradient dL/dx at the fixed dofs of the region's control points;
-//  - symmetry: 1 - (smallest / largest eigenvalue of the gyration tensor of the limit
-//    positions): 0 for a sphere, > 0 for prolate/oblate shapes;
-//  - axial_skewness: <s^3> / <s^2>^(3/2) of the limit positions' coordinate s along the
-//    long axis of that gyration tensor (the axis oriented so that its largest component is
-//    positive): 0 for an up-down symmetric shape (prolate), nonzero for a pear (the
-//    prolate-pear order parameter, docs/stability.md);
-//  - footprint_radius (nm), rim_asymmetry: the Piezo1 footprint measures of a flat patch
-//    with a rim (rim_measures.h).
-//  - delta_h_median: the budding study's symmetry-breaking indicator (delta_h_median.h) on
-//    the input vertices' limit points, heights = the displacement `component` (default z);
-//  - coat_area: area (nm^2) of the H0 coat on the current surface, the H0 field read as an
-//    indicator (H0 - min)/(max - min) at the quadrature points (the coat can stretch or
-//    shrink: no local area constraint on open patches).
+//    dofs, the Lagrangian gradient dL/dx at the fixed dofs of the region's control points.
 
 #include <string>
 #include <utility>
