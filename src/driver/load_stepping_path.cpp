@@ -40,8 +40,8 @@ LoadSteppingPath::LoadSteppingPath(const PathContext& context)
   // The start satisfies the constraints at its own area and volume: ramp the targets from
   // there, so that a cut-back of the first step moves gradually (e.g. a reduced volume 0.99
   // imposed on an ellipsoid of v = 0.9986).
-  previous_.area_target = ctx_.scene.initial_area();
-  previous_.volume_target = ctx_.scene.initial_volume();
+  previous_["area_target"] = {ctx_.scene.initial_area()};
+  previous_["volume_target"] = {ctx_.scene.initial_volume()};
 }
 
 std::size_t LoadSteppingPath::total_steps() const { return c_.continuation.values.size(); }

@@ -133,8 +133,9 @@ Case case_at_step(const LoadedCase& loaded, std::size_t step) {
 std::string case_reference_markdown() {
   std::ostringstream os;
   os << "# Case file reference\n\n"
-        "<!-- Generated from the key declarations in src/model/*_section.cpp and\n"
-        "     src/model/region_selector.cpp by memshell::model::case_reference_markdown().\n"
+        "<!-- Generated from the key declarations in src/model/*_section.cpp,\n"
+        "     src/model/region_selector.cpp and src/measures/*_measure.cpp by\n"
+        "     memshell::model::case_reference_markdown().\n"
         "     Do not edit by hand: run `MEMSHELL_UPDATE_DOCS=1 build/<dir>/tests/test_model\n"
         "     --gtest_filter=CaseReference.*` after changing a key. -->\n\n"
         "A case file is TOML. `memshell run case.toml` reads it, checks every key before any "

@@ -56,7 +56,8 @@ SectionSchema continuation_schema() {
       {.name = "parameter",
        .kinds = kind_string,
        .help = "Dotted key of a number in this case, e.g. `constraints.tension`, "
-               "`material.H0_field.value_inside`, `load.0.value`"},
+               "`constraints.pressure`, `material.kB`, `material.kG`, "
+               "`material.H0_field.value_inside`, `load.0.value`, `boundary.0.angle_deg`"},
       {.name = "values", .kinds = kind_real_array, .help = "Explicit parameter values, in order"},
       {.name = "start", .kinds = kind_real, .help = "First parameter value"},
       {.name = "stop", .kinds = kind_real, .help = "Last parameter value"},

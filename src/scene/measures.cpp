@@ -136,7 +136,7 @@ std::vector<std::pair<std::string, double>> compute_measures(const Scene& scene,
   const measures::MeasureInput input(scene.surface(), scene.mesh(), scene.loops(),
                                      scene.reference_limit_positions(),
                                      scene.reference_limit_normals(),
-                                     scene.current_parameters().H0);
+                                     scene.current_parameters()["H0"]);
   for (const auto& m : ms) {
     const measures::MeasureKind* kind = measures::find_measure_kind(kinds, m.type);
     MEMSHELL_ASSERT(kind, "the case model reads only registered measure types");

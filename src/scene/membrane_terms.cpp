@@ -24,7 +24,8 @@ MembraneTerms add_membrane_terms(const SceneContext& ctx, TermSet& terms) {
                      c.file, "constraints.pressure", c.line("constraints.pressure"));
   m.bending = terms.add(std::make_unique<physics::BendingTerm>(
       physics::QuadratureField(c.material.kB), physics::QuadratureField(0.0)));
-  if (need_gaussian) terms.add(std::make_unique<physics::GaussianTerm>(c.material.kG));
+  if (need_gaussian)
+    m.gaussian = terms.add(std::make_unique<physics::GaussianTerm>(c.material.kG));
   if (need_tension)
     m.tension = terms.add(std::make_unique<physics::TensionTerm>(c.constraints.tension));
   if (need_pressure)

@@ -22,6 +22,7 @@
 #include "memshell/physics/volume.h"
 #include "memshell/physics/weak_local_area.h"
 #include "memshell/scene/coat_coordinate.h"
+#include "memshell/scene/continuation_parameters.h"
 #include "memshell/scene/normal_subspace.h"
 #include "memshell/scene/rigid_modes.h"
 
@@ -191,27 +192,11 @@ std::vector<double> Scene::H0_values(const Case& c) const {
 }
 
 SceneParameters Scene::parameters(const Case& c) const {
+  const ParameterSources sources{
+      .H0 = H0_values(c), .initial_area = area0_, .initial_volume = volume0_};
   SceneParameters p;
-  p.kB = c.material.kB;
-  p.H0 = H0_values(c);
-  p.tension = c.constraints.tension;
-  p.pressure = total_pressure(c);
-  for (const auto& l : c.loads) p.load_values.push_back(l.value);
-  p.area_target = area0_;
-  if (c.constraints.reduced_volume) {
-    const double RA = std::sqrt(p.area_target / (4.0 * kPi));
-    p.volume_target = *c.constraints.reduced_volume * 4.0 * kPi / 3.0 * RA * RA * RA;
-  } else if (c.constraints.volume == Constraints::Volume::value) {
-    p.volume_target = c.constraints.volume_value;
-  } else {
-    p.volume_target = volume0_;
-  }
-  for (const auto& b : c.boundaries) {
-    p.slope_angles.push_back(b.angle_deg * kPi / 180.0);
-    p.rim_tensions.push_back(b.tension);
-  }
-  if (p.load_values.size() != case_.loads.size() ||
-      p.slope_angles.size() != case_.boundaries.size())
+  for (const auto& entry : continuation_parameters()) p.values.push_back(entry.read(c, sources));
+  if (c.loads.size() != case_.loads.size() || c.boundaries.size() != case_.boundaries.size())
     throw InputError("a continuation step changes the number of loads or boundaries", c.file);
   return p;
 }
@@ -222,47 +207,20 @@ void Scene::apply_case(const Case& c) {
 }
 
 void Scene::apply(const SceneParameters& p) {
-  membrane_.bending->modulus() = physics::QuadratureField(p.kB);
-  bool constant_H0 = true;
-  for (double v : p.H0) constant_H0 &= v == (p.H0.empty() ? 0.0 : p.H0.front());
-  if (constant_H0) {
-    membrane_.bending->spontaneous_curvature() =
-        physics::QuadratureField(p.H0.empty() ? 0.0 : p.H0[0]);
-  } else {
-    std::vector<std::vector<double>> v(qp_.counts.size());
-    std::size_t off = 0;
-    for (std::size_t e = 0; e < qp_.counts.size(); ++e) {
-      v[e].assign(p.H0.begin() + off, p.H0.begin() + off + qp_.counts[e]);
-      off += qp_.counts[e];
-    }
-    membrane_.bending->spontaneous_curvature() = physics::QuadratureField::from_values(v);
-  }
-  if (membrane_.tension) membrane_.tension->set_tension(p.tension);
-  if (frame_tension_.term)
-    frame_tension_.term->set_tension(
-        p.rim_tensions[static_cast<std::size_t>(frame_tension_.boundary)]);
-  if (membrane_.pressure) membrane_.pressure->set_pressure(p.pressure);
-  for (const auto& lh : load_terms_.loads) {
-    const Load& l = case_.loads[lh.load];
-    const double value = p.load_values[lh.load];
-    if (lh.force) lh.force->set_force(value * l.direction.normalized());
-    if (lh.band) {
-      physics::QuadratureField& f = lh.band->pressure();
-      for (int e : lh.band_elements)
-        for (int q = 0; q < qp_.counts[e]; ++q)
-          f.at(e, q) = lh.band_profile.empty() ? value : value * lh.band_profile[e][q];
-    }
-    for (int fi : lh.fixed) {
-      const auto& fd = fixed_[fi];
-      const double target =
-          X0_(fd.control.value, fd.component) + value * l.direction.normalized()[fd.component];
-      assembler_->set_fixed_value(fd.control, fd.component, target);
-    }
-  }
-  for (auto& [bi, term] : rim_terms_.slopes) term->set_angle(p.slope_angles[bi]);
-  if (area_constraint_ >= 0) assembler_->set_constraint_target(area_constraint_, p.area_target);
-  if (volume_constraint_ >= 0)
-    assembler_->set_constraint_target(volume_constraint_, p.volume_target);
+  const auto entries = continuation_parameters();
+  MEMSHELL_ASSERT(p.values.size() == entries.size(), "parameters of another list");
+  ParameterTargets t{.built = case_,
+                     .qp = qp_,
+                     .membrane = membrane_,
+                     .frame_tension = frame_tension_,
+                     .rims = rim_terms_,
+                     .loads = load_terms_,
+                     .assembler = *assembler_,
+                     .fixed = fixed_,
+                     .X0 = X0_,
+                     .area_constraint = area_constraint_,
+                     .volume_constraint = volume_constraint_};
+  for (std::size_t k = 0; k < entries.size(); ++k) entries[k].apply(p.values[k], t);
   current_ = p;
 }
 

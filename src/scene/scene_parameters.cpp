@@ -4,38 +4,46 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "memshell/core/error.h"
+#include "memshell/scene/continuation_parameters.h"
 
 namespace memshell::scene {
 
 namespace {
 
-/// The members of p as pointers, in visit_parameters order.
-template <class P, class D, class V>
-void members(P& p, std::vector<D*>& scalars, std::vector<V*>& vectors) {
-  visit_parameters(p, [&](auto& x) { scalars.push_back(&x); },
-                   [&](auto& v) { vectors.push_back(&v); });
+std::size_t index_of(std::string_view name) {
+  const auto entries = continuation_parameters();
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    if (name == entries[k].name) return k;
+  throw Error("internal error: no continuation parameter '" + std::string(name) + "'");
 }
 
 }  // namespace
 
+std::vector<double>& SceneParameters::operator[](std::string_view name) {
+  const std::size_t k = index_of(name);
+  if (values.size() <= k) values.resize(continuation_parameters().size());
+  return values[k];
+}
+
+const std::vector<double>& SceneParameters::operator[](std::string_view name) const {
+  const std::size_t k = index_of(name);
+  MEMSHELL_ASSERT(k < values.size(), "parameters without the entry " << name);
+  return values[k];
+}
+
 SceneParameters interpolate(const SceneParameters& a, const SceneParameters& b, double t) {
   auto lerp = [t](double x, double y) { return x + t * (y - x); };
+  MEMSHELL_ASSERT(a.values.size() == b.values.size(), "parameter sets differ");
   SceneParameters r;
-  std::vector<double*> rs;
-  std::vector<std::vector<double>*> rv;
-  std::vector<const double*> as, bs;
-  std::vector<const std::vector<double>*> av, bv;
-  members(r, rs, rv);
-  members(a, as, av);
-  members(b, bs, bv);
-  for (std::size_t k = 0; k < rs.size(); ++k) *rs[k] = lerp(*as[k], *bs[k]);
-  for (std::size_t k = 0; k < rv.size(); ++k) {
-    const std::vector<double>&x = *av[k], &y = *bv[k];
+  r.values.resize(a.values.size());
+  for (std::size_t k = 0; k < a.values.size(); ++k) {
+    const std::vector<double>&x = a.values[k], &y = b.values[k];
     MEMSHELL_ASSERT(x.size() == y.size(), "parameter sizes differ");
-    rv[k]->resize(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) (*rv[k])[i] = lerp(x[i], y[i]);
+    r.values[k].resize(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) r.values[k][i] = lerp(x[i], y[i]);
   }
   return r;
 }
@@ -51,17 +59,18 @@ double parameter_mismatch(const SceneParameters& a, const SceneParameters& b) {
     if (x.size() != y.size()) diff = std::numeric_limits<double>::infinity();
     if (diff > 0.0) worst = std::max(worst, size > 0.0 ? diff / size : diff);
   };
-  std::vector<const double*> as, bs;
-  std::vector<const std::vector<double>*> av, bv;
-  members(a, as, av);
-  members(b, bs, bv);
+  const auto entries = continuation_parameters();
+  MEMSHELL_ASSERT(a.values.size() == entries.size() && b.values.size() == entries.size(),
+                  "parameter sets of another list");
   std::vector<double> xs, ys;  // the scalars, compared as one kind
-  for (std::size_t k = 0; k < as.size(); ++k) {
-    xs.push_back(*as[k]);
-    ys.push_back(*bs[k]);
-  }
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    if (entries[k].scalar) {
+      xs.insert(xs.end(), a.values[k].begin(), a.values[k].end());
+      ys.insert(ys.end(), b.values[k].begin(), b.values[k].end());
+    }
   check(xs, ys);
-  for (std::size_t k = 0; k < av.size(); ++k) check(*av[k], *bv[k]);
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    if (!entries[k].scalar) check(a.values[k], b.values[k]);
   return worst;
 }
 

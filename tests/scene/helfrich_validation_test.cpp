@@ -458,12 +458,12 @@ TEST(HelfrichValidation, DISABLED_Explore) {
   Built b = build(vesicle_case(level, scale, extra));
   auto p = b.scene->current_parameters();
   if (!std::getenv("OWN")) {
-    p.area_target = sph.scene->initial_area();
-    p.volume_target = sph.scene->initial_volume();
+    p["area_target"] = {sph.scene->initial_area()};
+    p["volume_target"] = {sph.scene->initial_volume()};
   }
   b.scene->apply(p);
   std::printf("dofs %d  A0 %g sphereA %g V %g\n", b.scene->assembler().free_dof_count(),
-              p.area_target, sph.scene->initial_area(), sph.scene->initial_volume());
+              p["area_target"][0], sph.scene->initial_area(), sph.scene->initial_volume());
   solver::NewtonOptions o;
   o.max_iterations = 12;
   solver::NewtonSolver newton(b.scene->assembler(), o);

@@ -1,45 +1,55 @@
-// SceneParameters (scene_parameters.h): interpolation and the linearity check see every
-// member, through the one list visit_parameters; a member missing from that list fails the
-// first test.
+// SceneParameters (scene_parameters.h) over the entries of continuation_parameters.h:
+// interpolation and the linearity check see every entry, each entry has a name, a reading and
+// an application, and named access finds each one.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 #include <vector>
 
+#include "memshell/core/error.h"
+#include "memshell/scene/continuation_parameters.h"
 #include "memshell/scene/scene_parameters.h"
 
 namespace memshell::scene {
 namespace {
 
-// Every number of p in visit order (scalars first, then the lists' entries).
+// Every number of p, in entry order.
 std::vector<double> numbers(const SceneParameters& p) {
   std::vector<double> out;
-  visit_parameters(p, [&](double x) { out.push_back(x); },
-                   [&](const std::vector<double>& v) { out.insert(out.end(), v.begin(), v.end()); });
+  for (const auto& v : p.values) out.insert(out.end(), v.begin(), v.end());
   return out;
 }
 
-// Parameters with lists of 3 entries, every number distinct: start + k * step.
+// Parameters with one number per scalar entry and 3 per list, every number distinct:
+// start + k * step.
 SceneParameters filled(double start, double step) {
   SceneParameters p;
   double next = start;
-  visit_parameters(p, [&](double& x) { x = next, next += step; },
-                   [&](std::vector<double>& v) {
-                     v.assign(3, 0.0);
-                     for (double& x : v) x = next, next += step;
-                   });
+  for (const auto& e : continuation_parameters()) {
+    p.values.emplace_back(e.scalar ? 1 : 3);
+    for (double& x : p.values.back()) x = next, next += step;
+  }
   return p;
 }
 
-TEST(SceneParameters, VisitListsEveryMember) {
-  // The struct holds doubles and vectors only (no padding): the visited members' sizes add
-  // up to the struct's exactly when none is left out.
-  SceneParameters p;
-  std::size_t bytes = 0;
-  visit_parameters(p, [&](double& x) { bytes += sizeof x; },
-                   [&](std::vector<double>& v) { bytes += sizeof v; });
-  EXPECT_EQ(bytes, sizeof(SceneParameters));
+TEST(SceneParameters, EveryEntryHasANameAReadingAndAnApplication) {
+  std::set<std::string> names;
+  for (const auto& e : continuation_parameters()) {
+    EXPECT_TRUE(names.insert(e.name).second) << e.name;
+    EXPECT_NE(e.read, nullptr) << e.name;
+    EXPECT_NE(e.apply, nullptr) << e.name;
+  }
+  for (const char* n : {"kB", "kG", "H0", "tension", "pressure", "load_values", "area_target",
+                        "volume_target", "slope_angles", "rim_tensions"})
+    EXPECT_TRUE(names.count(n)) << n;
+  SceneParameters p = filled(1.0, 1.0);
+  p["kG"] = {-7.0};
+  EXPECT_EQ(p["kG"], std::vector<double>{-7.0});
+  EXPECT_EQ(&p["kG"], &p.values[1]);  // continuation_parameters() order
+  EXPECT_THROW(p["kappa"], Error);
 }
 
 TEST(SceneParameters, InterpolationMovesEveryNumberLinearly) {
@@ -60,18 +70,15 @@ TEST(SceneParameters, MismatchSeesEveryNumberRelativeToItsKind) {
   for (std::size_t k = 0; k < n; ++k) {
     SceneParameters b = a;
     std::size_t i = 0;
-    const auto bump = [&](double& x) {
-      if (i++ == k) x += 1e-3;
-    };
-    visit_parameters(b, bump, [&](std::vector<double>& v) {
-      for (double& x : v) bump(x);
-    });
+    for (auto& v : b.values)
+      for (double& x : v)
+        if (i++ == k) x += 1e-3;
     const double m = parameter_mismatch(a, b);
     EXPECT_GT(m, 1e-9) << "number " << k << " not compared";
     EXPECT_LT(m, 1e-3) << "number " << k << ": relative to the largest of its kind";
   }
   SceneParameters longer = a;
-  longer.load_values.push_back(0.0);
+  longer["load_values"].push_back(0.0);
   EXPECT_EQ(parameter_mismatch(a, longer), std::numeric_limits<double>::infinity());
 }
 

@@ -87,8 +87,8 @@ TEST(SlidingRim, IncompressibleDiskPulledByTheReservoirHasTheFreeAreaShape) {
 }
 
 // The rim tension can be the continuation parameter: every step must use its own value (the
-// scene carries it in SceneParameters::rim_tensions; before, a ramp kept the first value
-// without a word: 0.01011 at both steps).
+// scene carries it in its rim_tensions entry, continuation_parameters.h; before, a ramp kept
+// the first value without a word: 0.01011 at both steps).
 TEST(SlidingRim, RampedRimTensionActsAtEveryStep) {
   std::string text = disk("area = \"local\"\n", "slide = true\ntension = 0.01\n");
   const std::string ramp_of_force = "parameter = \"load.0.value\"\nvalues = [0.0, 1.0]";

@@ -15,6 +15,8 @@ class GaussianTerm final : public PointwiseTerm<GaussianTerm> {
  public:
   /// @param[in] kG  Gaussian modulus (pN nm), usually negative (about -kB)
   explicit GaussianTerm(double kG) : kG_(kG) {}
+  /// A continuation in kG (scene/continuation_parameters.h).
+  void set_modulus(double kG) { kG_ = kG; }
   std::string name() const override { return "gaussian"; }
   EnergyCategory category() const override { return EnergyCategory::gaussian; }
 

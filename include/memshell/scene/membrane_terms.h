@@ -8,6 +8,7 @@
 
 namespace memshell::physics {
 class BendingTerm;
+class GaussianTerm;
 class TensionTerm;
 class PressureTerm;
 }  // namespace memshell::physics
@@ -17,6 +18,7 @@ namespace memshell::scene {
 /// Handles to the terms whose numbers a continuation changes (null: not built).
 struct MembraneTerms {
   physics::BendingTerm* bending = nullptr;
+  physics::GaussianTerm* gaussian = nullptr;
   physics::TensionTerm* tension = nullptr;
   physics::PressureTerm* pressure = nullptr;
   bool has_H0 = false;  ///< a spontaneous curvature (constant or field) in some step

@@ -155,8 +155,9 @@ class Scene {
 
   /// The continuation numbers of case c (c must have the structure of the built case).
   SceneParameters parameters(const Case& c) const;
-  /// Set H0, kB, tension, pressure, loads, constraint targets, fixed values and angles to p
-  /// without rebuilding anything (the sparsity pattern and the terms stay).
+  /// Hand every entry of p to its terms (continuation_parameters.h: kB, kG, H0, tension,
+  /// pressure, loads, constraint targets, angles, rim tensions) without rebuilding anything
+  /// (the sparsity pattern and the terms stay).
   void apply(const SceneParameters& p);
   /// Shorthand: apply(parameters(c)).
   void apply_case(const Case& c);
