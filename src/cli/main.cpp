@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "memshell/cli/commands.h"
+#include "memshell/cli/stop_signals.h"
 #include "memshell/core/error.h"
 #include "memshell/scene/resource_estimate.h"
 #include "memshell/solver/mpi_session.h"
@@ -307,6 +308,9 @@ int run_command(int argc, char** argv, const solver::MpiSession& mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // SIGINT and SIGTERM are taken by a thread of their own from here on, before MPI, OpenMP or
+  // a library starts a thread (each inherits the blocked mask).
+  const memshell::cli::SignalWatch signals;
   // MPI and PETSc for the process's lifetime (a build with the PETSc backend; otherwise
   // nothing): the one place that starts and ends them.
   std::optional<solver::MpiSession> mpi;

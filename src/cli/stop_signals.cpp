@@ -1,42 +1,61 @@
-// The signal handler of `memshell run` (stop_signals.h).
+// The signal watch of the command line (stop_signals.h).
 #include "memshell/cli/stop_signals.h"
 
+#include <pthread.h>
+#include <signal.h>
+#include <time.h>
 #include <unistd.h>
-
-#include <atomic>
 
 namespace memshell::cli {
 
 namespace {
 
-// The program's one global: a signal handler can reach nothing else. Lock-free, so setting
-// it is async-signal-safe; 0 = no stop, else the first signal's number.
-std::atomic<int> g_stop_signal{0};
+// The program's one global, shared by the watching thread and the run's tokens. Lock-free.
+// kNotArmed: no run listens, a signal ends the program; 0: a run listens, no stop yet; > 0:
+// the first signal's number (the stop requested).
+constexpr int kNotArmed = -1;
+std::atomic<int> g_stop_signal{kNotArmed};
 static_assert(std::atomic<int>::is_always_lock_free);
 
-extern "C" void on_stop_signal(int sig) {
-  int none = 0;
-  // The second signal: leave now (_exit is async-signal-safe; nothing is flushed, and every
-  // file the run has written is complete: temp + rename).
-  if (!g_stop_signal.compare_exchange_strong(none, sig)) ::_exit(StopSignals::exit_code(sig));
+sigset_t stop_set() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+
+/// One signal taken: the first of a listening run is its stop, any other ends the program.
+void take(int sig) {
+  int listening = 0;
+  if (!g_stop_signal.compare_exchange_strong(listening, sig)) ::_exit(StopSignals::exit_code(sig));
 }
 
 }  // namespace
 
-StopSignals::StopSignals() {
-  g_stop_signal.store(0);
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART;  // reads and writes in progress carry on; the run polls the flag
-  ::sigaction(SIGINT, &sa, &old_int_);
-  ::sigaction(SIGTERM, &sa, &old_term_);
+SignalWatch::SignalWatch() {
+  const sigset_t set = stop_set();
+  ::pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  // sigtimedwait rather than sigwait: the thread looks at done_ ten times a second, so the
+  // destructor can join it without sending a signal of its own.
+  thread_ = std::thread([this, set] {
+    const timespec tick{0, 100'000'000};
+    while (!done_.load()) {
+      siginfo_t info;
+      const int sig = ::sigtimedwait(&set, &info, &tick);
+      if (sig > 0) take(sig);
+    }
+  });
 }
 
-StopSignals::~StopSignals() {
-  ::sigaction(SIGINT, &old_int_, nullptr);
-  ::sigaction(SIGTERM, &old_term_, nullptr);
+SignalWatch::~SignalWatch() {
+  done_.store(true);
+  thread_.join();
 }
+
+StopSignals::StopSignals() { g_stop_signal.store(0); }
+
+StopSignals::~StopSignals() { g_stop_signal.store(kNotArmed); }
 
 StopToken StopSignals::token() const { return StopToken(&g_stop_signal); }
 

@@ -1,19 +1,44 @@
 #pragma once
-// SIGINT and SIGTERM during `memshell run`: the first asks the run to stop (a StopToken over
-// the handler's flag: the run drops the step being solved, writes its summary with status
-// "interrupted" and returns; the command exits with 128 + the signal number, 130 after
-// Ctrl-C, 143 after SIGTERM). A second signal exits at once (_exit, 128 + its number): every
-// output file is written atomically, so the files of the last converged step stay complete
-// (in the staging directory: output/run_directory.h).
+// SIGINT and SIGTERM of the command line.
+//
+// During `memshell run` the first asks the run to stop (a StopToken over the program's stop
+// flag: the run drops the step being solved, writes its summary with status "interrupted" and
+// returns; the command exits with 128 + the signal number, 130 after Ctrl-C, 143 after
+// SIGTERM). A second signal, or a signal to any other command, exits at once (_exit, 128 + its
+// number): every output file is written atomically, so the files of the last converged step
+// stay complete (in the staging directory: output/run_directory.h).
+//
+// The signals are taken by a thread of their own (sigtimedwait) and are blocked in every other
+// thread, not caught by a handler. A handler would share the process's signal dispositions with
+// the libraries: METIS (through CHOLMOD's and MUMPS's orderings) installs its own SIGTERM
+// handler with signal() for each call and restores ours with signal()'s one-shot semantics, so a
+// SIGTERM during an ordering was lost and the run went on. A blocked signal waits for the
+// watching thread whatever the disposition.
 
-#include <signal.h>
+#include <atomic>
+#include <thread>
 
 #include "memshell/core/stop_token.h"
 
 namespace memshell::cli {
 
-/// Installs the handlers for its lifetime (one instance at a time) and restores the
-/// previous ones after.
+/// The program's signal watch: blocks SIGINT and SIGTERM in the calling thread (which every
+/// thread it starts afterwards inherits) and takes them on a thread of its own. Construct it
+/// first in main(), before MPI, OpenMP or any library starts a thread; one per program.
+class SignalWatch {
+ public:
+  SignalWatch();
+  ~SignalWatch();
+  SignalWatch(const SignalWatch&) = delete;
+  SignalWatch& operator=(const SignalWatch&) = delete;
+
+ private:
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
+
+/// While it lives, the first SIGINT or SIGTERM sets the stop flag that token() reads instead of
+/// ending the program (one instance at a time, under a SignalWatch).
 class StopSignals {
  public:
   StopSignals();
@@ -25,10 +50,6 @@ class StopSignals {
   StopToken token() const;
   /// The exit code for a run stopped by this token's signal (128 + signal number).
   static int exit_code(int signal_number) { return 128 + signal_number; }
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
 };
 
 }  // namespace memshell::cli
