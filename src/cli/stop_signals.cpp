@@ -1,10 +1,13 @@
 // The signal watch of the command line (stop_signals.h).
 #include "memshell/cli/stop_signals.h"
 
+#include <dlfcn.h>
 #include <pthread.h>
 #include <signal.h>
-#include <time.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <thread>
 
 namespace memshell::cli {
 
@@ -36,21 +39,22 @@ void take(int sig) {
 SignalWatch::SignalWatch() {
   const sigset_t set = stop_set();
   ::pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  // sigtimedwait rather than sigwait: the thread looks at done_ ten times a second, so the
-  // destructor can join it without sending a signal of its own.
-  thread_ = std::thread([this, set] {
-    const timespec tick{0, 100'000'000};
-    while (!done_.load()) {
-      siginfo_t info;
-      const int sig = ::sigtimedwait(&set, &info, &tick);
-      if (sig > 0) take(sig);
+  // OpenBLAS (its pthread build) starts its thread pool when the library loads, before main,
+  // with the signals unblocked: such a thread would take them, and inside a METIS call
+  // GKlib's handler would longjmp on it (a crash). OpenBLAS's own fork preparation ends the
+  // pool, which it starts again, from the calling thread and so with its mask, at the next
+  // threaded BLAS call; other BLAS libraries have no such symbol and nothing is done.
+  using Shutdown = int (*)();
+  if (const auto shutdown = reinterpret_cast<Shutdown>(::dlsym(RTLD_DEFAULT, "blas_thread_shutdown_")))
+    shutdown();
+  // Detached: it waits for the program's lifetime and ends with the process, so that no
+  // command waits for it on the way out.
+  std::thread([set] {
+    for (;;) {
+      int sig = 0;
+      if (::sigwait(&set, &sig) == 0) take(sig);
     }
-  });
-}
-
-SignalWatch::~SignalWatch() {
-  done_.store(true);
-  thread_.join();
+  }).detach();
 }
 
 StopSignals::StopSignals() { g_stop_signal.store(0); }

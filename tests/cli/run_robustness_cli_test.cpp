@@ -162,6 +162,29 @@ TEST(RunInterrupt, SigtermDuringALongStepKeepsTheConvergedSteps) {
   expect_interrupted_in_step(SIGTERM);
 }
 
+// A SIGTERM in the first moments of the solve: the step-0 factorisation's fill-reducing
+// ordering runs METIS, which swaps in a SIGTERM handler of its own for each call. A signal
+// taken by a handler could land there and be lost (the run went on for minutes), or, on a
+// thread that is not METIS's, crash it. The signals are taken by a watching thread instead,
+// whatever the dispositions: every one of these runs stops. Sent 0 to 150 ms after the scene
+// line, across the ordering (a handler lost about one in three of them there).
+TEST(RunInterrupt, ASigtermDuringTheFirstFactorisationStopsTheRun) {
+  for (int ms = 0; ms <= 150; ms += 15) {
+    const fs::path dir = fresh_dir("early_sigterm_" + std::to_string(ms));
+    const fs::path log = dir / "run.log";
+    const pid_t pid =
+        spawn({write_case(dir, kSlowDisk).string(), "--out", (dir / "slow").string()}, log);
+    const auto t0 = Clock::now();
+    while (read(log).find("\nscene: ") == std::string::npos &&
+           std::chrono::duration<double>(Clock::now() - t0).count() < 120.0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    ::kill(pid, SIGTERM);
+    EXPECT_EQ(wait_exit(pid, 60.0), 128 + SIGTERM) << ms << " ms after the scene line\n"
+                                                    << read(log);
+  }
+}
+
 TEST(RunInterrupt, ASecondSignalExitsAtOnceLeavingCompleteFiles) {
   const fs::path dir = fresh_dir("second_signal");
   const fs::path out = dir / "slow";

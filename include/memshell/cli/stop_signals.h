@@ -8,15 +8,12 @@
 // number): every output file is written atomically, so the files of the last converged step
 // stay complete (in the staging directory: output/run_directory.h).
 //
-// The signals are taken by a thread of their own (sigtimedwait) and are blocked in every other
+// The signals are taken by a thread of their own (sigwait) and are blocked in every other
 // thread, not caught by a handler. A handler would share the process's signal dispositions with
 // the libraries: METIS (through CHOLMOD's and MUMPS's orderings) installs its own SIGTERM
 // handler with signal() for each call and restores ours with signal()'s one-shot semantics, so a
 // SIGTERM during an ordering was lost and the run went on. A blocked signal waits for the
 // watching thread whatever the disposition.
-
-#include <atomic>
-#include <thread>
 
 #include "memshell/core/stop_token.h"
 
@@ -28,13 +25,8 @@ namespace memshell::cli {
 class SignalWatch {
  public:
   SignalWatch();
-  ~SignalWatch();
   SignalWatch(const SignalWatch&) = delete;
   SignalWatch& operator=(const SignalWatch&) = delete;
-
- private:
-  std::atomic<bool> done_{false};
-  std::thread thread_;
 };
 
 /// While it lives, the first SIGINT or SIGTERM sets the stop flag that token() reads instead of
