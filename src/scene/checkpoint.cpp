@@ -97,6 +97,7 @@ class Reader {
   }
   void doubles(double* d, std::size_t n, const char* what) {
     if (n > (b_.size() - pos_) / sizeof(double)) fail(what);
+    if (n == 0) return;  // (an empty field's data() may be null: memcpy wants a valid pointer)
     std::memcpy(d, b_.data() + pos_, n * sizeof(double));
     pos_ += n * sizeof(double);
     for (std::size_t k = 0; k < n; ++k)
