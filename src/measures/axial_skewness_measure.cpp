@@ -13,15 +13,12 @@ namespace memshell::measures {
 namespace {
 
 double evaluate(const MeasureInput& in, const MeasureRequest&) {
-  const Eigen::MatrixX3d& limit = in.limit_positions();
-  const Eigen::RowVector3d c = limit.colwise().mean();
-  const Eigen::MatrixX3d d = limit.rowwise() - c;
-  const Eigen::Matrix3d G = d.transpose() * d / static_cast<double>(d.rows());
-  Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(G).eigenvectors().col(2);
+  const Gyration g = gyration(in.limit_positions());
+  Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(g.tensor).eigenvectors().col(2);
   Eigen::Index imax = 0;
   e.cwiseAbs().maxCoeff(&imax);
   if (e[imax] < 0.0) e = -e;
-  const Eigen::VectorXd sv = d * e;
+  const Eigen::VectorXd sv = g.centred * e;
   const double m2 = sv.array().square().mean(), m3 = sv.array().cube().mean();
   return m2 > 0.0 ? m3 / std::pow(m2, 1.5) : 0.0;
 }

@@ -34,4 +34,11 @@ double vertex_displacement(const MeasureInput& in, int i, Component c) {
   return component_of(u, c, in.reference_normals().row(i).transpose());
 }
 
+Gyration gyration(const Eigen::MatrixX3d& points) {
+  Gyration g;
+  g.centred = points.rowwise() - points.colwise().mean();
+  g.tensor = g.centred.transpose() * g.centred / static_cast<double>(points.rows());
+  return g;
+}
+
 }  // namespace memshell::measures

@@ -9,10 +9,7 @@ namespace memshell::measures {
 namespace {
 
 double evaluate(const MeasureInput& in, const MeasureRequest&) {
-  const Eigen::MatrixX3d& limit = in.limit_positions();
-  const Eigen::RowVector3d c = limit.colwise().mean();
-  const Eigen::MatrixX3d d = limit.rowwise() - c;
-  const Eigen::Matrix3d G = d.transpose() * d / static_cast<double>(d.rows());
+  const Eigen::Matrix3d G = gyration(in.limit_positions()).tensor;
   const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(G).eigenvalues();
   return ev[2] > 0.0 ? 1.0 - ev[0] / ev[2] : 0.0;
 }

@@ -99,4 +99,12 @@ double component_of(const Eigen::Vector3d& v, Component c, const Eigen::Vector3d
 /// Displacement (nm) of vertex i's limit point from its reference, as the request's component.
 double vertex_displacement(const MeasureInput& in, int i, Component c);
 
+/// The points centred on their mean and their gyration tensor (1/n) Σ dᵢ dᵢᵀ, the shape
+/// measures' common start.
+struct Gyration {
+  Eigen::MatrixX3d centred;
+  Eigen::Matrix3d tensor;
+};
+Gyration gyration(const Eigen::MatrixX3d& points);
+
 }  // namespace memshell::measures
